@@ -1,0 +1,87 @@
+cmake_minimum_required(VERSION 3.20)
+project(pkmfe VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Finite-element stiffness and elastodynamics of parallel kinematic machines")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PKMFE_BUILD_TESTS "Build the unit tests and validation cases" ON)
+option(PKMFE_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
+option(PKMFE_BUILD_APPS "Build the pkmfe command" ON)
+option(PKMFE_WERROR "Treat warnings in pkmfe's own code as errors" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CHOLMOD REQUIRED)
+find_package(spectra REQUIRED CONFIG PATHS /usr/share/spectra/cmake)
+find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warning flags for our own targets only.
+add_library(pkmfe_warnings INTERFACE)
+target_compile_options(pkmfe_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${PKMFE_WERROR}>:-Werror>)
+
+# ---- the library ------------------------------------------------------------------------------
+file(GLOB PKMFE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/elements/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(pkmfe ${PKMFE_SOURCES})
+add_library(pkmfe::pkmfe ALIAS pkmfe)
+target_include_directories(pkmfe PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pkmfe>)
+target_link_libraries(pkmfe PUBLIC Eigen3::Eigen CHOLMOD::CHOLMOD Spectra::Spectra Threads::Threads
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json $<BUILD_INTERFACE:pkmfe_warnings>)
+set_target_properties(pkmfe PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME pkmfe)
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pkmfe_version.hpp @ONLY)
+
+# ---- the command ------------------------------------------------------------------------------
+if(PKMFE_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
+  add_subdirectory(apps)
+endif()
+
+# ---- tests, validation, benchmarks ------------------------------------------------------------
+if(PKMFE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/CMakeLists.txt)
+    add_subdirectory(validation)
+  endif()
+endif()
+if(PKMFE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and package config ---------------------------------------------------------------
+foreach(dir elements solver models io)
+  install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pkmfe/${dir}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(FILES pkmfe.hpp ${CMAKE_CURRENT_BINARY_DIR}/generated/pkmfe_version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pkmfe)
+install(TARGETS pkmfe EXPORT pkmfeTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT pkmfeTargets NAMESPACE pkmfe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/pkmfeConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfigVersion.cmake
+              cmake/FindCHOLMOD.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)

@@ -1,0 +1,13 @@
+#pragma once
+/// \file pkmfe.hpp
+/// Umbrella header of pkmfe.
+#include "elements/beam.hpp"
+#include "elements/error.hpp"
+#include "elements/joint.hpp"
+#include "elements/material.hpp"
+#include "elements/rigid_body.hpp"
+#include "elements/section.hpp"
+#include "elements/types.hpp"
+#include "pkmfe_version.hpp"
+#include "solver/cholmod_factor.hpp"
+#include "solver/eigen_solver.hpp"

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs pkmfe's build and test dependencies from Debian 12 packages (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake ninja-build pkg-config git ca-certificates \
+  libeigen3-dev libsuitesparse-dev libspectra-dev libsundials-dev \
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  clang clang-format >/dev/null

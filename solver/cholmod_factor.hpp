@@ -1,0 +1,82 @@
+#pragma once
+/// \file cholmod_factor.hpp
+/// RAII wrapper of a CHOLMOD sparse Cholesky factorisation of a symmetric matrix.
+///
+/// Usage: analyze() once per sparsity pattern (fill-reducing ordering, symbolic factorisation),
+/// then factorize() for every new set of numeric values with the same pattern, then solve().
+/// The input matrix is a full (both triangles) or upper-triangular Eigen column-major sparse
+/// matrix; only its upper triangle is read. Explicitly stored zeros belong to the pattern, so a
+/// caller that keeps the stored pattern fixed (e.g. a union pattern) keeps the analysis.
+///
+/// Conventions: CHOLMOD computes P A P' = L L' (llt) or L D L' (ldlt, unit L), P the
+/// fill-reducing permutation (P x = x(perm)). failed_column() is in the permuted order,
+/// failed_dof() is the same column in the original numbering.
+///
+/// Threads: one object per thread (each owns its cholmod_common and solve workspace); the const
+/// members mutate that workspace, so one object must not be shared by concurrent callers.
+/// A moved-from object is empty (analyzed() false) and usable again, with the same Kind.
+#include <memory>
+
+#include "elements/types.hpp"
+
+namespace pkmfe {
+
+class CholmodFactor {
+ public:
+  enum class Kind {
+    llt,  ///< supernodal L L' (requires positive definite)
+    ldlt  ///< simplicial L D L' (symmetric indefinite without pivoting)
+  };
+
+  explicit CholmodFactor(Kind kind = Kind::llt);
+  ~CholmodFactor();
+  CholmodFactor(CholmodFactor&&) noexcept;
+  CholmodFactor& operator=(CholmodFactor&&) noexcept;
+  CholmodFactor(const CholmodFactor&) = delete;
+  CholmodFactor& operator=(const CholmodFactor&) = delete;
+
+  /// Symbolic analysis of A's pattern. Throws InputError if A is not square, NumericalError if
+  /// CHOLMOD fails (e.g. out of memory).
+  void analyze(const SparseMat& A);
+  /// Numeric factorisation of A (same pattern as analyze()). Returns false if A is not positive
+  /// definite (llt) or a pivot is exactly zero (ldlt); then failed_column() says where.
+  /// Refreshes the values of the stored upper triangle in place (no reallocation); if A's size
+  /// or upper pattern differs from the analysed one (or nothing was analysed), it calls
+  /// analyze(A) first. Throws NumericalError for CHOLMOD failures other than "not positive
+  /// definite".
+  bool factorize(const SparseMat& A);
+  /// analyze() if needed (no analysis yet, size or pattern changed), then factorize().
+  bool compute(const SparseMat& A);
+
+  bool analyzed() const;
+  bool ok() const;          ///< last factorize() succeeded
+  int rows() const;
+  int failed_column() const;  ///< CHOLMOD's `minor` (column in the permuted order), -1 if none
+  int failed_dof() const;     ///< failed_column() in the original numbering (perm[minor]), or -1
+  double rcond() const;       ///< CHOLMOD's cheap reciprocal condition estimate (diag ratio)
+  Kind kind() const;
+  /// Number of symbolic analyses done so far (to check that the analysis is reused).
+  int analysis_count() const;
+
+  /// x = A^{-1} b. Requires ok() (throws NumericalError otherwise; InputError on a size
+  /// mismatch).
+  VecX solve(const VecX& b) const;
+  MatX solve(const MatX& B) const;
+
+  /// For llt only, with P A P' = L L': y = L^{-1} P x  (apply_Linv_P) and
+  /// x = P' L^{-T} y (apply_Pt_Ltinv), so apply_Pt_Ltinv(apply_Linv_P(b)) = A^{-1} b. Used by
+  /// the shift-invert eigen operator S = L^{-1} P M P' L^{-T}, which is symmetric even when M is
+  /// only semi-definite. x and y are arrays of rows() doubles and may alias. Requires ok();
+  /// throws std::logic_error for Kind::ldlt (its L is unit-diagonal, D would be skipped).
+  void apply_Linv_P(const double* x, double* y) const;
+  void apply_Pt_Ltinv(const double* y, double* x) const;
+
+ private:
+  struct Impl;
+  Impl& impl();  ///< creates a fresh Impl in a moved-from object
+  void require_ok(const char* where) const;
+  Kind kind_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pkmfe

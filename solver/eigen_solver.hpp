@@ -1,0 +1,63 @@
+#pragma once
+/// \file eigen_solver.hpp
+/// Lowest eigenpairs of the generalised symmetric problem K phi = lambda M phi.
+///
+/// K symmetric positive semi-definite, M symmetric positive semi-definite (lumped masses with
+/// massless rotations are allowed), K - sigma M positive definite for the shift sigma < 0.
+/// Sparse path: shift-and-invert with Spectra's SymEigsSolver on the symmetric operator
+/// S = L^{-1} P M P' L^{-T}, where P (K - sigma M) P' = L L' is a CHOLMOD factorisation; its
+/// eigenvalues are nu = 1/(lambda - sigma) and phi = P' L^{-T} y. Dense path: the same
+/// transformation with Eigen's LLT and SelfAdjointEigenSolver (all eigenpairs).
+#include <string>
+
+#include "elements/types.hpp"
+
+namespace pkmfe {
+
+struct EigenOptions {
+  int modes = 10;             ///< number of lowest eigenpairs wanted
+  double shift = -1.0;        ///< sigma, rad^2/s^2; must be < lowest eigenvalue (negative is safe)
+  int ncv = 0;                ///< Lanczos basis size; 0 = max(2 modes + 1, modes + 20), <= n
+  int max_iterations = 1000;  ///< restarts of the Lanczos process
+  double tolerance = 1e-10;   ///< Spectra's relative convergence tolerance
+  /// Dense path when n <= dense_threshold (or when modes is close to n).
+  int dense_threshold = 300;
+  bool force_dense = false;
+  bool force_sparse = false;
+  /// Sparse path: after convergence, run Lanczos on the operator deflated by the modes found
+  /// and add any eigenvalue it finds among the wanted ones. A single-vector Lanczos process
+  /// can miss copies of a repeated eigenvalue (symmetric structures, identical legs); this
+  /// pass catches them at the cost of about one short extra Lanczos run.
+  bool check_missing_modes = true;
+};
+
+struct EigenResult {
+  bool ok = false;
+  std::string message;     ///< empty when ok, else why not
+  VecX eigenvalues;        ///< lambda = omega^2, ascending, rad^2/s^2
+  MatX eigenvectors;       ///< n x k, mass-normalised: phi' M phi = I
+  /// Per mode: ||K phi - lambda M phi|| / (||A phi|| + |lambda - sigma| ||M phi||), with
+  /// A = K - sigma M: the relative residual of the shifted pencil that is solved. Equal to
+  /// ||K phi - lambda M phi|| / (||K phi|| + |lambda| ||M phi||) up to O(|sigma| / lambda), and,
+  /// unlike it, small for zero (rigid-body / mechanism) modes too.
+  VecX residuals;
+  int iterations = 0;      ///< Spectra restarts, all passes (0 for the dense path)
+  int operator_solves = 0; ///< applications of the shift-inverted operator (all passes)
+  int deflation_passes = 0;  ///< Lanczos passes of the missing-mode check (sparse path)
+  int recovered_modes = 0;   ///< modes found by those passes that the first pass had missed
+  bool dense = false;      ///< which path was used
+};
+
+/// Computes the `modes` lowest eigenpairs. K and M are n x n symmetric (full storage).
+/// Never throws for numerical failure: returns ok = false with a message.
+EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
+                                   const EigenOptions& options);
+
+class CholmodFactor;
+/// Same, reusing `factor` across calls: its symbolic analysis is kept while the pattern of
+/// K - sigma M (the union of K's and M's patterns) keeps its size, so a new pose of the same
+/// structure costs one numeric factorisation plus the Lanczos solves.
+EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
+                                   const EigenOptions& options, CholmodFactor& factor);
+
+}  // namespace pkmfe

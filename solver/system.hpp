@@ -1,0 +1,118 @@
+#pragma once
+/// \file system.hpp
+/// The computational state of a Model (DESIGN.md "Data"): DOF map, exact constraint elimination
+/// x = T z, sparsity patterns, element scatter, and the reduced stiffness and mass matrices.
+///
+/// Full unknowns x: 6 per node, 6 per rigid body (its reference at the centre of mass), m per
+/// joint (its free coordinates theta). Constraints C x = 0: supports, fixed bodies, rigid
+/// attachments u_P = G_P u_G (Ch.5 eq 7), joints u_a - u_b - H theta = 0 (eqs 1-3), locked joint
+/// coordinates. They are eliminated exactly by sparse Gaussian elimination with threshold
+/// pivoting and rank detection (redundant rows are detected and dropped), giving x = T z with
+/// independent coordinates z; K_z = T' K T and M_z = T' M T are assembled element by element
+/// into a pattern computed once. No penalty, no Lagrange multipliers.
+///
+/// Build once per structure; refill() for new numbers (a new pose, new section properties) with
+/// the same topology reuses the DOF map, the pivot sequence, the patterns and the scatter map.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "elements/beam.hpp"
+#include "models/model.hpp"
+#include "solver/cholmod_factor.hpp"
+
+namespace pkmfe {
+
+namespace detail {
+struct SystemImpl;
+}
+
+struct SystemOptions {
+  MassModel mass = MassModel::consistent;
+  BeamTheory beam = BeamTheory::euler_bernoulli;
+  /// A constraint row whose largest coefficient after elimination is below this times its
+  /// original largest coefficient is redundant (dependent on earlier rows).
+  double rank_tolerance = 1e-9;
+  /// Threshold partial pivoting: a pivot candidate must be at least this fraction of the row's
+  /// largest coefficient (preferring node dofs over body dofs over joint coordinates).
+  double pivot_threshold = 0.5;
+};
+
+/// What an independent or eliminated unknown is.
+struct DofInfo {
+  enum class Kind { node, body, joint } kind = Kind::node;
+  int index = -1;  ///< node, body or joint index
+  int local = 0;   ///< 0..5 for nodes/bodies (ux uy uz rx ry rz), coordinate for joints
+};
+
+struct ConstraintSummary {
+  int rows = 0;        ///< constraint equations
+  int redundant = 0;   ///< dependent rows dropped (overconstraint)
+  int eliminated = 0;  ///< = rows - redundant = full dofs - reduced dofs
+  std::vector<std::string> redundant_rows;  ///< descriptions of the dropped rows
+};
+
+class System {
+ public:
+  /// Builds the DOF map, eliminates the constraints, computes the patterns and fills K and M.
+  /// Throws InputError for a model that is invalid (Model::validate()).
+  explicit System(const Model& model, const SystemOptions& options = {});
+  ~System();
+  System(System&&) noexcept;
+  System& operator=(System&&) noexcept;
+
+  /// New numeric values for a model of the same structure (same nodes, elements, joints and
+  /// supports, possibly at other positions, axes and properties). Throws InputError if the
+  /// structure differs. Element matrices and the reduced scatter allocate nothing.
+  void refill(const Model& model);
+
+  const SystemOptions& options() const;
+  int full_dofs() const;
+  int reduced_dofs() const;
+  const ConstraintSummary& constraints() const;
+
+  const SparseMat& K() const;       ///< reduced stiffness (full symmetric storage)
+  const SparseMat& M() const;       ///< reduced mass (full symmetric storage)
+  const SparseMat& T() const;       ///< x = T z (full_dofs x reduced_dofs)
+  /// Unreduced stiffness and mass over x (assembled on demand, for checks and reactions).
+  SparseMat K_full() const;
+  SparseMat M_full() const;
+
+  /// Index in x of dof d (0..5) of a node or body, and of coordinate k of joint j.
+  int dof(const DofOwner& owner, int d) const;
+  int joint_dof(int joint, int k) const;
+  int joint_dof_count(int joint) const;
+  const DofInfo& dof_info(int full_index) const;
+  /// "node p1 uz", "body platform rx", "joint hinge rot1".
+  std::string describe(int full_index) const;
+
+  /// Full load vector f (over x) of a load case: point loads plus gravity M_full g.
+  VecX load_vector(const LoadCase& load_case) const;
+  /// Reduced load vector T' f.
+  VecX reduce(const VecX& f_full) const;
+  /// Full displacement x = T z.
+  VecX expand(const VecX& z) const;
+
+  /// Cached CHOLMOD factorisation of K (analysed once, factorised after each refill when
+  /// asked). Returns nullptr-equivalent state through ok() == false if K is not positive
+  /// definite.
+  CholmodFactor& stiffness_factor();
+  /// Workspace factorisation of K - sigma M kept across modal solves (symbolic reuse).
+  CholmodFactor& shifted_factor();
+
+  /// The model last built or refilled from. The System keeps a pointer to it: the model must
+  /// outlive the System (or the next refill()).
+  const Model& model() const;
+
+  /// Number of times refill() had to redo the symbolic work (pivots or pattern changed).
+  int rebuilds() const;
+
+  /// Implementation state, for pkmfe's own analyses (solver/analysis.cpp); not a stable API.
+  const detail::SystemImpl& internals() const { return *impl_; }
+
+ private:
+  using Impl = detail::SystemImpl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pkmfe
