@@ -6,6 +6,7 @@
 /// u = [ux uy uz rx ry rz] (small displacements, rotation vector), in the global frame unless a
 /// name says "local".
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 
 namespace pkmfe {

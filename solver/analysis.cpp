@@ -229,6 +229,7 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
   res.support_reactions.assign(model.supports().size(), Vec6::Zero());
   res.body_reactions.assign(model.bodies().size(), Vec6::Zero());
   res.joint_wrenches.assign(model.joints().size(), Vec6::Zero());
+  std::vector<Vec6> joint_local(model.joints().size(), Vec6::Zero());
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const detail::ConstraintRow& row = impl.rows[rows[k]];
     switch (row.kind) {
@@ -239,11 +240,17 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
         res.body_reactions[row.owner](row.local) = lambda(k);
         break;
       case detail::ConstraintRow::Kind::joint:
-        res.joint_wrenches[row.owner](row.local) = lambda(k);
+        joint_local[row.owner](row.local) = lambda(k);
         break;
       default:
         break;
     }
+  }
+  // Joint rows are written in the joint frame Q: back to global axes.
+  for (std::size_t j = 0; j < model.joints().size(); ++j) {
+    const Mat3 Q = detail::joint_frame(model.joint_matrix(static_cast<int>(j)));
+    res.joint_wrenches[j].head<3>() = Q.transpose() * joint_local[j].head<3>();
+    res.joint_wrenches[j].tail<3>() = Q.transpose() * joint_local[j].tail<3>();
   }
   // Beam end forces in local axes.
   res.beam_end_forces.resize(model.beams().size());

@@ -40,7 +40,9 @@ class CholmodFactor {
   void analyze(const SparseMat& A);
   /// Numeric factorisation of A (same pattern as analyze()). Returns false if A is not positive
   /// definite (llt) or a pivot is exactly zero (ldlt); then failed_column() says where.
-  /// Refreshes the values of the stored upper triangle in place (no reallocation); if A's size
+  /// Refreshes the values of the stored upper triangle in place (no reallocation of the stored
+  /// matrix, factor or solve workspace; CHOLMOD itself still makes a few small temporary
+  /// allocations per numeric factorisation, e.g. its permuted copy of A); if A's size
   /// or upper pattern differs from the analysed one (or nothing was analysed), it calls
   /// analyze(A) first. Throws NumericalError for CHOLMOD failures other than "not positive
   /// definite".
@@ -49,7 +51,7 @@ class CholmodFactor {
   bool compute(const SparseMat& A);
 
   bool analyzed() const;
-  bool ok() const;          ///< last factorize() succeeded
+  bool ok() const;  ///< last factorize() succeeded
   int rows() const;
   int failed_column() const;  ///< CHOLMOD's `minor` (column in the permuted order), -1 if none
   int failed_dof() const;     ///< failed_column() in the original numbering (perm[minor]), or -1

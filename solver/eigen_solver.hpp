@@ -20,7 +20,7 @@ struct EigenOptions {
   int ncv = 0;                ///< Lanczos basis size; 0 = max(2 modes + 1, modes + 20), <= n
   int max_iterations = 1000;  ///< restarts of the Lanczos process
   double tolerance = 1e-10;   ///< Spectra's relative convergence tolerance
-  /// Dense path when n <= dense_threshold (or when modes is close to n).
+  /// Dense path when n <= dense_threshold, or when 2 modes > n (unless force_sparse).
   int dense_threshold = 300;
   bool force_dense = false;
   bool force_sparse = false;
@@ -33,30 +33,35 @@ struct EigenOptions {
 
 struct EigenResult {
   bool ok = false;
-  std::string message;     ///< empty when ok, else why not
-  VecX eigenvalues;        ///< lambda = omega^2, ascending, rad^2/s^2
-  MatX eigenvectors;       ///< n x k, mass-normalised: phi' M phi = I
+  std::string message;  ///< empty when ok, else why not
+  VecX eigenvalues;     ///< lambda = omega^2, ascending, rad^2/s^2
+  MatX eigenvectors;    ///< n x k, mass-normalised: phi' M phi = I
   /// Per mode: ||K phi - lambda M phi|| / (||A phi|| + |lambda - sigma| ||M phi||), with
   /// A = K - sigma M: the relative residual of the shifted pencil that is solved. Equal to
   /// ||K phi - lambda M phi|| / (||K phi|| + |lambda| ||M phi||) up to O(|sigma| / lambda), and,
   /// unlike it, small for zero (rigid-body / mechanism) modes too.
   VecX residuals;
-  int iterations = 0;      ///< Spectra restarts, all passes (0 for the dense path)
-  int operator_solves = 0; ///< applications of the shift-inverted operator (all passes)
+  int iterations = 0;        ///< Spectra restarts, all passes (0 for the dense path)
+  int operator_solves = 0;   ///< applications of the shift-inverted operator (all passes)
   int deflation_passes = 0;  ///< Lanczos passes of the missing-mode check (sparse path)
   int recovered_modes = 0;   ///< modes found by those passes that the first pass had missed
-  bool dense = false;      ///< which path was used
+  bool dense = false;        ///< which path was used
 };
 
-/// Computes the `modes` lowest eigenpairs. K and M are n x n symmetric (full storage).
-/// Never throws for numerical failure: returns ok = false with a message.
+/// Computes the `modes` lowest eigenpairs. K and M are n x n symmetric (full storage, or upper
+/// triangle only: only the upper triangles are read). Never throws for numerical failure or
+/// invalid input: returns ok = false with a message (sizes, modes, non-finite entries; K - sigma
+/// M not positive definite, with the failed column; Lanczos not converged; fewer finite
+/// eigenvalues than modes because M has too few massive directions). Massless directions have
+/// infinite eigenvalues (nu = 0) and are never among the returned modes.
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
                                    const EigenOptions& options);
 
 class CholmodFactor;
-/// Same, reusing `factor` across calls: its symbolic analysis is kept while the pattern of
-/// K - sigma M (the union of K's and M's patterns) keeps its size, so a new pose of the same
-/// structure costs one numeric factorisation plus the Lanczos solves.
+/// Same, reusing `factor` (Kind::llt) across calls: its symbolic analysis is kept while the
+/// stored pattern of K - sigma M (the union of K's and M's stored patterns, explicit zeros
+/// included) is unchanged, so a new pose of the same structure costs one numeric
+/// factorisation plus the Lanczos solves. The dense path does not touch `factor`.
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
                                    const EigenOptions& options, CholmodFactor& factor);
 

@@ -16,6 +16,47 @@ namespace detail {
 namespace {
 
 const char* const kDofNames[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+/// Joint rows in the joint frame (see joint_frame): translations and rotations along e1..e3.
+const char* const kJointRowNames[6] = {"t1", "t2", "t3", "r1", "r2", "r3"};
+
+}  // namespace
+
+/// Orthonormal joint frame (rows e1, e2, e3): e1 along the first column of H that has a
+/// direction (its rotation or translation part), e2 along the second one's component normal to
+/// e1 if there is one, e3 = e1 x e2; identity for joints without a direction (fixed, spherical,
+/// real flexure).
+Mat3 joint_frame(const Mat6X& H) {
+  Vec3 dirs[2];
+  int nd = 0;
+  for (int k = 0; k < H.cols() && nd < 2; ++k) {
+    const Vec3 t = H.col(k).head<3>(), w = H.col(k).tail<3>();
+    const bool t_only = t.norm() > 0.5 && w.norm() < 1e-12;
+    const bool w_only = w.norm() > 0.5 && t.norm() < 1e-12;
+    if (!(t_only || w_only)) continue;
+    Vec3 v = t_only ? t : w;
+    if (nd == 1) {
+      v -= v.dot(dirs[0]) * dirs[0];
+      if (v.norm() < 1e-6) continue;
+    }
+    dirs[nd++] = v.normalized();
+  }
+  if (H.cols() == 3 && H.block<3, 3>(3, 0).isIdentity() && H.topRows<3>().isZero()) nd = 0;
+  if (H.cols() == 6) nd = 0;
+  if (nd == 0) return Mat3::Identity();
+  const Vec3 e1 = dirs[0];
+  Vec3 e2;
+  if (nd == 2) {
+    e2 = dirs[1];
+  } else {
+    const Vec3 ref = std::abs(e1.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    e2 = (ref - ref.dot(e1) * e1).normalized();
+  }
+  Mat3 Q;
+  Q.row(0) = e1;
+  Q.row(1) = e2;
+  Q.row(2) = e1.cross(e2);
+  return Q;
+}
 
 /// Joint coordinate stiffness (m x m, column-major) including elastic actuation.
 void joint_stiffness(const Joint& j, int m, double* out) {
@@ -28,7 +69,6 @@ void joint_stiffness(const Joint& j, int m, double* out) {
       out[k + m * k] += j.actuator_stiffness[k];
 }
 
-}  // namespace
 
 // ---- DOF map -------------------------------------------------------------------------------
 
@@ -136,14 +176,18 @@ void SystemImpl::build_constraint_rows() {
       }
     }
   }
-  // Joints u_a - u_b - H theta = 0 (Ch.5 eqs 1-3).
+  // Joints u_a - u_b - H theta = 0 (Ch.5 eqs 1-3), written in the joint's own frame Q
+  // (rows Q (u_a - u_b) - Q H theta for the translations and for the rotations), so that the
+  // rows that are redundant in a loop (e.g. the out-of-plane rows of a planar loop) are the
+  // same at every pose of the mechanism.
   for (std::size_t j = 0; j < m.joints().size(); ++j) {
     const Joint& jt = m.joints()[j];
     for (int d = 0; d < 6; ++d) {
       auto* r = add_row(ConstraintRow::Kind::joint, static_cast<int>(j), d,
-                        "joint " + jt.name + " " + kDofNames[d]);
-      r->terms.push_back({6 * jt.node_a + d, 0.0});
-      r->terms.push_back({6 * jt.node_b + d, 0.0});
+                        "joint " + jt.name + " " + kJointRowNames[d]);
+      const int g = d < 3 ? 0 : 3;
+      for (int c = 0; c < 3; ++c) r->terms.push_back({6 * jt.node_a + g + c, 0.0});
+      for (int c = 0; c < 3; ++c) r->terms.push_back({6 * jt.node_b + g + c, 0.0});
       for (int k = 0; k < joint_count[j]; ++k) r->terms.push_back({joint_offset[j] + k, 0.0});
     }
   }
@@ -172,9 +216,14 @@ void SystemImpl::refresh_row_values() {
       case ConstraintRow::Kind::joint: {
         const Joint& jt = m.joints()[r.owner];
         const Mat6X H = pkmfe::joint_matrix(jt.type, jt.axes, jt.flexure_real, no_context);
-        r.terms[0].second = 1.0;
-        r.terms[1].second = -1.0;
-        for (int k = 0; k < H.cols(); ++k) r.terms[2 + k].second = -H(r.local, k);
+        const Mat3 Q = joint_frame(H);
+        const int d = r.local % 3, g = r.local < 3 ? 0 : 3;
+        for (int c = 0; c < 3; ++c) {
+          r.terms[c].second = Q(d, c);
+          r.terms[3 + c].second = -Q(d, c);
+        }
+        for (int k = 0; k < H.cols(); ++k)
+          r.terms[6 + k].second = -Q.row(d).dot(H.col(k).segment<3>(g));
         break;
       }
     }

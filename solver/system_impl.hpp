@@ -33,6 +33,9 @@ struct Block {
   std::vector<int> pos;            ///< CSC value index of (z[r], z[c]) at pos[c * |z| + r]
 };
 
+/// Orthonormal frame of a joint (rows e1, e2, e3) in which its constraint rows are written.
+Mat3 joint_frame(const Mat6X& H);
+
 /// One scalar operation of the recorded constraint elimination (see SystemImpl::eliminate).
 struct TapeOp {
   enum class Kind : unsigned char {

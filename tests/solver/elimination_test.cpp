@@ -143,12 +143,14 @@ TEST(Elimination, EqualsLagrangeMultiplierSolveOnRandomClosedLoops) {
     // ones make it singular but consistent: minimum-norm solution, x unique).
     const auto& rows = sys.internals().rows;
     const int n = sys.full_dofs(), nr = static_cast<int>(rows.size());
+    // Constraint rows scaled to the stiffness so that the saddle matrix is well balanced.
     MatX A = MatX::Zero(n + nr, n + nr);
     A.topLeftCorner(n, n) = MatX(sys.K_full());
+    const double s = A.topLeftCorner(n, n).cwiseAbs().maxCoeff();
     for (int i = 0; i < nr; ++i)
       for (const auto& t : rows[i].terms) {
-        A(n + i, t.first) += t.second;
-        A(t.first, n + i) += t.second;
+        A(n + i, t.first) += s * t.second;
+        A(t.first, n + i) += s * t.second;
       }
     VecX rhs = VecX::Zero(n + nr);
     rhs.head(n) = sys.load_vector(m.load_cases()[0]);

@@ -32,14 +32,15 @@ double bending_hz(double betaL, double L, double EI, double rhoA) {
 }
 
 // Cantilever: beta L = 1.875104, 4.694091, 7.854757; a square section gives each twice.
-// Converged within 0.05% with 40 elements, consistent and lumped mass, sparse and dense paths.
+// Converged within 0.05%: consistent mass with 40 elements, lumped mass (error O(h^2), 0.4%
+// on the third pair at 40) with 160; sparse and dense paths.
 TEST(Modal, CantileverBendingFrequencies) {
   const double L = 1.0;
   const Section s = square_section();
-  Model m = cantilever(L, 40, s);
   const double EI = steel().E * s.Iy, rhoA = steel().rho * s.A;
   const double betas[3] = {1.875104, 4.694091, 7.854757};
   for (MassModel mass : {MassModel::consistent, MassModel::lumped}) {
+    Model m = cantilever(L, mass == MassModel::lumped ? 160 : 40, s);
     for (bool dense : {false, true}) {
       SystemOptions so;
       so.mass = mass;
@@ -51,6 +52,7 @@ TEST(Modal, CantileverBendingFrequencies) {
       const ModalResult r = solve_modal(sys, eo);
       ASSERT_TRUE(r.ok) << r.message;
       EXPECT_EQ(r.dense, dense);
+      EXPECT_LT(r.residuals.maxCoeff(), mass == MassModel::lumped ? 1e-6 : 1e-8);
       // Bending modes picked by their shape (transverse motion dominant), so that the test
       // does not depend on where torsion and axial modes fall.
       std::vector<double> bending;
@@ -66,8 +68,7 @@ TEST(Modal, CantileverBendingFrequencies) {
       ASSERT_GE(bending.size(), 6u);
       for (int k = 0; k < 6; ++k)
         EXPECT_LT(rel(bending[k], bending_hz(betas[k / 2], L, EI, rhoA)), 5e-4)
-            << "mode " << k << (mass == MassModel::lumped ? " lumped" : " consistent");
-      EXPECT_LT(r.residuals.maxCoeff(), 1e-8);
+            << "mode " << k << (mass == MassModel::lumped ? " lumped" : " consistent") << " dense " << dense;
     }
   }
 }

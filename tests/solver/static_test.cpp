@@ -169,7 +169,8 @@ TEST(Static, PrismaticJointReleasesTheAxialForce) {
   const Section s = test_section();
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(0), P * L / (steel().E * s.A)), 1e-10);
   EXPECT_LT(std::abs(r.displacement(sys, DofOwner::node(2))(0)), 1e-12);
-  EXPECT_LT(rel(r.joint_coordinates(sys, 0)(0), -P * L / (steel().E * s.A)), 1e-10);
+  // theta = (u_a - u_b) along the axis (u_a = u_b + H theta), side b does not move.
+  EXPECT_LT(rel(r.joint_coordinates(sys, 0)(0), P * L / (steel().E * s.A)), 1e-10);
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(2),
                 -P * std::pow(2 * L, 3) / (192 * steel().E * s.Iy)),
             1e-10);
