@@ -10,4 +10,4 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libsuitesparse-dev libspectra-dev libsundials-dev \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  clang clang-format >/dev/null
+  clang libclang-rt-14-dev clang-format calculix-ccx python3 >/dev/null

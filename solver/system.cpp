@@ -753,8 +753,28 @@ SparseMat SystemImpl::assemble_gram() const {
   return G;
 }
 
+void SystemImpl::check_conditioning() {
+  // The condition number of an Euler beam's stiffness grows like (member length / element
+  // length)^4 (DESIGN.md, measured: 2,000 elements on a 1 m cantilever lose 2e-4 on f1).
+  warnings.clear();
+  std::map<std::string, int> per_member;
+  for (const auto& e : model->beams()) ++per_member[e.member];
+  for (const auto& [name, n] : per_member) {
+    const double loss = std::pow(static_cast<double>(n), 4) * 1.4e-17;
+    if (loss > 1e-5)
+      warnings.push_back("beam '" + name + "' is cut into " + std::to_string(n) +
+                         " elements: K's conditioning grows like n^4, expect a relative error "
+                         "of about " + std::to_string(loss) + " on the lowest frequencies");
+  }
+}
+
 void SystemImpl::build_all() {
+  if (!(options.rank_tolerance > 0.0 && options.rank_tolerance < 1e-3))
+    throw InputError("SystemOptions: rank_tolerance must be in (0, 1e-3)");
+  if (!(options.pivot_threshold > 0.0 && options.pivot_threshold <= 1.0))
+    throw InputError("SystemOptions: pivot_threshold must be in (0, 1]");
   model->validate();
+  check_conditioning();
   build_dof_map();
   build_constraint_rows();
   eliminate();
@@ -858,6 +878,7 @@ CholmodFactor& System::stiffness_factor() {
 }
 
 int System::rebuilds() const { return impl_->rebuilds; }
+const std::vector<std::string>& System::warnings() const { return impl_->warnings; }
 CholmodFactor& System::shifted_factor() { return impl_->shifted; }
 
 }  // namespace pkmfe

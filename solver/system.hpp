@@ -104,6 +104,10 @@ class System {
   /// outlive the System (or the next refill()).
   const Model& model() const;
 
+  /// Numerical warnings found while building (e.g. a member cut into so many elements that the
+  /// stiffness is ill-conditioned), one sentence each.
+  const std::vector<std::string>& warnings() const;
+
   /// Number of times refill() had to redo the symbolic work (pivots or pattern changed).
   int rebuilds() const;
 

@@ -67,6 +67,7 @@ struct SystemImpl {
   std::vector<double> slots;  ///< tape values; [0, n_coef) are the row coefficients
   int n_coef = 0;
   int rebuilds = 0;
+  std::vector<std::string> warnings;
   std::vector<int> z_of_x;  ///< reduced index of a master, -1 for a slave
   std::vector<int> t_row_start, t_col;
   std::vector<double> t_val;
@@ -83,6 +84,7 @@ struct SystemImpl {
   bool factor_current = false;
 
   void build_all();
+  void check_conditioning();
   void build_dof_map();
   void build_constraint_rows();
   void refresh_row_values();  ///< coefficients of the rows at the model's current pose

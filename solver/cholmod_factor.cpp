@@ -1,0 +1,283 @@
+/// \file cholmod_factor.cpp
+/// CHOLMOD (SuiteSparse 5, int indices, real double) behind the CholmodFactor interface.
+///
+/// Implementation notes:
+/// - One cholmod_common per object (CHOLMOD is thread-safe with separate commons), kept at a
+///   fixed heap address inside Impl, so moving a CholmodFactor only moves a pointer.
+/// - The upper triangle of the Eigen matrix is copied once into a persistent cholmod_sparse
+///   (stype = 1, packed, sorted). factorize() refreshes only its x array, checking the pattern
+///   on the fly (one O(nnz) pass), so a per-pose refactorisation allocates nothing in our code.
+/// - Solves go through cholmod_solve2 with persistent X/Y/E workspace.
+/// - CHOLMOD never prints (Common->print = 0); its messages are recorded by an error handler
+///   into thread-local storage and attached to the exceptions we throw.
+#include "solver/cholmod_factor.hpp"
+
+#include <cholmod.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "elements/error.hpp"
+
+namespace pkmfe {
+
+namespace {
+
+/// Last message CHOLMOD reported on this thread (the handler has no user-data pointer; every
+/// CHOLMOD call runs on the calling thread, so thread-local storage is per-object enough).
+thread_local std::string t_cholmod_message;
+
+void record_cholmod_error(int status, const char* file, int line, const char* message) {
+  t_cholmod_message = "CHOLMOD status " + std::to_string(status) + " (" +
+                      (file != nullptr ? file : "?") + ":" + std::to_string(line) +
+                      "): " + (message != nullptr ? message : "");
+}
+
+/// Takes (and clears) the message CHOLMOD recorded on this thread.
+std::string take_cholmod_message() {
+  std::string m;
+  m.swap(t_cholmod_message);
+  return m.empty() ? std::string("no message") : m;
+}
+
+}  // namespace
+
+struct CholmodFactor::Impl {
+  explicit Impl(Kind k) : kind(k) {
+    cholmod_start(&common);
+    common.print = 0;
+    common.error_handler = &record_cholmod_error;
+    common.quick_return_if_not_posdef = 1;
+    if (kind == Kind::llt) {
+      common.supernodal = CHOLMOD_SUPERNODAL;
+      common.final_ll = 1;
+    } else {
+      common.supernodal = CHOLMOD_SIMPLICIAL;
+      common.final_ll = 0;
+    }
+  }
+  ~Impl() {
+    if (X != nullptr) cholmod_free_dense(&X, &common);
+    if (Y != nullptr) cholmod_free_dense(&Y, &common);
+    if (E != nullptr) cholmod_free_dense(&E, &common);
+    if (L != nullptr) cholmod_free_factor(&L, &common);
+    if (A != nullptr) cholmod_free_sparse(&A, &common);
+    cholmod_finish(&common);
+  }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  /// Copies the upper triangle of `M` into A->x; false if M's upper pattern differs from A's.
+  bool refresh_values(const SparseMat& M) {
+    if (A == nullptr || M.rows() != n || M.cols() != n) return false;
+    const int* Ap = static_cast<const int*>(A->p);
+    const int* Ai = static_cast<const int*>(A->i);
+    double* Ax = static_cast<double*>(A->x);
+    for (int j = 0; j < n; ++j) {
+      int k = Ap[j];
+      const int end = Ap[j + 1];
+      for (SparseMat::InnerIterator it(M, j); it; ++it) {
+        const int r = it.row();
+        if (r > j) continue;
+        if (k >= end || Ai[k] != r) return false;
+        Ax[k++] = it.value();
+      }
+      if (k != end) return false;
+    }
+    return true;
+  }
+
+  /// Builds the persistent upper-triangular cholmod_sparse from `M` (pattern and values).
+  void build_upper(const SparseMat& M) {
+    if (A != nullptr) cholmod_free_sparse(&A, &common);
+    n = static_cast<int>(M.rows());
+    std::size_t nnz = 0;
+    for (int j = 0; j < n; ++j)
+      for (SparseMat::InnerIterator it(M, j); it; ++it)
+        if (it.row() <= j) ++nnz;
+    A = cholmod_allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n), nnz,
+                                /*sorted=*/1, /*packed=*/1, /*stype=*/1, CHOLMOD_REAL, &common);
+    if (A == nullptr) throw NumericalError("CholmodFactor: " + take_cholmod_message());
+    int* Ap = static_cast<int*>(A->p);
+    int* Ai = static_cast<int*>(A->i);
+    double* Ax = static_cast<double*>(A->x);
+    int k = 0;
+    bool sorted = true;
+    for (int j = 0; j < n; ++j) {
+      Ap[j] = k;
+      for (SparseMat::InnerIterator it(M, j); it; ++it) {
+        const int r = it.row();
+        if (r > j) continue;
+        if (k > Ap[j] && Ai[k - 1] >= r) sorted = false;
+        Ai[k] = r;
+        Ax[k] = it.value();
+        ++k;
+      }
+    }
+    Ap[n] = k;
+    A->sorted = sorted ? 1 : 0;
+  }
+
+  /// y = op(b) for one CHOLMOD system, b and y of length n (may alias).
+  void solve_system(int sys, const double* b, double* y) {
+    cholmod_dense B;
+    make_dense_view(b, 1, &B);
+    if (!cholmod_solve2(sys, L, &B, nullptr, &X, nullptr, &Y, &E, &common))
+      throw NumericalError("CholmodFactor: solve failed: " + take_cholmod_message());
+    const double* xs = static_cast<const double*>(X->x);
+    std::copy(xs, xs + n, y);
+  }
+
+  /// A cholmod_dense header over caller memory (column-major n x ncol); CHOLMOD only reads B.
+  void make_dense_view(const double* data, int ncol, cholmod_dense* B) const {
+    B->nrow = static_cast<std::size_t>(n);
+    B->ncol = static_cast<std::size_t>(ncol);
+    B->nzmax = static_cast<std::size_t>(n) * static_cast<std::size_t>(ncol);
+    B->d = static_cast<std::size_t>(n);
+    B->x = const_cast<double*>(data);
+    B->z = nullptr;
+    B->xtype = CHOLMOD_REAL;
+    B->dtype = CHOLMOD_DOUBLE;
+  }
+
+  Kind kind;
+  cholmod_common common;
+  cholmod_sparse* A = nullptr;  ///< persistent upper triangle, stype = 1
+  cholmod_factor* L = nullptr;
+  cholmod_dense* X = nullptr;  ///< solve2 workspace (solution)
+  cholmod_dense* Y = nullptr;  ///< solve2 workspace
+  cholmod_dense* E = nullptr;  ///< solve2 workspace
+  int n = 0;
+  bool ok = false;
+  int failed_column = -1;
+  int failed_dof = -1;
+  int analyses = 0;
+};
+
+CholmodFactor::CholmodFactor(Kind kind) : kind_(kind), impl_(std::make_unique<Impl>(kind)) {}
+CholmodFactor::~CholmodFactor() = default;
+CholmodFactor::CholmodFactor(CholmodFactor&& other) noexcept
+    : kind_(other.kind_), impl_(std::move(other.impl_)) {}
+CholmodFactor& CholmodFactor::operator=(CholmodFactor&& other) noexcept {
+  if (this != &other) {
+    kind_ = other.kind_;
+    impl_ = std::move(other.impl_);
+  }
+  return *this;
+}
+
+CholmodFactor::Impl& CholmodFactor::impl() {
+  if (!impl_) impl_ = std::make_unique<Impl>(kind_);  // moved-from: behave like a new object
+  return *impl_;
+}
+
+void CholmodFactor::analyze(const SparseMat& A) {
+  if (A.rows() != A.cols())
+    throw InputError("CholmodFactor::analyze: matrix is " + std::to_string(A.rows()) + " x " +
+                     std::to_string(A.cols()) + ", not square");
+  Impl& d = impl();
+  d.ok = false;
+  d.failed_column = -1;
+  d.failed_dof = -1;
+  if (d.L != nullptr) cholmod_free_factor(&d.L, &d.common);
+  d.build_upper(A);
+  d.L = cholmod_analyze(d.A, &d.common);
+  if (d.L == nullptr || d.common.status < CHOLMOD_OK)
+    throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
+  ++d.analyses;
+}
+
+bool CholmodFactor::factorize(const SparseMat& A) {
+  Impl& d = impl();
+  if (d.L == nullptr || !d.refresh_values(A)) analyze(A);  // new pattern: redo the analysis
+  d.ok = false;
+  d.failed_column = -1;
+  d.failed_dof = -1;
+  const int status_ok = cholmod_factorize(d.A, d.L, &d.common);
+  if (!status_ok || d.common.status < CHOLMOD_OK)
+    throw NumericalError("CholmodFactor::factorize: " + take_cholmod_message());
+  if (d.common.status == CHOLMOD_NOT_POSDEF || d.L->minor < d.L->n) {
+    t_cholmod_message.clear();
+    d.failed_column = static_cast<int>(d.L->minor);
+    const int* perm = static_cast<const int*>(d.L->Perm);
+    d.failed_dof =
+        (perm != nullptr && d.failed_column < d.n) ? perm[d.failed_column] : d.failed_column;
+    return false;
+  }
+  d.ok = true;
+  return true;
+}
+
+bool CholmodFactor::compute(const SparseMat& A) { return factorize(A); }
+
+bool CholmodFactor::analyzed() const { return impl_ && impl_->L != nullptr; }
+bool CholmodFactor::ok() const { return impl_ && impl_->ok; }
+int CholmodFactor::rows() const { return impl_ ? impl_->n : 0; }
+int CholmodFactor::failed_column() const { return impl_ ? impl_->failed_column : -1; }
+int CholmodFactor::failed_dof() const { return impl_ ? impl_->failed_dof : -1; }
+int CholmodFactor::analysis_count() const { return impl_ ? impl_->analyses : 0; }
+CholmodFactor::Kind CholmodFactor::kind() const { return kind_; }
+
+double CholmodFactor::rcond() const {
+  if (!ok()) return 0.0;
+  return cholmod_rcond(impl_->L, &impl_->common);
+}
+
+void CholmodFactor::require_ok(const char* where) const {
+  if (!ok())
+    throw NumericalError(std::string("CholmodFactor::") + where +
+                         ": no successful factorisation (call factorize() and check it)");
+}
+
+VecX CholmodFactor::solve(const VecX& b) const {
+  require_ok("solve");
+  Impl& d = *impl_;
+  if (b.size() != d.n)
+    throw InputError("CholmodFactor::solve: right-hand side has " + std::to_string(b.size()) +
+                     " rows, matrix has " + std::to_string(d.n));
+  VecX x(d.n);
+  d.solve_system(CHOLMOD_A, b.data(), x.data());
+  return x;
+}
+
+MatX CholmodFactor::solve(const MatX& B) const {
+  require_ok("solve");
+  Impl& d = *impl_;
+  if (B.rows() != d.n)
+    throw InputError("CholmodFactor::solve: right-hand side has " + std::to_string(B.rows()) +
+                     " rows, matrix has " + std::to_string(d.n));
+  MatX X(d.n, B.cols());
+  if (B.cols() == 0) return X;
+  cholmod_dense Bv;
+  d.make_dense_view(B.data(), static_cast<int>(B.cols()), &Bv);
+  if (!cholmod_solve2(CHOLMOD_A, d.L, &Bv, nullptr, &d.X, nullptr, &d.Y, &d.E, &d.common))
+    throw NumericalError("CholmodFactor::solve: " + take_cholmod_message());
+  // X is n x ncol with leading dimension d.X->d (== n for CHOLMOD-allocated results).
+  const double* xs = static_cast<const double*>(d.X->x);
+  for (Eigen::Index c = 0; c < B.cols(); ++c)
+    std::copy(xs + c * static_cast<Eigen::Index>(d.X->d),
+              xs + c * static_cast<Eigen::Index>(d.X->d) + d.n, X.col(c).data());
+  return X;
+}
+
+void CholmodFactor::apply_Linv_P(const double* x, double* y) const {
+  require_ok("apply_Linv_P");
+  if (kind_ != Kind::llt) throw std::logic_error("CholmodFactor::apply_Linv_P needs Kind::llt");
+  Impl& d = *impl_;
+  d.solve_system(CHOLMOD_P, x, y);  // y = P x
+  d.solve_system(CHOLMOD_L, y, y);  // y = L^{-1} y
+}
+
+void CholmodFactor::apply_Pt_Ltinv(const double* y, double* x) const {
+  require_ok("apply_Pt_Ltinv");
+  if (kind_ != Kind::llt) throw std::logic_error("CholmodFactor::apply_Pt_Ltinv needs Kind::llt");
+  Impl& d = *impl_;
+  d.solve_system(CHOLMOD_Lt, y, x);  // x = L^{-T} y
+  d.solve_system(CHOLMOD_Pt, x, x);  // x = P' x
+}
+
+}  // namespace pkmfe

@@ -1,0 +1,105 @@
+/// Model building: every invalid input is refused with an InputError that names the item.
+#include "models/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "elements/error.hpp"
+#include "test_models.hpp"
+
+namespace pkmfe {
+namespace {
+
+using testing::steel;
+using testing::test_section;
+
+/// Expects an InputError whose message contains `needle`.
+template <class F>
+void expect_error(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no error thrown, expected one mentioning '" << needle << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(Model, SubdividedBeamCreatesNamedInternalNodes) {
+  Model m;
+  const int a = m.add_node("a", Vec3::Zero());
+  const int b = m.add_node("b", Vec3(3, 0, 0));
+  m.add_beam("arm", a, b, test_section(), steel(), 3);
+  ASSERT_EQ(m.beams().size(), 3u);
+  ASSERT_TRUE(m.find_node("arm.1"));
+  EXPECT_NEAR(m.nodes()[*m.find_node("arm.2")].x.x(), 2.0, 1e-15);
+  EXPECT_EQ(m.beams()[0].node_a, a);
+  EXPECT_EQ(m.beams()[2].node_b, b);
+  EXPECT_EQ(m.beams()[1].member, "arm");
+}
+
+TEST(Model, RejectsBadInput) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Model m;
+  const int a = m.add_node("a", Vec3::Zero());
+  const int b = m.add_node("b", Vec3(1, 0, 0));
+  const int c = m.add_node("c", Vec3(1, 0, 0));
+  expect_error([&] { m.add_node("a", Vec3(2, 0, 0)); }, "duplicate node name 'a'");
+  expect_error([&] { m.add_node("n", Vec3(nan, 0, 0)); }, "not finite");
+  expect_error([&] { m.add_beam("z", b, c, test_section(), steel()); }, "beam 'z'");
+  Section bad = test_section();
+  bad.Iy = -1.0;
+  expect_error([&] { m.add_beam("neg", a, b, bad, steel()); }, "beam 'neg'");
+  Material soft = steel();
+  soft.E = 0.0;
+  expect_error([&] { m.add_beam("soft", a, b, test_section(), soft); }, "beam 'soft'");
+  m.add_beam("ok", a, b, test_section(), steel());
+  expect_error([&] { m.add_beam("ok", a, b, test_section(), steel()); }, "duplicate beam");
+  Joint j;
+  j.name = "far";
+  j.type = JointType::spherical;
+  j.node_a = a;
+  j.node_b = b;
+  expect_error([&] { m.add_joint(j); }, "do not coincide");
+  j.name = "axis0";
+  j.type = JointType::revolute;
+  j.node_a = b;
+  j.node_b = c;
+  j.axes = {Vec3::Zero()};
+  expect_error([&] { m.add_joint(j); }, "zero length");
+  j.name = "upar";
+  j.type = JointType::universal;
+  j.axes = {Vec3(1, 0, 0), Vec3(2, 0, 0)};
+  expect_error([&] { m.add_joint(j); }, "parallel");
+  j.name = "act";
+  j.type = JointType::revolute;
+  j.axes = {Vec3(0, 0, 1)};
+  j.actuation = {Actuation::elastic};
+  expect_error([&] { m.add_joint(j); }, "positive actuator stiffness");
+  j.actuation = {Actuation::passive, Actuation::passive};
+  expect_error([&] { m.add_joint(j); }, "2 actuation entries for 1");
+  RigidBody body;
+  body.name = "bad";
+  body.mass = -1.0;
+  expect_error([&] { m.add_rigid_body(body); }, "rigid body 'bad'");
+  body.mass = 1.0;
+  body.inertia << 1, 0, 0, 0, -1, 0, 0, 0, 1;
+  expect_error([&] { m.add_rigid_body(body); }, "positive semi-definite");
+  m.add_support(a, testing::all_fixed());
+  expect_error([&] { m.add_support(a, testing::pinned()); }, "duplicate support");
+}
+
+TEST(Model, NodeCannotJoinTwoBodies) {
+  Model m;
+  const int a = m.add_node("a", Vec3::Zero());
+  RigidBody b1;
+  b1.name = "b1";
+  b1.nodes = {a};
+  m.add_rigid_body(b1);
+  RigidBody b2 = b1;
+  b2.name = "b2";
+  expect_error([&] { m.add_rigid_body(b2); }, "already attached");
+}
+
+}  // namespace
+}  // namespace pkmfe

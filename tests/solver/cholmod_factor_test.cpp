@@ -1,0 +1,283 @@
+/// \file cholmod_factor_test.cpp
+/// CholmodFactor: solves, failure detection, refactorisation with the same pattern, the split
+/// triangular operators used by the eigensolver, moves and one object per thread.
+#include "solver/cholmod_factor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "elements/error.hpp"
+
+namespace pkmfe {
+namespace {
+
+/// Random sparse symmetric matrix with about `per_col` off-diagonal entries per column in
+/// [-1, 1] and diagonal = row sum of |off-diagonal| + diag_extra (SPD if diag_extra > 0).
+SparseMat random_spd(int n, int per_col, double diag_extra, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_int_distribution<int> row(0, n - 1);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  std::vector<Eigen::Triplet<double>> t;
+  VecX absrow = VecX::Zero(n);
+  for (int j = 0; j < n; ++j) {
+    for (int c = 0; c < per_col; ++c) {
+      const int i = row(gen);
+      if (i == j) continue;
+      const double v = val(gen);
+      t.emplace_back(i, j, v);
+      t.emplace_back(j, i, v);
+      absrow(i) += std::abs(v);
+      absrow(j) += std::abs(v);
+    }
+  }
+  for (int j = 0; j < n; ++j) t.emplace_back(j, j, absrow(j) + diag_extra);
+  SparseMat A(n, n);
+  A.setFromTriplets(t.begin(), t.end());  // duplicates summed: still symmetric, dominant
+  return A;
+}
+
+VecX random_vec(int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  VecX v(n);
+  for (int i = 0; i < n; ++i) v(i) = val(gen);
+  return v;
+}
+
+double rel_residual(const SparseMat& A, const VecX& x, const VecX& b) {
+  return (A * x - b).norm() / b.norm();
+}
+
+class CholmodFactorKinds : public ::testing::TestWithParam<CholmodFactor::Kind> {};
+
+TEST_P(CholmodFactorKinds, SolvesRandomSparseSpd) {
+  const int n = 400;
+  const SparseMat A = random_spd(n, 4, 0.5, 1);
+  CholmodFactor f(GetParam());
+  ASSERT_TRUE(f.compute(A));
+  EXPECT_TRUE(f.analyzed());
+  EXPECT_TRUE(f.ok());
+  EXPECT_EQ(f.rows(), n);
+  EXPECT_EQ(f.failed_column(), -1);
+  EXPECT_GT(f.rcond(), 0.0);
+  EXPECT_LE(f.rcond(), 1.0);
+  const VecX b = random_vec(n, 2);
+  const VecX x = f.solve(b);
+  EXPECT_LT(rel_residual(A, x, b), 1e-12);
+
+  // Several right-hand sides at once.
+  MatX B(n, 3);
+  for (int c = 0; c < 3; ++c) B.col(c) = random_vec(n, 10 + c);
+  const MatX X = f.solve(B);
+  for (int c = 0; c < 3; ++c) EXPECT_LT(rel_residual(A, X.col(c), B.col(c)), 1e-12);
+}
+
+TEST_P(CholmodFactorKinds, ReadsOnlyTheUpperTriangle) {
+  const int n = 200;
+  const SparseMat A = random_spd(n, 3, 1.0, 3);
+  const SparseMat U = A.triangularView<Eigen::Upper>();
+  CholmodFactor f(GetParam());
+  ASSERT_TRUE(f.compute(U));
+  const VecX b = random_vec(n, 4);
+  EXPECT_LT(rel_residual(A, f.solve(b), b), 1e-12);
+}
+
+TEST_P(CholmodFactorKinds, RefactorizeSamePatternReusesAnalysis) {
+  const int n = 300;
+  SparseMat A = random_spd(n, 4, 0.5, 5);
+  CholmodFactor f(GetParam());
+  f.analyze(A);
+  ASSERT_TRUE(f.factorize(A));
+  const VecX b = random_vec(n, 6);
+  const VecX x1 = f.solve(b);
+
+  // New values on the same pattern: scale off-diagonals, shift the diagonal.
+  SparseMat A2 = A;
+  for (int j = 0; j < n; ++j)
+    for (SparseMat::InnerIterator it(A2, j); it; ++it)
+      it.valueRef() = (it.row() == j) ? 3.0 * it.value() + 2.0 : 0.7 * it.value();
+  ASSERT_TRUE(f.factorize(A2));
+  EXPECT_EQ(f.analysis_count(), 1);
+  const VecX x2 = f.solve(b);
+  EXPECT_LT(rel_residual(A2, x2, b), 1e-12);
+  EXPECT_GT((x2 - x1).norm(), 1e-3 * x1.norm());  // really the new matrix
+
+  // A different pattern is detected and re-analysed rather than silently misread.
+  const SparseMat A3 = random_spd(n, 5, 0.5, 7);
+  ASSERT_TRUE(f.factorize(A3));
+  EXPECT_EQ(f.analysis_count(), 2);
+  EXPECT_LT(rel_residual(A3, f.solve(b), b), 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cholmod, CholmodFactorKinds,
+                         ::testing::Values(CholmodFactor::Kind::llt, CholmodFactor::Kind::ldlt),
+                         [](const auto& info) {
+                           return info.param == CholmodFactor::Kind::llt ? "llt" : "ldlt";
+                         });
+
+TEST(CholmodFactor, LltDetectsNotPositiveDefinite) {
+  const int n = 300;
+  SparseMat A = random_spd(n, 4, 0.5, 8);
+  A.coeffRef(123, 123) = -1.0;  // a negative diagonal entry: indefinite
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  EXPECT_FALSE(f.compute(A));
+  EXPECT_FALSE(f.ok());
+  EXPECT_GE(f.failed_column(), 0);
+  EXPECT_LT(f.failed_column(), n);
+  EXPECT_GE(f.failed_dof(), 0);
+  EXPECT_LT(f.failed_dof(), n);
+  EXPECT_EQ(f.rcond(), 0.0);
+  EXPECT_THROW(f.solve(VecX(VecX::Ones(n))), NumericalError);
+
+  // The same object recovers with positive definite values on the same pattern.
+  A.coeffRef(123, 123) = 100.0;
+  EXPECT_TRUE(f.factorize(A));
+  EXPECT_EQ(f.failed_column(), -1);
+  EXPECT_EQ(f.analysis_count(), 1);
+}
+
+TEST(CholmodFactor, LltFailedDofIsTheMechanism) {
+  // Chain of springs with a free (zero-stiffness) dof 7: the zero pivot is found at dof 7.
+  const int n = 12;
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i)
+    if (i != 7) t.emplace_back(i, i, 2.0);
+  for (int i = 0; i + 1 < n; ++i) {
+    if (i == 6 || i == 7) continue;
+    t.emplace_back(i, i + 1, -0.5);
+    t.emplace_back(i + 1, i, -0.5);
+  }
+  t.emplace_back(7, 7, 0.0);  // stored zero: singular
+  SparseMat A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  CholmodFactor f;
+  EXPECT_FALSE(f.compute(A));
+  EXPECT_EQ(f.failed_dof(), 7);
+}
+
+TEST(CholmodFactor, LdltHandlesIndefiniteAndDetectsZeroPivot) {
+  // LDL' without pivoting factors a nonsingular indefinite matrix whose pivots are nonzero.
+  const int n = 300;
+  SparseMat A = random_spd(n, 4, 0.5, 9);
+  for (int j = 0; j < n; j += 3) A.coeffRef(j, j) = -A.coeff(j, j);  // still dominant
+  CholmodFactor f(CholmodFactor::Kind::ldlt);
+  ASSERT_TRUE(f.compute(A));
+  const VecX b = random_vec(n, 10);
+  EXPECT_LT(rel_residual(A, f.solve(b), b), 1e-12);
+  CholmodFactor g(CholmodFactor::Kind::llt);
+  EXPECT_FALSE(g.compute(A));
+
+  // [[0 1]; [1 0]]: every ordering meets an exact zero pivot first.
+  SparseMat Z(2, 2);
+  Z.insert(0, 0) = 0.0;
+  Z.insert(1, 1) = 0.0;
+  Z.insert(0, 1) = 1.0;
+  Z.insert(1, 0) = 1.0;
+  CholmodFactor h(CholmodFactor::Kind::ldlt);
+  EXPECT_FALSE(h.compute(Z));
+  EXPECT_EQ(h.failed_column(), 0);
+}
+
+TEST(CholmodFactor, SplitTriangularSolvesComposeToInverse) {
+  const int n = 9;
+  const SparseMat A = random_spd(n, 3, 0.3, 11);
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  ASSERT_TRUE(f.compute(A));
+  MatX Ainv_split(n, n);
+  MatX G(n, n);  // G = L^{-1} P, so G' G = A^{-1} and G A G' = I
+  VecX y(n);
+  for (int i = 0; i < n; ++i) {
+    const VecX e = VecX::Unit(n, i);
+    f.apply_Linv_P(e.data(), y.data());
+    G.col(i) = y;
+    f.apply_Pt_Ltinv(y.data(), Ainv_split.col(i).data());
+  }
+  const MatX Ad = MatX(A);
+  const MatX Ainv = Ad.inverse();
+  EXPECT_LT((Ainv_split - Ainv).norm(), 1e-12 * Ainv.norm());
+  EXPECT_LT((G * Ad * G.transpose() - MatX::Identity(n, n)).norm(), 1e-12);
+  // apply_Pt_Ltinv is the transpose of apply_Linv_P.
+  MatX H(n, n);
+  for (int i = 0; i < n; ++i) {
+    const VecX e = VecX::Unit(n, i);
+    f.apply_Pt_Ltinv(e.data(), H.col(i).data());
+  }
+  EXPECT_LT((H - G.transpose()).norm(), 1e-13 * G.norm());
+  // In-place use (x and y alias).
+  VecX z = VecX::Unit(n, 2);
+  f.apply_Linv_P(z.data(), z.data());
+  f.apply_Pt_Ltinv(z.data(), z.data());
+  EXPECT_LT((z - Ainv.col(2)).norm(), 1e-12 * Ainv.norm());
+}
+
+TEST(CholmodFactor, LdltRefusesSplitSolves) {
+  const SparseMat A = random_spd(5, 2, 1.0, 12);
+  CholmodFactor f(CholmodFactor::Kind::ldlt);
+  ASSERT_TRUE(f.compute(A));
+  VecX x = VecX::Ones(5), y(5);
+  EXPECT_THROW(f.apply_Linv_P(x.data(), y.data()), std::logic_error);
+}
+
+TEST(CholmodFactor, MovedToAndMovedFromObjectsWork) {
+  const int n = 150;
+  const SparseMat A = random_spd(n, 3, 0.5, 13);
+  const VecX b = random_vec(n, 14);
+  CholmodFactor a(CholmodFactor::Kind::llt);
+  ASSERT_TRUE(a.compute(A));
+  const VecX xa = a.solve(b);
+
+  CholmodFactor b2(std::move(a));  // move construction keeps the factorisation
+  EXPECT_TRUE(b2.ok());
+  EXPECT_LT((b2.solve(b) - xa).norm(), 1e-14 * xa.norm());
+
+  CholmodFactor c(CholmodFactor::Kind::ldlt);
+  c = std::move(b2);  // move assignment, also of the kind
+  EXPECT_EQ(c.kind(), CholmodFactor::Kind::llt);
+  EXPECT_LT((c.solve(b) - xa).norm(), 1e-14 * xa.norm());
+
+  // Moved-from objects are empty and usable again.
+  EXPECT_FALSE(a.analyzed());  // NOLINT(bugprone-use-after-move)
+  EXPECT_FALSE(a.ok());
+  EXPECT_THROW(a.solve(b), NumericalError);
+  const SparseMat A2 = random_spd(n, 4, 0.5, 15);
+  ASSERT_TRUE(a.compute(A2));
+  EXPECT_LT(rel_residual(A2, a.solve(b), b), 1e-12);
+  ASSERT_TRUE(b2.compute(A));  // NOLINT(bugprone-use-after-move)
+  EXPECT_LT(rel_residual(A, b2.solve(b), b), 1e-12);
+}
+
+TEST(CholmodFactor, OneObjectPerThread) {
+  const int n = 500;
+  const int threads = 4;
+  std::vector<double> residual(threads, 1.0);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    pool.emplace_back([t, n, &residual]() {
+      CholmodFactor f(t % 2 == 0 ? CholmodFactor::Kind::llt : CholmodFactor::Kind::ldlt);
+      double worst = 0.0;
+      SparseMat A = random_spd(n, 4, 0.5, 100 + t);
+      for (int rep = 0; rep < 20; ++rep) {
+        A.coeffRef(rep, rep) += 1.0;  // same pattern, new values
+        if (!f.factorize(A)) return;
+        const VecX b = random_vec(n, 200 + rep);
+        worst = std::max(worst, rel_residual(A, f.solve(b), b));
+      }
+      residual[t] = worst;
+    });
+  }
+  for (auto& th : pool) th.join();
+  for (int t = 0; t < threads; ++t) EXPECT_LT(residual[t], 1e-12) << "thread " << t;
+}
+
+TEST(CholmodFactor, RejectsNonSquare) {
+  SparseMat A(3, 4);
+  CholmodFactor f;
+  EXPECT_THROW(f.analyze(A), InputError);
+}
+
+}  // namespace
+}  // namespace pkmfe
