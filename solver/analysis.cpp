@@ -68,7 +68,7 @@ std::string MobilityResult::summary() const {
 MobilityResult analyse_mobility(System& system, const MobilityOptions& options) {
   const detail::SystemImpl& impl = system.internals();
   MobilityResult result;
-  const int n = system.reduced_dofs();
+  const int n = impl.n_reduced;  // exact unknowns, whatever the formulation
   if (n == 0) return result;
   const SparseMat G = impl.assemble_gram();
   const VecX d = G.diagonal();
@@ -132,7 +132,7 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
   MatX N(nf, k);
   VecX w(nf);
   for (int i = 0; i < nf; ++i) w(i) = unit_scale(system, i, Lc);
-  for (int j = 0; j < k; ++j) N.col(j) = (system.expand(null_z[j])).cwiseProduct(w);
+  for (int j = 0; j < k; ++j) N.col(j) = (impl.T * null_z[j]).cwiseProduct(w);
   VecX pref(nf);
   for (int i = 0; i < nf; ++i)
     pref(i) = system.dof_info(i).kind == DofInfo::Kind::joint ? 4.0 : 1.0;
@@ -201,10 +201,8 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
   res.message = usable_stiffness(system);
   if (!res.message.empty()) return res;
   const VecX f = system.load_vector(load_case);
-  const VecX fz = system.reduce(f);
-  const VecX z = system.stiffness_factor().solve(fz);
-  res.x = system.expand(z);
-  res.strain_energy = 0.5 * fz.dot(z);
+  res.x = system.static_response(f);
+  res.strain_energy = 0.5 * f.dot(res.x);
 
   // Constraint forces: K x - f = C' lambda over the independent rows.
   const VecX r = system.K_full() * res.x - f;
@@ -278,14 +276,10 @@ CartesianStiffnessResult cartesian_stiffness(System& system, const DofOwner& tar
   res.message = usable_stiffness(system);
   if (!res.message.empty()) return res;
   const int base = system.dof(target, 0);
-  const SparseMat& T = system.T();
-  // B = rows of T for the target's six dofs; C = B K^-1 B'.
-  MatX Bt = MatX::Zero(system.reduced_dofs(), 6);
-  for (int c = 0; c < T.outerSize(); ++c)
-    for (SparseMat::InnerIterator it(T, c); it; ++it)
-      if (it.row() >= base && it.row() < base + 6) Bt(c, it.row() - base) = it.value();
-  const MatX Z = system.stiffness_factor().solve(Bt);
-  Mat6 C = Bt.transpose() * Z;
+  MatX F = MatX::Zero(system.full_dofs(), 6);
+  for (int d = 0; d < 6; ++d) F(base + d, d) = 1.0;
+  const MatX X = system.static_response(F);
+  Mat6 C = X.middleRows<6>(base);
   C = 0.5 * (C + C.transpose()).eval();
   res.C = C;
   Eigen::SelfAdjointEigenSolver<Mat6> es(C);

@@ -782,6 +782,7 @@ void SystemImpl::build_all() {
   build_blocks();
   build_reduced_pattern();
   fill_numeric();
+  if (seed()) build_seed();
   factor = CholmodFactor(CholmodFactor::Kind::llt);
   shifted = CholmodFactor(CholmodFactor::Kind::llt);
 }
@@ -830,15 +831,18 @@ void System::refill(const Model& model) {
   double* tv = s.T.valuePtr();
   for (std::size_t k = 0; k < s.t_val.size(); ++k) tv[s.t_csc_pos[k]] = s.t_val[k];
   s.fill_numeric();
+  if (s.seed()) s.build_seed();  // the condensation is recomputed (and allocates)
 }
 
 const SystemOptions& System::options() const { return impl_->options; }
 int System::full_dofs() const { return impl_->n_full; }
-int System::reduced_dofs() const { return impl_->n_reduced; }
+int System::reduced_dofs() const {
+  return impl_->seed() ? static_cast<int>(impl_->seed_r.size()) : impl_->n_reduced;
+}
 const ConstraintSummary& System::constraints() const { return impl_->summary; }
-const SparseMat& System::K() const { return impl_->K; }
-const SparseMat& System::M() const { return impl_->M; }
-const SparseMat& System::T() const { return impl_->T; }
+const SparseMat& System::K() const { return impl_->active_K(); }
+const SparseMat& System::M() const { return impl_->active_M(); }
+const SparseMat& System::T() const { return impl_->active_T(); }
 SparseMat System::K_full() const { return impl_->assemble_full(0); }
 SparseMat System::M_full() const { return impl_->assemble_full(1); }
 int System::dof(const DofOwner& owner, int d) const { return impl_->dof(owner, d); }
@@ -864,14 +868,26 @@ VecX System::load_vector(const LoadCase& lc) const {
   return f;
 }
 
-VecX System::reduce(const VecX& f) const { return impl_->T.transpose() * f; }
-VecX System::expand(const VecX& z) const { return impl_->T * z; }
+VecX System::reduce(const VecX& f) const { return impl_->active_T().transpose() * f; }
+VecX System::expand(const VecX& z) const { return impl_->active_T() * z; }
+
+MatX System::static_response(const MatX& F) {
+  Impl& s = *impl_;
+  CholmodFactor& fac = stiffness_factor();
+  const MatX Fz = s.T.transpose() * F;  // exact reduced loads
+  if (!s.seed()) return s.T * fac.solve(Fz);
+  const MatX zr = fac.solve(MatX(s.Psi.transpose() * Fz));
+  MatX z = s.Psi * zr;
+  for (int c = 0; c < F.cols(); ++c) z.col(c) += s.seed_correction(Fz.col(c));
+  return s.T * z;
+}
 
 CholmodFactor& System::stiffness_factor() {
   Impl& s = *impl_;
   if (!s.factor_current) {
-    if (!s.factor.analyzed() || s.factor.rows() != s.n_reduced) s.factor.analyze(s.K);
-    s.factor.factorize(s.K);
+    const SparseMat& K = s.active_K();
+    if (!s.factor.analyzed() || s.factor.rows() != K.rows()) s.factor.analyze(K);
+    s.factor.factorize(K);
     s.factor_current = true;
   }
   return s.factor;

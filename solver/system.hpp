@@ -27,7 +27,14 @@ namespace detail {
 struct SystemImpl;
 }
 
+/// exact: constraints eliminated exactly, joint coordinates kept as unknowns (default).
+/// seed: Ch.5's reduction on top of it: the joint coordinates (and, where a joint couples two
+/// flexible links, the joint node) are condensed out by minimising the strain energy, and the
+/// same maps carry the mass (a static, Guyan-type condensation; see solver/seed.cpp).
+enum class Formulation { exact, seed };
+
 struct SystemOptions {
+  Formulation formulation = Formulation::exact;
   MassModel mass = MassModel::consistent;
   BeamTheory beam = BeamTheory::euler_bernoulli;
   /// A constraint row whose largest coefficient after elimination is below this times its
@@ -71,9 +78,11 @@ class System {
   int reduced_dofs() const;
   const ConstraintSummary& constraints() const;
 
-  const SparseMat& K() const;       ///< reduced stiffness (full symmetric storage)
-  const SparseMat& M() const;       ///< reduced mass (full symmetric storage)
-  const SparseMat& T() const;       ///< x = T z (full_dofs x reduced_dofs)
+  /// Reduced stiffness and mass (full symmetric storage) and x = T z, of the formulation in
+  /// options() (exact, or seed: the exact ones condensed).
+  const SparseMat& K() const;
+  const SparseMat& M() const;
+  const SparseMat& T() const;  ///< full_dofs x reduced_dofs
   /// Unreduced stiffness and mass over x (assembled on demand, for checks and reactions).
   SparseMat K_full() const;
   SparseMat M_full() const;
@@ -92,6 +101,12 @@ class System {
   VecX reduce(const VecX& f_full) const;
   /// Full displacement x = T z.
   VecX expand(const VecX& z) const;
+
+  /// Static response x (full unknowns) to full load vectors (columns of F), on the cached
+  /// factorisation of K (which must be usable: see solve_static). For the seed formulation it
+  /// adds the response of the condensed coordinates to their own loads, so that statics are
+  /// exact in both formulations.
+  MatX static_response(const MatX& F_full);
 
   /// Cached CHOLMOD factorisation of K (analysed once, factorised after each refill when
   /// asked). Returns nullptr-equivalent state through ok() == false if K is not positive

@@ -1,6 +1,7 @@
 #pragma once
 /// \file system_impl.hpp
 /// Internal state of a System (not a stable API; used by solver/*.cpp).
+#include <Eigen/Cholesky>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,12 @@ struct TapeOp {
   double ref = 0.0;
 };
 
+/// One independent group of coordinates condensed by the seed formulation.
+struct SeedBlock {
+  std::vector<int> c;        ///< indices into SystemImpl::seed_c
+  Eigen::LDLT<MatX> factor;  ///< of K_CC restricted to the group
+};
+
 struct SystemImpl {
   const Model* model = nullptr;
   SystemOptions options;
@@ -79,6 +86,18 @@ struct SystemImpl {
   std::vector<Block> blocks;
   int max_block_dofs = 0, max_block_z = 0;
   SparseMat K, M;
+  // Seed formulation (options.formulation == seed): z = Psi z_R.
+  std::vector<int> seed_r, seed_c;  ///< retained and condensed exact unknowns
+  std::vector<SeedBlock> seed_blocks;
+  SparseMat Psi, Ks, Ms, Ts;
+  bool seed() const { return options.formulation == Formulation::seed; }
+  const SparseMat& active_K() const { return seed() ? Ks : K; }
+  const SparseMat& active_M() const { return seed() ? Ms : M; }
+  const SparseMat& active_T() const { return seed() ? Ts : T; }
+  void build_seed();
+  VecX seed_correction(const VecX& fz) const;
+  int x_of_z(int z) const;  ///< full index of an independent unknown (linear search)
+
   CholmodFactor factor{CholmodFactor::Kind::llt};
   CholmodFactor shifted{CholmodFactor::Kind::llt};  ///< K - sigma M, for the eigensolver
   bool factor_current = false;
