@@ -1,0 +1,385 @@
+#include "models/schonflies_4leg.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <limits>
+
+#include "elements/error.hpp"
+
+namespace pkmfe {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+std::string leg(int i) { return "leg" + std::to_string(i + 1); }
+
+FamilyParameter param(const char* name, double def, const char* unit, double min, double max,
+                      const char* doc, bool min_open = true, bool integer = false) {
+  FamilyParameter q;
+  q.name = name;
+  q.default_value = def;
+  q.unit = unit;
+  q.min = min;
+  q.max = max;
+  q.doc = doc;
+  q.min_open = min_open;
+  q.integer = integer;
+  return q;
+}
+
+/// R_e(t) applied to the radial and vertical unit vectors of a leg frame (r, e, z).
+Vec3 rot_r(double t, const Vec3& r) { return std::cos(t) * r - std::sin(t) * Vec3::UnitZ(); }
+Vec3 rot_z(double t, const Vec3& r) { return std::cos(t) * Vec3::UnitZ() + std::sin(t) * r; }
+
+/// Inertia of a thin rod of mass m and length L along unit d, about its centre.
+Mat3 rod_inertia(double m, double L, const Vec3& d) {
+  return m * L * L / 12.0 * (Mat3::Identity() - d * d.transpose());
+}
+
+}  // namespace
+
+Schonflies4Leg::Schonflies4Leg() {
+  const double inf = std::numeric_limits<double>::infinity();
+  add_parameter(param("base_radius", 0.30, "m", 0.0, 10.0,
+                      "distance from the base centre to each actuated axis (legs at 0, 90, 180, "
+                      "270 deg; axes tangential)"));
+  add_parameter(param("platform_radius", 0.10, "m", 0.0, 10.0,
+                      "distance from the platform reference point to each vertical revolute"));
+  add_parameter(param("leg_offset", 0.10, "m", 0.0, 10.0,
+                      "sideways offset of each leg along its axis direction e_i, alternating "
+                      "+, -, +, - (legs 1..4): the layout is symmetric about the base diagonals "
+                      "and the platform's rotation about z reaches the actuators",
+                      false));
+  add_parameter(
+      param("arm_length", 0.35, "m", 0.0, 10.0, "first link, actuated axis to elbow axis"));
+  add_parameter(param("coupler_length", 0.70, "m", 0.0, 10.0,
+                      "parallelogram couplers, revolute to revolute"));
+  add_parameter(param("pa_width", 0.15, "m", 0.0, 10.0,
+                      "parallelogram width: length of the rigid input and output links"));
+  add_parameter(param("link2_length", 0.08, "m", 0.0, 10.0,
+                      "second link, horizontal radial, from the output link's axis to the "
+                      "vertical revolute"));
+  add_parameter(param("home_z", -0.70, "m", -10.0, 10.0,
+                      "height of the platform reference point at the home pose (base plane z = 0)",
+                      false));
+  add_parameter(param("arm_diameter", 0.060, "m", 0.0, 1.0, "first link tube outer diameter"));
+  add_parameter(param("arm_wall", 0.003, "m", 0.0, 1.0, "first link tube wall"));
+  add_parameter(param("coupler_diameter", 0.030, "m", 0.0, 1.0, "coupler tube outer diameter"));
+  add_parameter(param("coupler_wall", 0.002, "m", 0.0, 1.0, "coupler tube wall"));
+  add_parameter(param("link2_diameter", 0.030, "m", 0.0, 1.0, "second link tube outer diameter"));
+  add_parameter(param("link2_wall", 0.003, "m", 0.0, 1.0, "second link tube wall"));
+  add_parameter(param("youngs_modulus", 70e9, "Pa", 0.0, inf,
+                      "links' Young's modulus (aluminium alloy 6061-T6)"));
+  add_parameter(param("poisson_ratio", 0.33, "-", -1.0, 0.5, "links' Poisson's ratio"));
+  add_parameter(param("density", 2700.0, "kg/m^3", 0.0, inf, "links' density"));
+  add_parameter(param("pa_link_mass", 0.10, "kg", 0.0, inf,
+                      "mass of each rigid input / output link of the parallelogram (with its "
+                      "bearings)",
+                      false));
+  add_parameter(param("platform_mass", 1.5, "kg", 0.0, inf, "moving platform mass", false));
+  add_parameter(param("platform_inertia_xx", 0.00375, "kg m^2", 0.0, inf,
+                      "platform inertia about x and y through its centre of mass (disc of "
+                      "radius 0.1 m: m r^2 / 4)",
+                      false));
+  add_parameter(param("platform_inertia_zz", 0.0075, "kg m^2", 0.0, inf,
+                      "platform inertia about z (disc: m r^2 / 2)", false));
+  add_parameter(param("actuator_stiffness", 5.0e4, "N m/rad", 0.0, inf,
+                      "torsional stiffness of each actuated revolute (servo motor and gearbox)"));
+  add_parameter(param("actuator_mode", 2, "-", 0, 2,
+                      "actuated revolutes: 0 passive (mechanism), 1 locked, 2 elastic", false,
+                      true));
+  add_parameter(param("rigid_links", 0, "-", 0, 1,
+                      "1: first link, couplers and second link are rigid bodies (a different "
+                      "structure: for kinematic checks); 0: flexible beams",
+                      false, true));
+  add_parameter(
+      param("arm_elements", 3, "-", 1, 1000, "beam elements per first link", false, true));
+  add_parameter(
+      param("coupler_elements", 2, "-", 1, 1000, "beam elements per coupler", false, true));
+  add_parameter(
+      param("link2_elements", 1, "-", 1, 1000, "beam elements per second link", false, true));
+  add_parameter(param("branch", 1, "-", -1, 1,
+                      "inverse kinematics branch of each leg's planar 2R: +1 elbow out (arm "
+                      "below the line A-C's outer side), -1 elbow in",
+                      false, true));
+  add_parameter(param("arm_angle_min", -60.0 * kDeg, "rad", -kPi, kPi,
+                      "lowest actuated angle (arm angle below horizontal)", false));
+  add_parameter(
+      param("arm_angle_max", 80.0 * kDeg, "rad", -kPi, kPi, "highest actuated angle", false));
+  add_parameter(param("pa_angle_max", 50.0 * kDeg, "rad", 0.0, kPi / 2,
+                      "largest parallelogram angle |alpha| (coupler tilt towards e)"));
+  add_parameter(param("elbow_margin", 10.0 * kDeg, "rad", 0.0, kPi / 2,
+                      "smallest distance of the elbow from its stretched / folded singularity: "
+                      "|cos(q - phi)| >= sin(elbow_margin)",
+                      false));
+  validate_parameters();
+}
+
+std::string Schonflies4Leg::description() const {
+  return "4-leg R-R-Pa-R-R 3T1R (Schoenflies) PKM after the case study of Ch.5 sec 7 (Cammarata) "
+         "of Kucuk (ed.), Serial and Parallel Robot Manipulators, InTech 2012; geometry ours";
+}
+
+void Schonflies4Leg::validate_parameters() const {
+  const std::string f = "family 'schonflies_4leg': parameter ";
+  if (p("branch") == 0.0) throw InputError(f + "'branch' must be +1 or -1");
+  if (!(p("arm_angle_max") > p("arm_angle_min")))
+    throw InputError(f + "'arm_angle_max' must exceed arm_angle_min");
+  const char* tubes[3][2] = {{"arm_wall", "arm_diameter"},
+                             {"coupler_wall", "coupler_diameter"},
+                             {"link2_wall", "link2_diameter"}};
+  for (const auto& t : tubes)
+    if (!(p(t[0]) <= p(t[1]) / 2)) throw InputError(f + "'" + t[0] + "' exceeds half of " + t[1]);
+}
+
+Pose Schonflies4Leg::home_pose() const {
+  return Pose::from_rotation_z(Vec3(0, 0, p("home_z")), 0.0);
+}
+
+std::vector<std::string> Schonflies4Leg::task_coordinates() const {
+  return {"vx", "vy", "vz", "wz"};
+}
+
+MatX Schonflies4Leg::task_basis() const {
+  MatX S = MatX::Zero(6, 4);
+  S(0, 0) = S(1, 1) = S(2, 2) = S(5, 3) = 1.0;
+  return S;
+}
+
+std::vector<std::string> Schonflies4Leg::actuated_joint_names() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < 4; ++i) out.push_back(leg(i) + ".R1");
+  return out;
+}
+
+Schonflies4Leg::LegState Schonflies4Leg::solve_leg(int i, const Pose& pose) const {
+  LegState s;
+  const double g = i * kPi / 2;
+  s.r = Vec3(std::cos(g), std::sin(g), 0.0);
+  s.e = Vec3::UnitZ().cross(s.r);
+  const double l1 = p("arm_length"), l2 = p("coupler_length");
+  const double side = (i % 2 == 0 ? 1.0 : -1.0) * p("leg_offset");
+  s.A = p("base_radius") * s.r + side * s.e;
+  s.D = pose.position + pose.rotation * (p("platform_radius") * s.r + side * s.e);
+  s.C = s.D + p("link2_length") * s.r;
+  const Vec3 d = s.C - s.A;
+  const double X = d.dot(s.r), Y = d.dot(s.e), Z = d.z();
+  const std::string n = leg(i);
+  if (std::abs(Y) > l2) {
+    s.reason = n + ": parallelogram cannot reach (|Y| > coupler_length)";
+    return s;
+  }
+  s.alpha = std::asin(Y / l2);
+  const double rho = l2 * std::cos(s.alpha);
+  const double x = X, y = -Z, dist = std::hypot(x, y);
+  const double c = (dist * dist + l1 * l1 - rho * rho) / (2.0 * l1 * dist);
+  if (!(dist > 0.0) || std::abs(c) > 1.0) {
+    s.reason = n + ": arm and parallelogram cannot close (out of reach)";
+    return s;
+  }
+  s.q = std::atan2(y, x) - p("branch") * std::acos(c);
+  if (s.q > kPi) s.q -= 2 * kPi;
+  if (s.q < -kPi) s.q += 2 * kPi;
+  s.phi = std::atan2(-(x - l1 * std::cos(s.q)), y - l1 * std::sin(s.q));
+  s.B = s.A + l1 * rot_r(s.q, s.r);
+  if (s.q < p("arm_angle_min") || s.q > p("arm_angle_max")) {
+    s.reason = n + ": actuated angle " + std::to_string(s.q) + " rad outside its range";
+    return s;
+  }
+  if (std::abs(s.alpha) > p("pa_angle_max")) {
+    s.reason = n + ": parallelogram angle beyond pa_angle_max";
+    return s;
+  }
+  if (std::abs(std::cos(s.q - s.phi)) < std::sin(p("elbow_margin"))) {
+    s.reason = n + ": elbow too close to its singularity";
+    return s;
+  }
+  const Vec3 sdir = -std::cos(s.alpha) * rot_z(s.phi, s.r) + std::sin(s.alpha) * s.e;
+  if (std::abs(sdir.dot(s.r)) > std::cos(5.0 * kDeg)) {
+    s.reason = n + ": coupler within 5 deg of the radial direction (its beam reference)";
+    return s;
+  }
+  s.ok = true;
+  return s;
+}
+
+IkResult Schonflies4Leg::inverse_kinematics(const Pose& pose) const {
+  IkResult r;
+  r.q = VecX::Zero(4);
+  if (!pose.position.allFinite() || !pose.rotation.allFinite()) {
+    r.reason = "pose is not finite";
+    return r;
+  }
+  const Mat3& R = pose.rotation;
+  if ((R.transpose() * R - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0.0) {
+    r.reason = "rotation is not a rotation matrix";
+    return r;
+  }
+  if (std::hypot(R(0, 2), R(1, 2)) > 1e-9) {
+    r.reason = "platform tilted: a Schoenflies pose rotates about z only";
+    return r;
+  }
+  r.reachable = true;
+  for (int i = 0; i < 4; ++i) {
+    const LegState s = solve_leg(i, pose);
+    r.q(i) = s.q;
+    if (!s.ok && r.reachable) {
+      r.reachable = false;
+      r.reason = s.reason;
+    }
+  }
+  return r;
+}
+
+MatX Schonflies4Leg::inverse_jacobian(const Pose& pose) const {
+  require_reachable(pose);
+  const double l1 = p("arm_length"), l2 = p("coupler_length");
+  MatX J(4, 4);
+  for (int i = 0; i < 4; ++i) {
+    const LegState s = solve_leg(i, pose);
+    const double ca = std::cos(s.alpha), sa = std::sin(s.alpha);
+    const double cp = std::cos(s.phi), sp = std::sin(s.phi);
+    const double cq = std::cos(s.q), sq = std::sin(s.q);
+    Mat3 Jl;                                      // rows X, Y, Z; columns q, phi, alpha
+    Jl << -l1 * sq, -l2 * ca * cp, l2 * sa * sp,  //
+        0.0, 0.0, l2 * ca,                        //
+        -l1 * cq, l2 * ca * sp, l2 * sa * cp;
+    Mat3 F;  // rows: leg-frame axes in global coordinates
+    F.row(0) = s.r.transpose();
+    F.row(1) = s.e.transpose();
+    F.row(2) = Vec3::UnitZ().transpose();
+    const Eigen::RowVector3d row = Jl.inverse().row(0) * F;
+    // v_C = v + wz z x (D - p): the second link translates.
+    const Vec3 arm = Vec3::UnitZ().cross(s.D - pose.position);
+    J.block<1, 3>(i, 0) = row;
+    J(i, 3) = (row * arm)(0);
+  }
+  return J;
+}
+
+Model Schonflies4Leg::build(const Pose& pose) const {
+  require_reachable(pose);
+  const Material mat = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
+  const Section arm_s = Section::tube(p("arm_diameter"), p("arm_wall"));
+  const Section cpl_s = Section::tube(p("coupler_diameter"), p("coupler_wall"));
+  const Section l2_s = Section::tube(p("link2_diameter"), p("link2_wall"));
+  const int mode = static_cast<int>(p("actuator_mode"));
+  const Actuation act =
+      mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+  const bool rigid = p("rigid_links") != 0.0;
+  const double w2 = 0.5 * p("pa_width");
+
+  struct LegNodes {
+    int base, arm_a, arm_b, in_B, in_P1, in_P2, c1a, c1b, c2a, c2b, out_Q1, out_Q2, out_C, l2a, l2b,
+        plat;
+  };
+  Model m;
+  m.name = "schonflies_4leg";
+  std::vector<LegState> st;
+  std::vector<LegNodes> ln(4);
+  for (int i = 0; i < 4; ++i) {
+    st.push_back(solve_leg(i, pose));
+    const LegState& s = st.back();
+    const std::string n = leg(i) + ".";
+    LegNodes& k = ln[i];
+    k.base = m.add_node("base.A" + std::to_string(i + 1), s.A);
+    k.arm_a = m.add_node(n + "arm_a", s.A);
+    k.arm_b = m.add_node(n + "arm_b", s.B);
+    k.in_B = m.add_node(n + "in_B", s.B);
+    k.in_P1 = m.add_node(n + "in_P1", s.B + w2 * s.e);
+    k.in_P2 = m.add_node(n + "in_P2", s.B - w2 * s.e);
+    k.c1a = m.add_node(n + "cpl1_a", s.B + w2 * s.e);
+    k.c1b = m.add_node(n + "cpl1_b", s.C + w2 * s.e);
+    k.c2a = m.add_node(n + "cpl2_a", s.B - w2 * s.e);
+    k.c2b = m.add_node(n + "cpl2_b", s.C - w2 * s.e);
+    k.out_Q1 = m.add_node(n + "out_Q1", s.C + w2 * s.e);
+    k.out_Q2 = m.add_node(n + "out_Q2", s.C - w2 * s.e);
+    k.out_C = m.add_node(n + "out_C", s.C);
+    k.l2a = m.add_node(n + "link2_a", s.C);
+    k.l2b = m.add_node(n + "link2_b", s.D);
+    k.plat = m.add_node("platform.D" + std::to_string(i + 1), s.D);
+  }
+  RigidBody base;
+  base.name = "base";
+  base.fixed = true;
+  for (const auto& k : ln) base.nodes.push_back(k.base);
+  m.add_rigid_body(base);
+  for (int i = 0; i < 4; ++i) {
+    const LegState& s = st[i];
+    const LegNodes& k = ln[i];
+    const Mat3 J = rod_inertia(p("pa_link_mass"), p("pa_width"), s.e);
+    m.add_rigid_body({leg(i) + ".input", p("pa_link_mass"), s.B, J, {k.in_B, k.in_P1, k.in_P2}});
+    m.add_rigid_body(
+        {leg(i) + ".output", p("pa_link_mass"), s.C, J, {k.out_Q1, k.out_Q2, k.out_C}});
+  }
+  RigidBody plat;
+  plat.name = "platform";
+  plat.mass = p("platform_mass");
+  plat.com = pose.position;
+  const Mat3 I_local =
+      Vec3(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"))
+          .asDiagonal();
+  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
+  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
+  for (const auto& k : ln) plat.nodes.push_back(k.plat);
+  m.add_rigid_body(plat);
+
+  for (int i = 0; i < 4; ++i) {
+    const LegState& s = st[i];
+    const LegNodes& k = ln[i];
+    const std::string n = leg(i) + ".";
+    auto member = [&](const std::string& name, int a, int b, const Section& sec, int elements,
+                      const Vec3& up) {
+      const Vec3 xa = m.nodes()[a].x, xb = m.nodes()[b].x;
+      if (rigid) {
+        const double L = (xb - xa).norm();
+        const double mass = sec.A * L * p("density");
+        m.add_rigid_body(
+            {name, mass, 0.5 * (xa + xb), rod_inertia(mass, L, (xb - xa) / L), {a, b}});
+      } else {
+        BeamOrientation o;
+        o.up = up;
+        m.add_beam(name, a, b, sec, mat, elements, o);
+      }
+    };
+    member(n + "arm", k.arm_a, k.arm_b, arm_s, static_cast<int>(p("arm_elements")), s.e);
+    member(n + "coupler1", k.c1a, k.c1b, cpl_s, static_cast<int>(p("coupler_elements")), s.r);
+    member(n + "coupler2", k.c2a, k.c2b, cpl_s, static_cast<int>(p("coupler_elements")), s.r);
+    member(n + "link2", k.l2a, k.l2b, l2_s, static_cast<int>(p("link2_elements")), Vec3::UnitZ());
+  }
+  for (int i = 0; i < 4; ++i) {
+    const LegState& s = st[i];
+    const LegNodes& k = ln[i];
+    const std::string n = leg(i) + ".";
+    const Vec3 f = -rot_r(s.phi, s.r);  // parallelogram revolutes, normal to its plane
+    auto revolute = [&](const std::string& name, int a, int b, const Vec3& axis,
+                        Actuation actuation) {
+      Joint j;
+      j.name = name;
+      j.type = JointType::revolute;
+      j.node_a = a;
+      j.node_b = b;
+      j.axes = {axis};
+      j.actuation = {actuation};
+      j.actuator_stiffness = {p("actuator_stiffness")};
+      m.add_joint(j);
+    };
+    revolute(n + "R1", k.arm_a, k.base, s.e, act);
+    revolute(n + "R2", k.in_B, k.arm_b, s.e, Actuation::passive);
+    revolute(n + "Pa1", k.c1a, k.in_P1, f, Actuation::passive);
+    revolute(n + "Pa2", k.c2a, k.in_P2, f, Actuation::passive);
+    revolute(n + "Pa3", k.out_Q1, k.c1b, f, Actuation::passive);
+    revolute(n + "Pa4", k.out_Q2, k.c2b, f, Actuation::passive);
+    revolute(n + "R3", k.l2a, k.out_C, s.e, Actuation::passive);
+    revolute(n + "R4", k.plat, k.l2b, Vec3::UnitZ(), Actuation::passive);
+  }
+  LoadCase lc;
+  lc.name = "fx_1000N";
+  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
+  m.add_load_case(lc);
+  return m;
+}
+
+}  // namespace pkmfe

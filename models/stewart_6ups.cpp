@@ -1,0 +1,297 @@
+#include "models/stewart_6ups.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "elements/error.hpp"
+
+namespace pkmfe {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Ch.2 Table 1 (platform points GT_i, m, platform axes) and Table 2 (base points B_i, m).
+constexpr double kPlatformTable[6][2] = {{0.0641, -0.0691}, {0.0641, 0.0691},   {0.0278, 0.0901},
+                                         {-0.0919, 0.0209}, {-0.0919, -0.0209}, {0.0278, -0.0901}};
+constexpr double kBaseTable[6][2] = {{0.1451, -0.0209}, {0.1451, 0.0209},   {-0.0544, 0.1361},
+                                     {-0.0906, 0.1152}, {-0.0906, -0.1152}, {-0.0544, -0.1361}};
+
+double mean_radius(const double (&t)[6][2]) {
+  double s = 0.0;
+  for (const auto& r : t) s += std::hypot(r[0], r[1]);
+  return s / 6.0;
+}
+
+std::vector<Vec3> scaled_points(const double (&t)[6][2], double radius) {
+  const double scale = radius / mean_radius(t);
+  std::vector<Vec3> out;
+  for (const auto& r : t) out.emplace_back(scale * r[0], scale * r[1], 0.0);
+  return out;
+}
+
+std::string leg(int i) { return "leg" + std::to_string(i + 1); }
+
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+FamilyParameter param(const char* name, double def, const char* unit, double min, double max,
+                      const char* doc, bool min_open = true, bool integer = false) {
+  FamilyParameter q;
+  q.name = name;
+  q.default_value = def;
+  q.unit = unit;
+  q.min = min;
+  q.max = max;
+  q.doc = doc;
+  q.min_open = min_open;
+  q.integer = integer;
+  return q;
+}
+
+}  // namespace
+
+Stewart6Ups::Stewart6Ups() {
+  const double inf = std::numeric_limits<double>::infinity();
+  add_parameter(param("base_radius", std::round(mean_radius(kBaseTable) * 1e6) / 1e6, "m", 0.0,
+                      10.0,
+                      "radius of the base attachment circle; the six points keep the angles of "
+                      "Ch.2 Table 2 (default: Table 2's radius = Table 3's r_base / 2)"));
+  add_parameter(param("platform_radius", std::round(mean_radius(kPlatformTable) * 1e6) / 1e6, "m",
+                      0.0, 10.0,
+                      "radius of the platform attachment circle; the points keep the angles of "
+                      "Ch.2 Table 1 (default: Table 1's radius = Table 3's r_p / 2)"));
+  add_parameter(param("home_height", 0.25, "m", 0.0, 10.0,
+                      "height of the platform reference point above the base plane at the home "
+                      "pose (Ch.2 eq 67: z = 0.25 m)"));
+  add_parameter(param("lower_tube_length", 0.22, "m", 0.0, 10.0,
+                      "lower (fixed) tube, U centre to the P joint (Ch.2 Table 3: l1 = 0.22 m)"));
+  add_parameter(param("leg_length_min", 0.242, "m", 0.0, 10.0,
+                      "shortest leg (U to S centre): home length 0.2672 m minus the 25 mm "
+                      "stroke of Ch.2 sec 4"));
+  add_parameter(param("leg_length_max", 0.292, "m", 0.0, 10.0,
+                      "longest leg: home length plus the 25 mm stroke"));
+  add_parameter(param("u_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
+                      "largest angle of the leg from its home direction at the U joint"));
+  add_parameter(param("s_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
+                      "largest angle of the leg, seen in platform axes, from its home direction "
+                      "at the S joint"));
+  add_parameter(param("lower_tube_diameter", 0.030, "m", 0.0, 1.0,
+                      "outer diameter of the lower tube (steel tube 30 x 2 mm)"));
+  add_parameter(param("lower_tube_wall", 0.002, "m", 0.0, 1.0, "wall thickness of the lower tube"));
+  add_parameter(param("upper_tube_diameter", 0.016, "m", 0.0, 1.0,
+                      "outer diameter of the upper (sliding) tube (steel tube 16 x 3 mm)"));
+  add_parameter(param("upper_tube_wall", 0.003, "m", 0.0, 1.0, "wall thickness of the upper tube"));
+  add_parameter(param("youngs_modulus", 210e9, "Pa", 0.0, inf, "tubes' Young's modulus (steel)"));
+  add_parameter(param("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"));
+  add_parameter(param("density", 7850.0, "kg/m^3", 0.0, inf, "tubes' density"));
+  add_parameter(param("lower_extra_mass", 0.124, "kg", 0.0, inf,
+                      "motor and screw, lumped at the lower tube's U end: with the 30 x 2 tube "
+                      "(0.304 kg) the lower part weighs Ch.2 Table 3's m1 = 0.4279 kg",
+                      false));
+  add_parameter(param("upper_extra_mass", 0.078, "kg", 0.0, inf,
+                      "nut and rod end, lumped at the upper tube's S end: with the 16 x 3 tube at "
+                      "home (0.045 kg) the upper part weighs Table 3's m2 = 0.1228 kg",
+                      false));
+  add_parameter(param("platform_mass", 1.1324, "kg", 0.0, inf,
+                      "moving platform mass (Ch.2 Table 3: m_up)", false));
+  add_parameter(param("platform_inertia_xx", 0.0025, "kg m^2", 0.0, inf,
+                      "platform inertia about its centre of mass, platform x (Table 3: I_mf)",
+                      false));
+  add_parameter(param("platform_inertia_yy", 0.0025, "kg m^2", 0.0, inf,
+                      "platform inertia, platform y (Table 3)", false));
+  add_parameter(param("platform_inertia_zz", 0.005, "kg m^2", 0.0, inf,
+                      "platform inertia, platform z (Table 3)", false));
+  add_parameter(param("actuator_stiffness", 2.0e7, "N/m", 0.0, inf,
+                      "axial stiffness of each actuator (ball screw, nut and bearings: 20 N/um)"));
+  add_parameter(param("actuator_mode", 2, "-", 0, 2,
+                      "prismatic actuators: 0 passive (mechanism), 1 locked, 2 elastic", false,
+                      true));
+  add_parameter(
+      param("lower_elements", 2, "-", 1, 1000, "beam elements per lower tube", false, true));
+  add_parameter(
+      param("upper_elements", 1, "-", 1, 1000, "beam elements per upper tube", false, true));
+  validate_parameters();
+}
+
+std::string Stewart6Ups::description() const {
+  return "6-UPS Gough-Stewart platform (6-6), geometry and masses from Ch.2 Tables 1-3 of "
+         "Kucuk (ed.), Serial and Parallel Robot Manipulators, InTech 2012 (Bingul & Karahan)";
+}
+
+void Stewart6Ups::validate_parameters() const {
+  const std::string f = "family 'stewart_6ups': parameter ";
+  if (!(p("leg_length_max") > p("leg_length_min")))
+    throw InputError(f + "'leg_length_max' must exceed leg_length_min");
+  if (!(p("leg_length_min") >= p("lower_tube_length") + 0.005))
+    throw InputError(f +
+                     "'leg_length_min' must exceed lower_tube_length by >= 5 mm (the "
+                     "upper tube)");
+  if (!(p("lower_tube_wall") <= p("lower_tube_diameter") / 2))
+    throw InputError(f + "'lower_tube_wall' exceeds half the lower tube diameter");
+  if (!(p("upper_tube_wall") <= p("upper_tube_diameter") / 2))
+    throw InputError(f + "'upper_tube_wall' exceeds half the upper tube diameter");
+}
+
+std::vector<Vec3> Stewart6Ups::base_points() const {
+  return scaled_points(kBaseTable, p("base_radius"));
+}
+std::vector<Vec3> Stewart6Ups::platform_points() const {
+  return scaled_points(kPlatformTable, p("platform_radius"));
+}
+
+Pose Stewart6Ups::home_pose() const {
+  return Pose::from_rpy(Vec3(0, 0, p("home_height")), 0, 0, 0);
+}
+
+std::vector<std::string> Stewart6Ups::task_coordinates() const {
+  return {"vx", "vy", "vz", "wx", "wy", "wz"};
+}
+
+std::vector<std::string> Stewart6Ups::actuated_joint_names() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < 6; ++i) out.push_back(leg(i) + ".P");
+  return out;
+}
+
+IkResult Stewart6Ups::inverse_kinematics(const Pose& pose) const {
+  IkResult r;
+  r.q.resize(6);
+  const auto B = base_points();
+  const auto g = platform_points();
+  const Pose home = home_pose();
+  r.reachable = true;
+  auto fail = [&r](const std::string& why) {
+    if (r.reachable) r.reason = why;
+    r.reachable = false;
+  };
+  if (!pose.position.allFinite() || !pose.rotation.allFinite()) {
+    r.reachable = false;
+    r.reason = "pose is not finite";
+    return r;
+  }
+  if ((pose.rotation.transpose() * pose.rotation - Mat3::Identity()).norm() > 1e-9 ||
+      pose.rotation.determinant() < 0.0)
+    fail("rotation is not a rotation matrix");
+  for (int i = 0; i < 6; ++i) {
+    const Vec3 L = pose.position + pose.rotation * g[i] - B[i];
+    const Vec3 L0 = home.position + home.rotation * g[i] - B[i];
+    r.q(i) = L.norm();
+    const std::string n = leg(i);
+    if (r.q(i) < p("leg_length_min"))
+      fail(n + " length " + std::to_string(r.q(i)) + " m below leg_length_min");
+    else if (r.q(i) > p("leg_length_max"))
+      fail(n + " length " + std::to_string(r.q(i)) + " m above leg_length_max");
+    if (angle_between(L, L0) > p("u_joint_max_angle")) fail(n + " U joint beyond its cone");
+    if (angle_between(pose.rotation.transpose() * L, L0) > p("s_joint_max_angle"))
+      fail(n + " S joint beyond its cone");
+  }
+  return r;
+}
+
+MatX Stewart6Ups::inverse_jacobian(const Pose& pose) const {
+  const auto B = base_points();
+  const auto g = platform_points();
+  MatX J(6, 6);
+  for (int i = 0; i < 6; ++i) {
+    const Vec3 arm = pose.rotation * g[i];
+    const Vec3 u = (pose.position + arm - B[i]).normalized();
+    J.block<1, 3>(i, 0) = u.transpose();
+    J.block<1, 3>(i, 3) = arm.cross(u).transpose();
+  }
+  return J;
+}
+
+Model Stewart6Ups::build(const Pose& pose) const {
+  const IkResult ik = require_reachable(pose);
+  const auto B = base_points();
+  const auto g = platform_points();
+  const Pose home = home_pose();
+  const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
+  const Section lower = Section::tube(p("lower_tube_diameter"), p("lower_tube_wall"));
+  const Section upper = Section::tube(p("upper_tube_diameter"), p("upper_tube_wall"));
+  const int mode = static_cast<int>(p("actuator_mode"));
+  const Actuation act =
+      mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+  const double l1 = p("lower_tube_length");
+
+  Model m;
+  m.name = "stewart_6ups";
+  std::vector<int> base_nodes, top_nodes, bottom, slide_lo, slide_hi, top;
+  std::vector<Vec3> a1(6), u(6);
+  for (int i = 0; i < 6; ++i) {
+    const Vec3 T = pose.position + pose.rotation * g[i];
+    u[i] = (T - B[i]) / ik.q(i);
+    const Vec3 u0 = (home.position + home.rotation * g[i] - B[i]).normalized();
+    a1[i] = Vec3::UnitZ().cross(u0).normalized();  // fixed in the base
+    const std::string n = leg(i);
+    base_nodes.push_back(m.add_node("base.B" + std::to_string(i + 1), B[i]));
+    bottom.push_back(m.add_node(n + ".bottom", B[i]));
+    slide_lo.push_back(m.add_node(n + ".slide_lower", B[i] + l1 * u[i]));
+    slide_hi.push_back(m.add_node(n + ".slide_upper", B[i] + l1 * u[i]));
+    top.push_back(m.add_node(n + ".top", T));
+    top_nodes.push_back(m.add_node("platform.T" + std::to_string(i + 1), T));
+  }
+  RigidBody ground;
+  ground.name = "ground";
+  ground.fixed = true;
+  ground.nodes = base_nodes;
+  m.add_rigid_body(ground);
+  RigidBody plat;
+  plat.name = "platform";
+  plat.mass = p("platform_mass");
+  plat.com = pose.position;
+  const Mat3 I_local =
+      Vec3(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"))
+          .asDiagonal();
+  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
+  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
+  plat.nodes = top_nodes;
+  m.add_rigid_body(plat);
+
+  for (int i = 0; i < 6; ++i) {
+    BeamOrientation o;
+    o.up = a1[i];  // normal to the home leg; the leg stays within the U cone (< 90 deg)
+    m.add_beam(leg(i) + ".lower", bottom[i], slide_lo[i], lower, steel,
+               static_cast<int>(p("lower_elements")), o);
+    m.add_beam(leg(i) + ".upper", slide_hi[i], top[i], upper, steel,
+               static_cast<int>(p("upper_elements")), o);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const std::string n = leg(i);
+    Joint U;
+    U.name = n + ".U";
+    U.type = JointType::universal;
+    U.node_a = bottom[i];
+    U.node_b = base_nodes[i];
+    U.axes = {a1[i], u[i].cross(a1[i]).normalized()};
+    m.add_joint(U);
+    Joint P;
+    P.name = n + ".P";
+    P.type = JointType::prismatic;
+    P.node_a = slide_hi[i];
+    P.node_b = slide_lo[i];
+    P.axes = {u[i]};
+    P.actuation = {act};
+    P.actuator_stiffness = {p("actuator_stiffness")};
+    m.add_joint(P);
+    Joint S;
+    S.name = n + ".S";
+    S.type = JointType::spherical;
+    S.node_a = top_nodes[i];
+    S.node_b = top[i];
+    m.add_joint(S);
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (p("lower_extra_mass") > 0.0) m.add_point_mass(bottom[i], p("lower_extra_mass"));
+    if (p("upper_extra_mass") > 0.0) m.add_point_mass(top[i], p("upper_extra_mass"));
+  }
+  LoadCase lc;
+  lc.name = "fx_1000N";
+  lc.loads.push_back({DofOwner::body(1), Vec3(1000.0, 0, 0), Vec3::Zero()});
+  m.add_load_case(lc);
+  return m;
+}
+
+}  // namespace pkmfe
