@@ -85,3 +85,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfigVersion.cmake
               cmake/FindCHOLMOD.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+
+# ---- example programs (numbered steps; each run as a test) -------------------------------------
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/cpp/CMakeLists.txt)
+  add_subdirectory(examples/cpp)
+endif()

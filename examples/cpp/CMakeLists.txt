@@ -1,0 +1,6 @@
+add_executable(pkmfe_case_study case_study.cpp)
+target_link_libraries(pkmfe_case_study PRIVATE pkmfe::pkmfe pkmfe_warnings)
+if(PKMFE_BUILD_TESTS)
+  add_test(NAME example.case_study COMMAND pkmfe_case_study)
+  set_tests_properties(example.case_study PROPERTIES LABELS example)
+endif()
