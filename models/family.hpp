@@ -29,6 +29,23 @@ struct FamilyParameter {
   double max = 0.0;       ///< upper bound (inclusive)
   bool min_open = false;  ///< true: value must be > min
   bool integer = false;   ///< value must be an integer
+
+  /// A parameter at its default value.
+  static FamilyParameter make(const char* name, double def, const char* unit, double min,
+                              double max, const char* doc, bool min_open = true,
+                              bool integer = false) {
+    FamilyParameter q;
+    q.name = name;
+    q.value = def;
+    q.default_value = def;
+    q.unit = unit;
+    q.min = min;
+    q.max = max;
+    q.doc = doc;
+    q.min_open = min_open;
+    q.integer = integer;
+    return q;
+  }
 };
 
 /// Pose of the moving platform: position of its reference point (m) and orientation (rotation

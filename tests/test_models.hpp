@@ -43,4 +43,21 @@ inline LoadCase point_load(const std::string& name, int node, const Vec3& F,
   return lc;
 }
 
+/// A 1 m cantilever (2 elements) with a beam hanging from its tip by a spherical joint "ball",
+/// free at its lower end "q": a mechanism of mobility 3. Load case "push" along x at q.
+inline Model pendulum_on_cantilever() {
+  Model m = cantilever(1.0, 2);
+  const int p = m.add_node("p", Vec3(1, 0, 0));
+  const int q = m.add_node("q", Vec3(1, 0, -0.5));
+  m.add_beam("pendulum", p, q, test_section(), steel(), 2);
+  Joint j;
+  j.name = "ball";
+  j.type = JointType::spherical;
+  j.node_a = *m.find_node("tip");
+  j.node_b = p;
+  m.add_joint(j);
+  m.add_load_case(point_load("push", q, Vec3(1, 0, 0)));
+  return m;
+}
+
 }  // namespace pkmfe::testing

@@ -23,17 +23,7 @@ TEST(Mobility, CantileverHasNone) {
 // A beam hanging from a cantilever tip by a spherical joint, its other end free: it can swing
 // about three axes; the report names the joint.
 TEST(Mobility, PendulumOnASphericalJointIsNamed) {
-  Model m = cantilever(1.0, 2);
-  const int p = m.add_node("p", Vec3(1, 0, 0));
-  const int q = m.add_node("q", Vec3(1, 0, -0.5));
-  m.add_beam("pendulum", p, q, test_section(), steel(), 2);
-  Joint j;
-  j.name = "ball";
-  j.type = JointType::spherical;
-  j.node_a = *m.find_node("tip");
-  j.node_b = p;
-  m.add_joint(j);
-  m.add_load_case(point_load("push", q, Vec3(1, 0, 0)));
+  Model m = testing::pendulum_on_cantilever();
   System sys(m);
   const MobilityResult mob = analyse_mobility(sys);
   EXPECT_EQ(mob.mobility, 3);

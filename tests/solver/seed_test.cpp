@@ -110,17 +110,7 @@ TEST(Seed, RigidFlexibleJointsEqualExactStatics) {
 // A pendulum hanging by a spherical joint is a mechanism: the seed system is singular too and
 // the static solve names the free joint.
 TEST(Seed, ReportsAMechanismLikeTheExactFormulation) {
-  Model m = testing::cantilever(1.0, 2);
-  const int p = m.add_node("p", Vec3(1, 0, 0));
-  const int q = m.add_node("q", Vec3(1, 0, -0.5));
-  m.add_beam("pendulum", p, q, test_section(), steel(), 2);
-  Joint j;
-  j.name = "ball";
-  j.type = JointType::spherical;
-  j.node_a = *m.find_node("tip");
-  j.node_b = p;
-  m.add_joint(j);
-  m.add_load_case(point_load("push", q, Vec3(1, 0, 0)));
+  Model m = testing::pendulum_on_cantilever();
   System sys(m, seed_options());
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
   EXPECT_FALSE(r.ok);

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Builds the model-reader fuzzer (tests/fuzz/model_reader_fuzz.cpp) with clang++ and
+# -fsanitize=fuzzer,address,undefined, compiling the library sources it needs directly, and
+# runs it for a fixed time (PKMFE_FUZZ_SECONDS, default 60) on a seed corpus made of the
+# examples and the bad-input files. Exits non-zero on a crash, hang (timeout), leak, sanitizer
+# report or an exception other than pkmfe::InputError.
+#
+# usage: .ci/fuzz.sh [BUILD_DIR]        (default build-fuzz)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-build-fuzz}"
+seconds="${PKMFE_FUZZ_SECONDS:-60}"
+cxx="${PKMFE_FUZZ_CXX:-clang++}"
+if ! command -v "$cxx" >/dev/null; then
+  echo "fuzz.sh: $cxx not found (apt-get install clang libclang-rt-14-dev)" >&2
+  exit 1
+fi
+mkdir -p "$out/obj" "$out/corpus" "$out/seeds" "$out/artifacts"
+flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+       -fno-sanitize-recover=undefined -I. -isystem /usr/include/eigen3
+       -isystem /usr/include/suitesparse)
+sources=(io/model_reader.cpp io/sha256.cpp models/model.cpp elements/beam.cpp elements/joint.cpp
+         elements/material.cpp elements/section.cpp tests/fuzz/model_reader_fuzz.cpp)
+objects=()
+pids=()
+for src in "${sources[@]}"; do
+  obj="$out/obj/$(echo "$src" | tr / _).o"
+  objects+=("$obj")
+  if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ]; then
+    "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
+    pids+=($!)
+    # at most two compilers at a time
+    if [ "${#pids[@]}" -ge 2 ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+  fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+"$cxx" -fsanitize=fuzzer,address,undefined "${objects[@]}" -lyaml-cpp -o "$out/model_reader_fuzz"
+
+cp examples/*.yaml tests/apps/bad/*.yaml "$out/seeds/"
+echo "fuzz.sh: running the model reader fuzzer for ${seconds} s"
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0 \
+  "$out/model_reader_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -max_len=8192 -dict=tests/fuzz/model.dict -artifact_prefix="$out/artifacts/" \
+  -print_final_stats=1 "$out/corpus" "$out/seeds"
+echo "fuzz.sh: no crash, hang or sanitizer report in ${seconds} s"

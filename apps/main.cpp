@@ -1,0 +1,181 @@
+// pkmfe: the command-line front end. Parses arguments, calls the library (io/run.hpp), prints a
+// summary, and maps errors to exit codes: 0 success, 1 numerical failure, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "elements/error.hpp"
+#include "io/model_reader.hpp"
+#include "io/output.hpp"
+#include "io/results_csv.hpp"
+#include "io/results_json.hpp"
+#include "io/run.hpp"
+#include "io/vtk.hpp"
+#include "pkmfe_version.hpp"
+
+namespace {
+
+constexpr int kExitNumerical = 1;
+constexpr int kExitInput = 2;
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Common {
+  bool quiet = false;
+  bool verbose = false;
+};
+
+void note(const Common& c, const std::string& what) {
+  if (c.verbose) std::cerr << "pkmfe: " << what << "\n";
+}
+
+void print_warnings(const Common& c, const std::vector<std::string>& warnings) {
+  if (c.quiet) return;
+  for (const auto& w : warnings) std::cerr << "pkmfe: warning: " << w << "\n";
+}
+
+struct SolveArgs {
+  std::string model;
+  std::string out;
+  std::vector<std::string> formats;
+  bool vtk = false;
+  bool mode_shapes = false;
+  int modes = 0;
+  int threads = 1;
+};
+
+int run_solve(const Common& c, const SolveArgs& a) {
+  auto t0 = Clock::now();
+  note(c, "reading " + a.model);
+  const pkmfe::ModelFile file = pkmfe::read_model_file(a.model);
+  const double read_s = since(t0);
+  print_warnings(c, file.warnings);
+  note(c, "read " + std::to_string(file.model.nodes().size()) + " nodes, " +
+              std::to_string(file.model.beams().size()) + " beam elements in " +
+              std::to_string(read_s) + " s");
+  if (!a.out.empty()) pkmfe::prepare_output_dir(a.out);
+
+  pkmfe::RunOptions ro;
+  ro.modes = a.modes;
+  ro.threads = a.threads;
+  ro.mode_shapes = a.vtk || a.mode_shapes;
+  if (a.threads > 1)
+    note(c, "--threads " + std::to_string(a.threads) +
+                " recorded; the solve is single-threaded for now");
+  note(c, "solving");
+  pkmfe::SolveReport report = pkmfe::run_analyses(file, ro);
+  report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
+  for (const auto& [name, sec] : report.timings_s)
+    note(c, "  " + name + ": " + std::to_string(sec) + " s");
+
+  if (!a.out.empty()) {
+    const auto t1 = Clock::now();
+    std::vector<std::string> formats = a.formats;
+    if (formats.empty()) formats = {"json", "csv"};
+    std::vector<std::string> written;
+    for (const auto& f : formats) {
+      if (f == "json") {
+        written.push_back(pkmfe::write_results_json(report, a.out, a.mode_shapes));
+      } else if (f == "csv") {
+        for (const auto& p : pkmfe::write_csv(report, a.out)) written.push_back(p);
+      }
+    }
+    if (a.vtk)
+      for (const auto& p : pkmfe::write_vtk(file.model, report, a.out)) written.push_back(p);
+    for (const auto& p : written) note(c, "wrote " + p);
+    note(c, "writing: " + std::to_string(since(t1)) + " s");
+  }
+  if (!c.quiet) std::cout << pkmfe::format_summary(report);
+  return 0;
+}
+
+int run_info(const Common& c, const std::string& model) {
+  const pkmfe::ModelFile file = pkmfe::read_model_file(model);
+  print_warnings(c, file.warnings);
+  const pkmfe::ModelSummary s = pkmfe::inspect_model(file);
+  if (!c.quiet) std::cout << pkmfe::format_info(s, file.analysis);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"pkmfe " + std::string(pkmfe::version_string) +
+               ": finite-element stiffness and elastodynamics of parallel kinematic machines"};
+  app.set_version_flag("--version", std::string("pkmfe ") + pkmfe::version_string);
+  app.footer(
+      "Examples:\n"
+      "  pkmfe solve examples/cantilever.yaml\n"
+      "  pkmfe solve examples/tripod_3rps.yaml --out out/tripod --vtk --modes 10\n"
+      "  pkmfe solve model.yaml --out results --format json\n"
+      "  pkmfe info examples/four_bar.yaml\n"
+      "\n"
+      "Model files: docs/model-format.md. Exit codes: 0 success, 1 numerical failure\n"
+      "(mechanism, not converged), 2 bad input (file, option or output directory).");
+  app.require_subcommand(1);
+  app.fallthrough();
+  Common common;
+  app.add_flag("-q,--quiet", common.quiet, "print only errors");
+  app.add_flag("-v,--verbose", common.verbose, "progress and timings on stderr");
+
+  SolveArgs sa;
+  CLI::App* solve = app.add_subcommand("solve", "run the analyses of a model file");
+  solve->add_option("MODEL", sa.model, "model file (YAML, docs/model-format.md)")->required();
+  CLI::Option* out =
+      solve->add_option("-o,--out", sa.out, "write result files into DIR (created if missing)")
+          ->type_name("DIR");
+  solve->add_option("--format", sa.formats, "json and/or csv (default: both; needs --out)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"json", "csv"}))
+      ->type_name("json|csv")
+      ->needs(out);
+  solve->add_flag("--vtk", sa.vtk, "also write mode shapes and static deflections for ParaView")
+      ->needs(out);
+  solve->add_flag("--mode-shapes", sa.mode_shapes, "include the mode shapes in results.json")
+      ->needs(out);
+  solve->add_option("--modes", sa.modes, "compute the K lowest modes (overrides the file)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("K");
+  solve->add_option("--threads", sa.threads, "threads (recorded; the solve is single-threaded)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+
+  std::string info_model;
+  CLI::App* info =
+      app.add_subcommand("info", "counts, mobility, joints and their free coordinates");
+  info->add_option("MODEL", info_model, "model file (YAML)")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitInput;
+  }
+  if (common.quiet) common.verbose = false;
+
+  try {
+    if (*solve) return run_solve(common, sa);
+    if (*info) return run_info(common, info_model);
+  } catch (const pkmfe::InputError& e) {
+    std::cerr << "pkmfe: error: " << e.what() << "\n";
+    return kExitInput;
+  } catch (const pkmfe::NumericalError& e) {
+    std::cerr << "pkmfe: error: " << e.what() << "\n";
+    return kExitNumerical;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "pkmfe: error: out of memory\n";
+    return kExitNumerical;
+  } catch (const std::exception& e) {
+    std::cerr << "pkmfe: error: internal: " << e.what() << "\n";
+    return kExitNumerical;
+  }
+  return 0;
+}

@@ -1,0 +1,424 @@
+/// \file bench_frame.cpp
+/// Cost per stage of a 3D steel space frame of N beam elements (bench/frame_model.hpp), for
+/// N = 1e2 .. 1e5: assembly setup (System construction), numeric refill, CHOLMOD symbolic
+/// analysis and numeric factorisation of K, one application of the shift-invert operator, and
+/// the 10-mode eigen solve (solve_modal), with the ratio of the modal total to one numeric
+/// factorisation of the same K. Results and how to run it: docs/performance.md.
+///
+/// Benchmark names are "<shape>/N:<target>/<stage>", e.g. "block/N:10000/factorize". Extra
+/// options (stripped before Google Benchmark sees the arguments):
+///   --sizes=100,1000,...   element-count targets (default 100,1000,10000,100000)
+///   --shapes=block,bar     lattice shapes (default block,bar)
+///   --smoke                one iteration per benchmark (the bench-smoke test)
+#include <benchmark/benchmark.h>
+#include <cholmod.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "bench/frame_model.hpp"
+#include "solver/analysis.hpp"
+#include "solver/cholmod_factor.hpp"
+#include "solver/eigen_solver.hpp"
+#include "solver/system.hpp"
+
+namespace {
+
+using pkmfe::CholmodFactor;
+using pkmfe::EigenOptions;
+using pkmfe::Model;
+using pkmfe::SparseMat;
+using pkmfe::System;
+using pkmfe::VecX;
+using pkmfe::bench::FrameShape;
+using pkmfe::bench::FrameSpec;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// CPU time of the process, s (all threads): with the machine shared, a proxy for the
+/// wall-clock time on a quiet one.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Wall-clock and CPU time per iteration of a timed loop.
+struct Timing {
+  double wall = 0.0, cpu = 0.0;
+};
+
+class Stopwatch {
+ public:
+  Stopwatch() : t0_(Clock::now()), c0_(cpu_seconds()) {}
+  Timing per(long long iterations) const {
+    const double n = static_cast<double>(std::max<long long>(1, iterations));
+    return {seconds_since(t0_) / n, (cpu_seconds() - c0_) / n};
+  }
+
+ private:
+  Clock::time_point t0_;
+  double c0_;
+};
+
+/// What CHOLMOD's analysis predicts for the numeric factorisation of K (same settings as
+/// CholmodFactor: supernodal, default orderings).
+struct FactorStats {
+  double lnz = 0.0;    ///< nonzeros of L
+  double flops = 0.0;  ///< floating-point operations of the numeric factorisation
+  std::string ordering;
+};
+
+FactorStats factor_stats(const SparseMat& K) {
+  cholmod_common c;
+  cholmod_start(&c);
+  c.print = 0;
+  c.supernodal = CHOLMOD_SUPERNODAL;
+  const SparseMat U = K.triangularView<Eigen::Upper>();
+  cholmod_sparse A;
+  A.nrow = static_cast<std::size_t>(U.rows());
+  A.ncol = static_cast<std::size_t>(U.cols());
+  A.nzmax = static_cast<std::size_t>(U.nonZeros());
+  A.p = const_cast<int*>(U.outerIndexPtr());
+  A.i = const_cast<int*>(U.innerIndexPtr());
+  A.nz = nullptr;
+  A.x = const_cast<double*>(U.valuePtr());
+  A.z = nullptr;
+  A.stype = 1;
+  A.itype = CHOLMOD_INT;
+  A.xtype = CHOLMOD_REAL;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  FactorStats s;
+  cholmod_factor* L = cholmod_analyze(&A, &c);
+  if (L != nullptr) {
+    s.lnz = c.lnz;
+    s.flops = c.fl;
+    const int o = c.method[c.selected].ordering;
+    s.ordering = o == CHOLMOD_AMD      ? "amd"
+                 : o == CHOLMOD_METIS  ? "metis"
+                 : o == CHOLMOD_NESDIS ? "nesdis"
+                 : o == CHOLMOD_COLAMD ? "colamd"
+                                       : "other";
+    cholmod_free_factor(&L, &c);
+  }
+  cholmod_finish(&c);
+  return s;
+}
+
+/// One benchmark case: a lattice shape and a target element count.
+struct Case {
+  FrameShape shape;
+  long long target;
+  std::string key() const {
+    return std::string(pkmfe::bench::shape_name(shape)) + "/N:" + std::to_string(target);
+  }
+};
+
+/// The model and system of the case being benchmarked. Only one case is kept at a time (the
+/// benchmarks of one case are registered together), so that memory stays bounded.
+struct CaseData {
+  std::string key;
+  FrameSpec spec;
+  Model model;
+  std::unique_ptr<System> system;
+  FactorStats stats;
+  /// Per-repetition means of the factorize benchmark, wall-clock and CPU, s.
+  std::vector<double> factorize_wall, factorize_cpu;
+};
+
+std::unique_ptr<CaseData> g_data;
+
+CaseData& data_for(const Case& c) {
+  if (g_data && g_data->key == c.key()) return *g_data;
+  g_data.reset();  // free the previous case first
+  auto d = std::make_unique<CaseData>();
+  d->key = c.key();
+  d->spec = pkmfe::bench::frame_for_elements(c.target, c.shape);
+  d->model = pkmfe::bench::make_frame(d->spec);
+  d->system = std::make_unique<System>(d->model);
+  d->stats = factor_stats(d->system->K());
+  g_data = std::move(d);
+  return *g_data;
+}
+
+void set_common_counters(benchmark::State& state, const CaseData& d) {
+  const System& s = *d.system;
+  state.counters["N"] = static_cast<double>(d.model.beams().size());
+  state.counters["dofs"] = s.reduced_dofs();
+  state.counters["nnzK"] = static_cast<double>(s.K().nonZeros());
+  state.counters["nnzL"] = d.stats.lnz;
+  state.counters["GFlop"] = d.stats.flops * 1e-9;
+  std::ostringstream label;
+  label << d.spec.nx << "x" << d.spec.ny << "x" << d.spec.nz << " " << d.stats.ordering;
+  state.SetLabel(label.str());
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// ---- stages ----------------------------------------------------------------------------------
+
+/// (a) System construction: DOF map, constraint elimination, pattern, scatter, first fill.
+void bm_setup(benchmark::State& state, Case c) {
+  CaseData& d = data_for(c);
+  std::optional<System> sys;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sys.reset();
+    state.ResumeTiming();
+    sys.emplace(d.model);
+    benchmark::DoNotOptimize(sys->K().valuePtr());
+  }
+  set_common_counters(state, d);
+}
+
+/// (b) Numeric refill of K and M on the existing structure (the per-pose assembly cost).
+void bm_refill(benchmark::State& state, Case c) {
+  CaseData& d = data_for(c);
+  for (auto _ : state) {
+    d.system->refill(d.model);
+    benchmark::DoNotOptimize(d.system->K().valuePtr());
+  }
+  if (d.system->rebuilds() != 0) state.SkipWithError("refill redid the symbolic work");
+  set_common_counters(state, d);
+}
+
+/// (c) CHOLMOD symbolic analysis (fill-reducing ordering, supernodal structure) of K.
+void bm_analyze(benchmark::State& state, Case c) {
+  CaseData& d = data_for(c);
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  for (auto _ : state) f.analyze(d.system->K());
+  set_common_counters(state, d);
+}
+
+/// (d) CHOLMOD numeric factorisation of K on a kept analysis: the floor of the modal solve.
+void bm_factorize(benchmark::State& state, Case c) {
+  CaseData& d = data_for(c);
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  f.analyze(d.system->K());
+  const Stopwatch watch;
+  for (auto _ : state)
+    if (!f.factorize(d.system->K())) state.SkipWithError("K is not positive definite");
+  const Timing t = watch.per(state.iterations());
+  d.factorize_wall.push_back(t.wall);
+  d.factorize_cpu.push_back(t.cpu);
+  set_common_counters(state, d);
+  state.counters["GFlop/s"] =
+      benchmark::Counter(d.stats.flops * 1e-9 * state.iterations(), benchmark::Counter::kIsRate);
+}
+
+/// One application of the shift-invert operator y = L^{-1} P M P' L^{-T} x (two triangular
+/// solves and one product with M), on the factorisation of K.
+void bm_opsolve(benchmark::State& state, Case c) {
+  CaseData& d = data_for(c);
+  CholmodFactor& f = d.system->stiffness_factor();
+  const SparseMat& M = d.system->M();
+  VecX x = VecX::Ones(M.rows()), t(M.rows()), u(M.rows()), y(M.rows());
+  for (auto _ : state) {
+    f.apply_Pt_Ltinv(x.data(), t.data());
+    u.noalias() = M.selfadjointView<Eigen::Upper>() * t;
+    f.apply_Linv_P(u.data(), y.data());
+    benchmark::DoNotOptimize(y.data());
+  }
+  set_common_counters(state, d);
+}
+
+/// (e) The 10 lowest modes by solve_modal (factorisation of K - sigma M on the kept analysis,
+/// Lanczos, missing-mode check, residuals, expansion), and (f) its ratio to the median numeric
+/// factorisation of K. The first call (symbolic analysis of K - sigma M) is not timed.
+/// shift_fraction > 0: the shift is that fraction of the lowest eigenvalue found by a first
+/// solve with the given options (what a pose sweep could take from the previous pose).
+void bm_modal(benchmark::State& state, Case c, EigenOptions options, double shift_fraction) {
+  CaseData& d = data_for(c);
+  System& sys = *d.system;
+  if (shift_fraction > 0.0) {
+    const pkmfe::EigenResult first =
+        pkmfe::solve_generalized_eigs(sys.K(), sys.M(), options, sys.shifted_factor());
+    if (!first.ok) {
+      state.SkipWithError(first.message.c_str());
+      return;
+    }
+    options.shift = shift_fraction * first.eigenvalues(0);
+  }
+  if (d.factorize_wall.empty()) {  // factorize not run before (filtered out): measure it
+    CholmodFactor f(CholmodFactor::Kind::llt);
+    f.analyze(sys.K());
+    for (int r = 0; r < 3; ++r) {
+      const Stopwatch watch;
+      f.factorize(sys.K());
+      const Timing t = watch.per(1);
+      d.factorize_wall.push_back(t.wall);
+      d.factorize_cpu.push_back(t.cpu);
+    }
+  }
+  // Warm-up through the eigensolver itself (the symbolic analysis of K - sigma M, and the
+  // counters that ModalResult does not carry). Skipped where one factorisation costs more than
+  // 20 GFlop (minutes here): there the first timed call includes that analysis (about 1% of it).
+  std::optional<pkmfe::EigenResult> er;
+  if (d.stats.flops < 2e10) {
+    er = pkmfe::solve_generalized_eigs(sys.K(), sys.M(), options, sys.shifted_factor());
+    if (!er->ok) {
+      state.SkipWithError(er->message.c_str());
+      return;
+    }
+  }
+  pkmfe::ModalResult res;
+  const Stopwatch watch;
+  for (auto _ : state) {
+    res = pkmfe::solve_modal(sys, options);
+    if (!res.ok) state.SkipWithError(res.message.c_str());
+  }
+  const Timing t = watch.per(state.iterations());
+  set_common_counters(state, d);
+  state.counters["solves"] = res.operator_solves;
+  if (er) {
+    state.counters["restarts"] = er->iterations;
+    state.counters["passes"] = er->deflation_passes;
+    state.counters["recovered"] = er->recovered_modes;
+  }
+  state.counters["dense"] = res.dense ? 1 : 0;
+  state.counters["f10_Hz"] =
+      res.frequencies_hz.size() > 0 ? res.frequencies_hz(res.frequencies_hz.size() - 1) : 0.0;
+  state.counters["f1_Hz"] = res.frequencies_hz.size() > 0 ? res.frequencies_hz(0) : 0.0;
+  state.counters["maxres"] = res.residuals.size() > 0 ? res.residuals.maxCoeff() : 0.0;
+  state.counters["ratio"] = t.wall / median(d.factorize_wall);
+  state.counters["ratio_cpu"] = t.cpu / median(d.factorize_cpu);
+}
+
+// ---- registration ------------------------------------------------------------------------------
+
+struct Settings {
+  std::vector<long long> sizes{100, 1000, 10000, 100000};
+  std::vector<FrameShape> shapes{FrameShape::block, FrameShape::bar};
+  bool smoke = false;
+};
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+/// Takes our own options out of argv (Google Benchmark rejects unknown ones).
+Settings parse_settings(int& argc, char** argv) {
+  Settings s;
+  int out = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a.rfind("--sizes=", 0) == 0) {
+      s.sizes.clear();
+      for (const auto& t : split(a.substr(8))) s.sizes.push_back(std::stoll(t));
+    } else if (a.rfind("--shapes=", 0) == 0) {
+      s.shapes.clear();
+      for (const auto& t : split(a.substr(9))) {
+        if (t == "block") {
+          s.shapes.push_back(FrameShape::block);
+        } else if (t == "bar") {
+          s.shapes.push_back(FrameShape::bar);
+        } else {
+          throw std::invalid_argument("unknown shape " + t + " (block, bar)");
+        }
+      }
+    } else if (a == "--smoke") {
+      s.smoke = true;
+    } else {
+      argv[out++] = argv[i];
+    }
+  }
+  argc = out;
+  return s;
+}
+
+struct ModalVariant {
+  std::string name;
+  EigenOptions options;
+  double shift_fraction = 0.0;
+};
+
+/// Modal variants for the cost investigation (options of the public EigenOptions only).
+std::vector<ModalVariant> modal_variants() {
+  std::vector<ModalVariant> v;
+  EigenOptions o;
+  o.modes = 10;
+  v.push_back({"modal", o});
+  EigenOptions nocheck = o;
+  nocheck.check_missing_modes = false;
+  v.push_back({"modal:nocheck", nocheck});
+  for (int ncv : {21, 40, 60}) {
+    EigenOptions n = o;
+    n.ncv = ncv;
+    v.push_back({"modal:ncv=" + std::to_string(ncv), n});
+  }
+  EigenOptions tol = o;
+  tol.tolerance = 1e-8;
+  v.push_back({"modal:tol=1e-8", tol});
+  v.push_back({"modal:shift=0.5l1", o, 0.5});
+  EigenOptions lean = o;
+  lean.check_missing_modes = false;
+  lean.tolerance = 1e-8;
+  v.push_back({"modal:nocheck+tol=1e-8", lean});
+  return v;
+}
+
+void register_all(const Settings& s) {
+  for (const FrameShape shape : s.shapes)
+    for (const long long n : s.sizes) {
+      const Case c{shape, n};
+      auto tune = [&s, n](benchmark::internal::Benchmark* b) {
+        b->Unit(benchmark::kMillisecond);
+        if (s.smoke || n >= 100000) {
+          b->Iterations(1);
+        } else {
+          b->MinTime(n >= 10000 ? 1.0 : 0.3);
+        }
+      };
+      const std::string k = c.key() + "/";
+      tune(benchmark::RegisterBenchmark((k + "setup").c_str(), bm_setup, c));
+      tune(benchmark::RegisterBenchmark((k + "refill").c_str(), bm_refill, c));
+      tune(benchmark::RegisterBenchmark((k + "analyze").c_str(), bm_analyze, c));
+      tune(benchmark::RegisterBenchmark((k + "factorize").c_str(), bm_factorize, c));
+      tune(benchmark::RegisterBenchmark((k + "opsolve").c_str(), bm_opsolve, c));
+      for (const ModalVariant& m : modal_variants())
+        tune(benchmark::RegisterBenchmark((k + m.name).c_str(), bm_modal, c, m.options,
+                                          m.shift_fraction));
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    register_all(parse_settings(argc, argv));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "pkmfe_bench_frame: %s\n", e.what());
+    return 2;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,122 @@
+# Command-line tests of the pkmfe binary (label `cli`): the examples solve (exit 0), each class
+# of bad input gives exit 2 (exit 1 for a mechanism) and one stderr line naming file:line and
+# the key; the VTK output is parsed back and compared with results.json.
+if(NOT TARGET pkmfe_cli)
+  return()
+endif()
+
+set(PKMFE_BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set(PKMFE_EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
+set(PKMFE_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+# pkmfe_cli_test(NAME RC ARGS a|b|c [STDERR s1|s2] [STDOUT s1|s2] [ONE_LINE])
+function(pkmfe_cli_test name rc)
+  cmake_parse_arguments(T "ONE_LINE" "ARGS;STDERR;STDOUT" "" ${ARGN})
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DPKMFE=$<TARGET_FILE:pkmfe_cli> "-DARGS=${T_ARGS}"
+                   -DRC=${rc} "-DSTDERR=${T_STDERR}" "-DSTDOUT=${T_STDOUT}"
+                   -DONE_LINE=${T_ONE_LINE} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+# ---- the examples ---------------------------------------------------------------------------
+foreach(ex cantilever portal_frame two_beams_pinned four_bar tripod_3rps)
+  pkmfe_cli_test(solve.${ex} 0
+                 ARGS "solve|${PKMFE_EXAMPLES}/${ex}.yaml|--out|${PKMFE_CLI_OUT}/${ex}|--vtk"
+                 STDOUT "mobility 0|modal: 6 modes")
+  pkmfe_cli_test(info.${ex} 0 ARGS "info|${PKMFE_EXAMPLES}/${ex}.yaml" STDOUT "mobility 0")
+endforeach()
+pkmfe_cli_test(solve.cantilever_tip 0 ARGS "solve|${PKMFE_EXAMPLES}/cantilever.yaml"
+               STDOUT "tip u = [0, 0, -0.01905] m|8.355 8.355")
+pkmfe_cli_test(solve.quiet 0 ARGS "solve|${PKMFE_EXAMPLES}/cantilever.yaml|-q")
+pkmfe_cli_test(solve.verbose 0 ARGS "-v|solve|${PKMFE_EXAMPLES}/cantilever.yaml|--threads|2"
+               STDERR "reading|solving|total")
+pkmfe_cli_test(solve.modes_option 0
+               ARGS "solve|${PKMFE_EXAMPLES}/cantilever.yaml|--modes|3|--out|${PKMFE_CLI_OUT}/m3|--format|json"
+               STDOUT "modal: 3 modes")
+pkmfe_cli_test(version 0 ARGS "--version" STDOUT "pkmfe ${PROJECT_VERSION}")
+pkmfe_cli_test(help 0 ARGS "--help" STDOUT "Examples:|pkmfe solve|Exit codes")
+pkmfe_cli_test(solve_help 0 ARGS "solve|--help" STDOUT "--out|--format|--vtk|--modes|--threads")
+
+# ---- bad input: exit 2, one line with file:line and the key ---------------------------------
+# name  line  key  what
+set(PKMFE_BAD_CASES
+    "malformed|9|yaml|malformed YAML"
+    "version|1|pkmfe|unsupported format version 2"
+    "unknown_key|10|beams[0].secton|did you mean 'section'"
+    "missing_key|10|beams[0].material|missing required key 'material'"
+    "wrong_type|3|materials.steel.E|expected a number"
+    "nonpositive_E|3|materials.steel.E|must be positive"
+    "nonpositive_G|3|materials.steel.G|must be positive"
+    "nonpositive_rho|3|materials.steel.rho|must be positive"
+    "nonpositive_A|5|sections.rod.A|must be positive"
+    "nonpositive_I|5|sections.rod.Iz|must be positive"
+    "nonpositive_J|5|sections.rod.J|must be positive"
+    "nan|3|materials.steel.E|finite"
+    "inf|8|nodes.b[1]|finite"
+    "duplicate_name|8|nodes.a|duplicate node name"
+    "unknown_material|10|beams[0].material|unknown material 'steal'"
+    "unknown_section|10|beams[0].section|unknown section 'tube'"
+    "unknown_node|15|loads[0].forces[0].node|unknown node or rigid body 'c'"
+    "unknown_body|15|loads[0].forces[0].body|unknown rigid body 'platform'"
+    "zero_length|10|beams[0].nodes|zero length"
+    "joint_not_coincident|10|joints[0].nodes|do not coincide"
+    "joint_axis_zero|10|joints[0].axis|zero length"
+    "universal_parallel|10|joints[0].axes|parallel"
+    "modes_zero|18|analysis.modal.modes|at least 1"
+    "modes_too_many|18|analysis.modal.modes|independent dofs"
+    "family|2|family|not implemented yet"
+    "transient|17|analysis.transient|not implemented yet")
+foreach(case IN LISTS PKMFE_BAD_CASES)
+  string(REPLACE "|" ";" f "${case}")
+  list(GET f 0 name)
+  list(GET f 1 line)
+  list(GET f 2 key)
+  list(GET f 3 what)
+  pkmfe_cli_test(bad.${name} 2 ARGS "solve|${PKMFE_BAD}/${name}.yaml"
+                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
+endforeach()
+
+# A mechanism: exit 1, naming the free directions.
+pkmfe_cli_test(bad.mechanism 1 ARGS "solve|${PKMFE_BAD}/mechanism.yaml"
+               STDERR "mechanism.yaml: the model is a mechanism|mobility 1|joint hinge rot1"
+               ONE_LINE)
+# A file that does not exist, a directory instead of a file.
+pkmfe_cli_test(bad.no_such_file 2 ARGS "solve|${PKMFE_BAD}/no_such_file.yaml"
+               STDERR "no_such_file.yaml: cannot read model file" ONE_LINE)
+pkmfe_cli_test(bad.directory 2 ARGS "info|${PKMFE_BAD}" STDERR "is a directory" ONE_LINE)
+# An output directory that cannot be created (its parent is a regular file).
+pkmfe_cli_test(bad.output_dir 2
+               ARGS "solve|${PKMFE_EXAMPLES}/cantilever.yaml|--out|${PKMFE_EXAMPLES}/cantilever.yaml/out"
+               STDERR "cantilever.yaml/out: cannot create output directory" ONE_LINE)
+# Bad options.
+pkmfe_cli_test(bad.format 2
+               ARGS "solve|${PKMFE_EXAMPLES}/cantilever.yaml|--out|${PKMFE_CLI_OUT}/x|--format|xml"
+               STDERR "--format")
+pkmfe_cli_test(bad.modes_option 2
+               ARGS "solve|${PKMFE_EXAMPLES}/cantilever.yaml|--modes|1000"
+               STDERR "--modes: 1000 modes requested" ONE_LINE)
+pkmfe_cli_test(bad.no_subcommand 2 ARGS "" STDERR "subcommand")
+
+# ---- VTK files parsed back with a real XML parser and compared with results.json -------------
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(ex cantilever tripod_3rps)
+    add_test(NAME cli.vtk.${ex}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py
+                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/${ex}.yaml
+                     ${PKMFE_CLI_OUT}/vtk_${ex})
+    set_tests_properties(cli.vtk.${ex} PROPERTIES LABELS "cli;vtk")
+  endforeach()
+  add_test(NAME cli.results_csv
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.py
+                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/tripod_3rps.yaml
+                   ${PKMFE_CLI_OUT}/csv_tripod)
+  set_tests_properties(cli.results_csv PROPERTIES LABELS cli)
+  # The JSON Schema accepts every example (skipped when python3 lacks jsonschema or yaml).
+  add_test(NAME cli.schema
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
+                   ${PROJECT_SOURCE_DIR}/docs/schema/pkmfe-model.schema.json
+                   ${PKMFE_EXAMPLES} ${PKMFE_BAD})
+  set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+endif()

@@ -1,0 +1,30 @@
+// libFuzzer target of the model-file reader (io/model_reader.hpp). Built and run by
+// .ci/fuzz.sh with clang++ -fsanitize=fuzzer,address,undefined.
+//
+// Properties checked beyond "no crash, hang, leak or undefined behaviour":
+// - the reader throws nothing but pkmfe::InputError (anything else escapes and is reported);
+// - every error message is one line starting with "fuzz.yaml:LINE: ".
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "elements/error.hpp"
+#include "io/model_reader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size > 65536) return 0;
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const pkmfe::ModelFile f = pkmfe::read_model_string(text, "fuzz.yaml");
+    if (f.sha256.size() != 64) std::abort();
+  } catch (const pkmfe::InputError& e) {
+    const char* msg = e.what();
+    if (std::strchr(msg, '\n') != nullptr) std::abort();
+    if (std::strncmp(msg, "fuzz.yaml:", 10) != 0) std::abort();
+    const char* p = msg + 10;
+    if (*p < '1' || *p > '9') std::abort();  // a 1-based line number
+  }
+  return 0;
+}
