@@ -1,0 +1,178 @@
+/// Sweep writers: CSV round trip of the computed indices (resume), JSON contents, SVG heat maps
+/// well-formed with one rectangle per cell plus the colour bar.
+#include "io/sweep_output.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "elements/error.hpp"
+
+namespace pkmfe {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A synthetic 3 x 2 x 2 sweep: unreachable, skipped, failed and singular cells included.
+SweepResult synthetic() {
+  SweepResult r;
+  r.grid.x = {0.0, 0.2, 0.1};
+  r.grid.y = {-0.1, 0.0, 0.1};
+  r.grid.z = {-0.7, -0.6, 0.1};
+  r.modes = 2;
+  const int n = r.grid.size();
+  r.points.resize(n);
+  for (int i = 0; i < n; ++i) {
+    SweepPoint& p = r.points[i];
+    p.index = i;
+    p.pose = r.grid.pose(i);
+    p.reachable = true;
+    p.ok = true;
+    p.frequencies_hz = Eigen::Vector2d(10.0 + i, 20.0 + i);
+    p.kmin = 1e6 * (1 + i);
+  }
+  r.points[1].reachable = false;
+  r.points[1].reason = "leg 2: \"out of reach\", beyond the arm";
+  r.points[1].frequencies_hz.resize(0);
+  r.points[1].kmin = std::nan("");
+  r.points[4].singular = true;
+  r.points[4].message = "singular stiffness: mechanism";
+  r.points[7].skipped = true;
+  r.points[7].frequencies_hz.resize(0);
+  r.points[9].ok = false;
+  r.points[9].message = "modal: not converged";
+  r.points[9].frequencies_hz.resize(0);
+  r.computed = n - 1;
+  return r;
+}
+
+/// Checks that every tag is closed in order; returns false on a mismatch.
+bool well_formed(const std::string& xml, std::string& why) {
+  std::vector<std::string> stack;
+  std::size_t pos = 0;
+  while ((pos = xml.find('<', pos)) != std::string::npos) {
+    const std::size_t end = xml.find('>', pos);
+    if (end == std::string::npos) {
+      why = "unterminated tag";
+      return false;
+    }
+    const std::string tag = xml.substr(pos + 1, end - pos - 1);
+    pos = end + 1;
+    if (tag.empty()) {
+      why = "empty tag";
+      return false;
+    }
+    if (tag[0] == '?' || tag[0] == '!') continue;
+    if (tag.find('<') != std::string::npos) {
+      why = "'<' inside a tag";
+      return false;
+    }
+    if (tag[0] == '/') {
+      const std::string name = tag.substr(1);
+      if (stack.empty() || stack.back() != name) {
+        why = "unexpected </" + name + ">";
+        return false;
+      }
+      stack.pop_back();
+      continue;
+    }
+    const std::string name = tag.substr(0, tag.find_first_of(" \t\n/"));
+    if (tag.back() != '/') stack.push_back(name);
+  }
+  if (!stack.empty()) why = "unclosed <" + stack.back() + ">";
+  return stack.empty();
+}
+
+int count_of(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+class SweepOutputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("pkmfe_sweep_" +
+            std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path dir_;
+};
+
+TEST_F(SweepOutputTest, CsvRoundTripOfComputedIndices) {
+  const SweepResult r = synthetic();
+  const auto f = make_family("schonflies_4leg");
+  const std::vector<std::string> paths = write_sweep(dir_.string(), "map", *f, r);
+  ASSERT_EQ(paths.size(), 4u);  // csv, json, two z-slices
+  for (const auto& p : paths) EXPECT_TRUE(fs::exists(p)) << p;
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left: " << e.path();
+
+  const std::set<int> idx = read_sweep_csv_indices(paths[0]);
+  std::set<int> expected;
+  for (const SweepPoint& p : r.points)
+    if (!p.skipped) expected.insert(p.index);
+  EXPECT_EQ(idx, expected);
+
+  std::ifstream in(paths[0]);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "index,x,y,z,rot_z,reachable,singular,f1,f2,kmin,reason");
+  const std::string csv = sweep_csv(r);
+  EXPECT_NE(csv.find("\"leg 2: \"\"out of reach\"\", beyond the arm\""), std::string::npos);
+
+  // Resume: the read-back set is a valid skip set.
+  SweepOptions o;
+  o.skip = idx;
+  EXPECT_EQ(o.skip.size(), 11u);
+
+  const fs::path bad = dir_ / "bad.csv";
+  std::ofstream(bad) << "index,x,y,z,rot_z,reachable,singular,f1,kmin,reason\nabc,1\n";
+  EXPECT_THROW(read_sweep_csv_indices(bad.string()), InputError);
+  EXPECT_THROW(read_sweep_csv_indices((dir_ / "missing.csv").string()), InputError);
+}
+
+TEST_F(SweepOutputTest, JsonCarriesGridPointsAndGlobalIndices) {
+  const SweepResult r = synthetic();
+  const auto f = make_family("schonflies_4leg");
+  const nlohmann::json j = nlohmann::json::parse(sweep_json(*f, r));
+  EXPECT_EQ(j["family"], "schonflies_4leg");
+  EXPECT_TRUE(j["parameters"].contains("home_z"));
+  EXPECT_EQ(j["grid"]["x"]["count"], 3);
+  EXPECT_EQ(j["points"].size(), r.points.size());
+  EXPECT_TRUE(j["points"][1]["kmin"].is_null());
+  EXPECT_FALSE(j["points"][1]["reachable"].get<bool>());
+  EXPECT_NEAR(j["omega_1"].get<double>(), global_index_f1(r), 1e-12);
+  EXPECT_NEAR(j["omega_k"].get<double>(), global_index_kmin(r), 1e-3);
+}
+
+TEST_F(SweepOutputTest, SvgIsWellFormedWithOneRectPerCellPlusTheColourBar) {
+  const SweepResult r = synthetic();
+  for (int iz = 0; iz < r.grid.nz(); ++iz) {
+    const std::string svg = sweep_svg(r, iz);
+    std::string why;
+    EXPECT_TRUE(well_formed(svg, why)) << why;
+    EXPECT_EQ(count_of(svg, "<rect"), r.grid.nx() * r.grid.ny() + sweep_svg_colour_bar_cells);
+    EXPECT_NE(svg.find("x (m)"), std::string::npos);
+    EXPECT_NE(svg.find("y (m)"), std::string::npos);
+    EXPECT_NE(svg.find("Omega_1"), std::string::npos);
+    if (iz == 0) {
+      EXPECT_NE(svg.find("&quot;out of reach&quot;"), std::string::npos);
+    }
+  }
+  EXPECT_NE(sweep_svg(r, 0).find("url(#hatch)"), std::string::npos);  // the singular cell
+  EXPECT_THROW(sweep_svg(r, 2), InputError);
+}
+
+}  // namespace
+}  // namespace pkmfe
