@@ -103,7 +103,7 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
     null_z.push_back(z);
   };
   if (nk > 0) {
-    if (nk <= 1200) {
+    if (nk <= 400) {
       const MatX dense_gram = MatX(Gs);
       Eigen::SelfAdjointEigenSolver<MatX> es(dense_gram);
       for (int k = 0; k < nk; ++k)
@@ -112,7 +112,7 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
       SparseMat I(nk, nk);
       I.setIdentity();
       EigenOptions eo;
-      eo.shift = -1e-3;
+      eo.shift = -1e-8;  // close to 0: the smallest physical eigenvalues are ~1e-9
       eo.modes = std::min(options.max_modes + 1, nk - 1);
       eo.force_sparse = true;
       const EigenResult er = solve_generalized_eigs(Gs, I, eo);
@@ -153,7 +153,7 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return std::abs(m(a)) > std::abs(m(b)); });
     // Name the pivot first, then the largest other components.
-    fd.components.push_back(system.describe(piv[j]));
+    fd.components.push_back(system.describe(piv[j]) + " (1.00)");
     for (int t = 0; t < nf && fd.components.size() < 4; ++t) {
       const int i = order[t];
       if (i == piv[j] || std::abs(m(i)) < 0.3) continue;

@@ -23,9 +23,10 @@ struct MobilityResult {
 };
 
 struct MobilityOptions {
-  /// An eigenvalue of the diagonally scaled K_z (D^-1/2 K D^-1/2, unit diagonal) below this is
-  /// a zero mode.
-  double zero_tolerance = 1e-9;
+  /// An eigenvalue of the diagonally scaled unit-stiffness Gram matrix (unit diagonal; its null
+  /// space is K_z's) below this is a zero mode. True zeros come out near 1e-15; the smallest
+  /// physical ones near 1/(4 n^2) for a member cut into n elements (2.5e-9 at n = 10,000).
+  double zero_tolerance = 1e-11;
   int max_modes = 24;  ///< the largest mobility reported
 };
 

@@ -657,16 +657,19 @@ void SystemImpl::element_matrices(const Block& b, Mat12& Ke, Mat12& Me, int& n) 
   }
 }
 
-void SystemImpl::deformation_gram(const Block& b, Mat12& Ge) const {
+void SystemImpl::deformation_gram(const Block& b, double member_length, Mat12& Ge) const {
   // Unit-stiffness Gram matrix B'B with the same null space as the element stiffness:
-  // for a beam, B u = [(u_b - u_a - r_a x (x_b - x_a)) / L ; r_b - r_a] (relative deformation).
+  // for a beam, B u = [(u_b - u_a - r_a x (x_b - x_a)) / Lm ; r_b - r_a] (relative
+  // deformation). Lm is the length of the whole member, not of the element: then a smooth
+  // bending of a member cut into n elements has a Gram eigenvalue ~ 1/(4 n^2) (with the element
+  // length it would be ~ 1/n^3), far from the round-off of a true zero mode.
   const Model& m = *model;
   Ge.setZero();
   switch (b.kind) {
     case Block::Kind::beam: {
       const BeamElement& e = m.beams()[b.item];
       const Vec3 d = m.nodes()[e.node_b].x - m.nodes()[e.node_a].x;
-      const double L = d.norm();
+      const double L = member_length > 0.0 ? member_length : d.norm();
       Eigen::Matrix<double, 6, 12> B = Eigen::Matrix<double, 6, 12>::Zero();
       B.block<3, 3>(0, 0) = -Mat3::Identity() / L;
       B.block<3, 3>(0, 3) = skew(d) / L;  // -(r_a x d) = d x r_a = [d]x r_a
@@ -744,10 +747,15 @@ SparseMat SystemImpl::assemble_gram() const {
   SparseMat G = K;
   double* gv = G.valuePtr();
   std::fill(gv, gv + G.nonZeros(), 0.0);
+  std::map<std::string, double> member_length;
+  const Model& m = *model;
+  for (const auto& e : m.beams())
+    member_length[e.member] += (m.nodes()[e.node_b].x - m.nodes()[e.node_a].x).norm();
   Mat12 Ge;
   for (const auto& b : blocks) {
     if (!block_has_stiffness(b)) continue;
-    deformation_gram(b, Ge);
+    const double lm = b.kind == Block::Kind::beam ? member_length[m.beams()[b.item].member] : 0.0;
+    deformation_gram(b, lm, Ge);
     scatter(b, Ge, gv);
   }
   return G;

@@ -119,7 +119,8 @@ struct SystemImpl {
   /// Element stiffness and mass over the block's dofs (top-left n x n of the 12x12).
   void element_matrices(const Block& b, Mat12& Ke, Mat12& Me, int& n) const;
   /// Unit-stiffness matrix with the element stiffness's null space (for mobility analysis).
-  void deformation_gram(const Block& b, Mat12& Ge) const;
+  /// member_length: length of the beam's whole member (0 for other blocks).
+  void deformation_gram(const Block& b, double member_length, Mat12& Ge) const;
   /// values[pos] += (T_b' A T_b) for the block.
   void scatter(const Block& b, const Mat12& Ae, double* values) const;
   /// Unreduced matrices over x: which = 0 stiffness, 1 mass.

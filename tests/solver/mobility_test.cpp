@@ -20,6 +20,23 @@ TEST(Mobility, CantileverHasNone) {
   EXPECT_EQ(sys.constraints().redundant, 0);
 }
 
+// A finely cut member is not a mechanism: its softest bending shape must stay well above the
+// zero tolerance (sparse path; 1200 and 3000 elements on one member).
+TEST(Mobility, FinelyCutMemberIsNotAMechanism) {
+  for (int n : {1200, 3000}) {
+    Model m = cantilever(1.0, n);
+    System sys(m);
+    EXPECT_EQ(analyse_mobility(sys).mobility, 0) << n << " elements";
+  }
+  // ... while a free one still has its six rigid-body modes.
+  Model free;
+  const int a = free.add_node("a", Vec3::Zero());
+  const int b = free.add_node("b", Vec3(1, 0, 0));
+  free.add_beam("beam", a, b, test_section(), steel(), 1500);
+  System sys(free);
+  EXPECT_EQ(analyse_mobility(sys).mobility, 6);
+}
+
 // A beam hanging from a cantilever tip by a spherical joint, its other end free: it can swing
 // about three axes; the report names the joint.
 TEST(Mobility, PendulumOnASphericalJointIsNamed) {
