@@ -1,7 +1,9 @@
 // pkmfe: the command-line front end. Parses arguments, calls the library (io/run.hpp), prints a
 // summary, and maps errors to exit codes: 0 success, 1 numerical failure, 2 bad input.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -73,6 +75,11 @@ int run_solve(const Common& c, const SolveArgs& a) {
   note(c, "solving");
   pkmfe::SolveReport report = pkmfe::run_analyses(file, ro);
   report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
+  // Warnings of the solver (those of the reader were printed above).
+  print_warnings(c, std::vector<std::string>(report.warnings.begin() +
+                                                 static_cast<std::ptrdiff_t>(std::min(
+                                                     file.warnings.size(), report.warnings.size())),
+                                             report.warnings.end()));
   for (const auto& [name, sec] : report.timings_s)
     note(c, "  " + name + ": " + std::to_string(sec) + " s");
 

@@ -544,10 +544,6 @@ class Reader {
           fail(e, p + ".elements",
                "at most " + std::to_string(kMaxElementsPerBeam) + " elements per beam, got " +
                    e.Scalar() + " (the stiffness matrix's conditioning degrades like n^4)");
-        if (v > 1000)
-          warn(e, p + ".elements",
-               "more than 1000 elements in one member: expect round-off in the lowest "
-               "frequencies (conditioning grows like n^4)");
         elements = static_cast<int>(v);
       }
       total_elements_ += elements;

@@ -126,6 +126,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   auto t = Clock::now();
   System sys(model, system_options(a));
   rep.timings_s.emplace_back("build", seconds_since(t));
+  for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
 
   t = Clock::now();
   const MobilityResult mob = analyse_mobility(sys);
