@@ -16,8 +16,10 @@
 #include "io/results_csv.hpp"
 #include "io/results_json.hpp"
 #include "io/run.hpp"
+#include "io/sweep_output.hpp"
 #include "io/vtk.hpp"
 #include "pkmfe_version.hpp"
+#include "solver/sweep.hpp"
 
 namespace {
 
@@ -112,6 +114,52 @@ int run_info(const Common& c, const std::string& model) {
   return 0;
 }
 
+struct SweepArgs {
+  std::string model;
+  std::string out = "sweep";
+  int threads = 0;
+  int modes = 0;
+};
+
+/// `pkmfe sweep FILE`: the workspace map of a family file's `sweep` grid (Ch.5 eq 51).
+int run_sweep(const Common& c, const SweepArgs& a) {
+  const pkmfe::ModelFile file = pkmfe::read_model_file(a.model);
+  print_warnings(c, file.warnings);
+  if (!file.family || !file.family->has_sweep)
+    throw pkmfe::InputError(a.model + ": sweep: the file needs 'family:' and a 'sweep:' grid");
+  const pkmfe::FamilySpec& spec = *file.family;
+  pkmfe::SweepOptions so;
+  so.threads = a.threads;
+  so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modes : 3);
+  so.system.formulation = file.analysis.formulation;
+  so.system.mass = file.analysis.mass;
+  so.system.beam = file.analysis.beam;
+  const int total = spec.sweep.size();
+  auto last = Clock::now();
+  if (!c.quiet)
+    so.progress = [&](int done, int n, double rate) {
+      // Progress bar on stderr, at most ten updates a second.
+      if (done != n && since(last) < 0.1) return;
+      last = Clock::now();
+      const int width = 40, filled = n > 0 ? width * done / n : width;
+      std::cerr << "\rpkmfe sweep [" << std::string(filled, '#') << std::string(width - filled, '.')
+                << "] " << done << "/" << n << " poses, " << static_cast<int>(rate) << " poses/s"
+                << (done == n ? "\n" : "") << std::flush;
+    };
+  note(c, "sweeping " + std::to_string(total) + " poses of " + spec.family->name());
+  const pkmfe::SweepResult result = pkmfe::run_sweep(*spec.family, spec.sweep, so);
+  const std::vector<std::string> written =
+      pkmfe::write_sweep(a.out, file.model.name, *spec.family, result);
+  for (const auto& p : written) note(c, "wrote " + p);
+  if (!c.quiet) {
+    std::cout << result.summary() << "\n";
+    std::cout << "Omega_1 (mean f1 over reachable cells, Ch.5 eq 51): "
+              << pkmfe::global_index_f1(result) << " Hz\n";
+    std::cout << "results in " << a.out << "/ (" << written.size() << " files)\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -124,6 +172,7 @@ int main(int argc, char** argv) {
       "  pkmfe solve examples/tripod_3rps.yaml --out out/tripod --vtk --modes 10\n"
       "  pkmfe solve model.yaml --out results --format json\n"
       "  pkmfe info examples/four_bar.yaml\n"
+      "  pkmfe sweep examples/schonflies_sweep.yaml --out out/sweep --threads 2\n"
       "\n"
       "Model files: docs/model-format.md. Exit codes: 0 success, 1 numerical failure\n"
       "(mechanism, not converged), 2 bad input (file, option or output directory).");
@@ -160,6 +209,18 @@ int main(int argc, char** argv) {
       app.add_subcommand("info", "counts, mobility, joints and their free coordinates");
   info->add_option("MODEL", info_model, "model file (YAML)")->required();
 
+  SweepArgs wa;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "workspace map of a family file: frequencies and stiffness at every grid pose");
+  sweep->add_option("MODEL", wa.model, "family file with a 'sweep' grid")->required();
+  sweep->add_option("-o,--out", wa.out, "output directory (CSV, JSON, SVG maps)")->type_name("DIR");
+  sweep->add_option("--threads", wa.threads, "worker threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+  sweep->add_option("--modes", wa.modes, "frequencies per pose (default: analysis.modal or 3)")
+      ->check(CLI::PositiveNumber)
+      ->type_name("K");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -171,6 +232,7 @@ int main(int argc, char** argv) {
   try {
     if (*solve) return run_solve(common, sa);
     if (*info) return run_info(common, info_model);
+    if (*sweep) return run_sweep(common, wa);
   } catch (const pkmfe::InputError& e) {
     std::cerr << "pkmfe: error: " << e.what() << "\n";
     return kExitInput;

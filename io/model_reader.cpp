@@ -397,10 +397,14 @@ class Reader {
     if (v != 1)
       fail(version, "pkmfe",
            "unsupported format version " + std::to_string(v) + " (this pkmfe reads version 1)");
+    if (root["family"].IsDefined()) {
+      read_family_file(root);
+      return;
+    }
     check_keys(root, "",
                {"pkmfe", "name", "description", "materials", "sections", "nodes", "beams",
                 "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"},
-               {"family", "parameters", "pose", "sweep"});
+               {"parameters", "pose", "sweep"});
 
     if (const YAML::Node n = root["name"]; n.IsDefined()) {
       model().name = text(n, "name");
@@ -423,6 +427,92 @@ class Reader {
     if (const YAML::Node n = root["loads"]; n.IsDefined()) read_loads(n);
     if (const YAML::Node n = root["analysis"]; n.IsDefined()) read_analysis(n);
     guarded(root, "model", [&] { model().validate(); });
+  }
+
+  // ---- family files ------------------------------------------------------------------------
+  /// `family: NAME`, `parameters: {name: value}`, `pose: {position, rotation_z | rpy}`,
+  /// `analysis` and `sweep: {x, y, z: [min, max, step], rotation_z: value or list}`.
+  void read_family_file(const YAML::Node& root) {
+    check_keys(
+        root, "",
+        {"pkmfe", "name", "description", "family", "parameters", "pose", "analysis", "sweep"});
+    FamilySpec spec;
+    const YAML::Node fn = root["family"];
+    const std::string fname = text(fn, "family");
+    spec.family =
+        guarded(fn, "family", [&] { return std::shared_ptr<Family>(make_family(fname)); });
+    if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull()) {
+      expect_map(ps, "parameters", "a map of parameter names to numbers");
+      Names known;
+      for (const auto& q : spec.family->parameters()) known.push_back(q.name);
+      for_each_named(ps, "parameters", "parameter",
+                     [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
+                       const std::string kp = "parameters." + name;
+                       if (!contains(known, name))
+                         fail(key, kp,
+                              "unknown parameter '" + name + "' of family '" + fname + "'" +
+                                  suggestion(name, known));
+                       const double value = number(v, kp);
+                       guarded(v, kp, [&] { spec.family->set_parameter(name, value); });
+                     });
+    }
+    spec.pose = spec.family->home_pose();
+    if (const YAML::Node pn = root["pose"]; pn.IsDefined()) {
+      expect_map(pn, "pose", "a map {position: [x, y, z], rotation_z: rad} or {..., rpy: [...]}");
+      check_keys(pn, "pose", {"position", "rotation_z", "rpy"});
+      Vec3 pos = spec.pose.position;
+      if (const YAML::Node x = pn["position"]; x.IsDefined()) pos = vec3(x, "pose.position");
+      if (pn["rotation_z"].IsDefined() && pn["rpy"].IsDefined())
+        fail(pn, "pose.rpy", "give either rotation_z or rpy, not both");
+      if (const YAML::Node r = pn["rotation_z"]; r.IsDefined()) {
+        spec.pose = Pose::from_rotation_z(pos, number(r, "pose.rotation_z"));
+      } else if (const YAML::Node r = pn["rpy"]; r.IsDefined()) {
+        const Vec3 a = vec3(r, "pose.rpy");
+        spec.pose = Pose::from_rpy(pos, a.x(), a.y(), a.z());
+      } else {
+        spec.pose.position = pos;
+      }
+    }
+    model() = guarded(root["pose"].IsDefined() ? root["pose"] : fn, "pose",
+                      [&] { return spec.family->build(spec.pose); });
+    if (const YAML::Node n = root["name"]; n.IsDefined()) model().name = text(n, "name");
+    if (model().name.empty()) model().name = fname;
+    for (const auto& lc : model().load_cases()) load_names_.push_back(lc.name);
+    for (const auto& b : model().bodies()) body_names_.push_back(b.name);
+    if (const YAML::Node sw = root["sweep"]; sw.IsDefined()) {
+      expect_map(sw, "sweep", "a map {x, y, z: [min, max, step], rotation_z}");
+      check_keys(sw, "sweep", {"x", "y", "z", "rotation_z"});
+      auto range = [&](const char* k, double centre) {
+        SweepRange r{centre, centre, 1.0};
+        if (const YAML::Node v = sw[k]; v.IsDefined()) {
+          const std::string kp = std::string("sweep.") + k;
+          if (!v.IsSequence() || v.size() != 3)
+            fail(v, kp, "expected [min, max, step], got " + describe(v));
+          r = {number(v[0], item(kp, 0)), number(v[1], item(kp, 1)), number(v[2], item(kp, 2))};
+        }
+        return r;
+      };
+      spec.sweep.x = range("x", spec.pose.position.x());
+      spec.sweep.y = range("y", spec.pose.position.y());
+      spec.sweep.z = range("z", spec.pose.position.z());
+      if (const YAML::Node r = sw["rotation_z"]; r.IsDefined()) {
+        spec.sweep.rotations_z.clear();
+        if (r.IsSequence()) {
+          for (std::size_t k = 0; k < r.size(); ++k)
+            spec.sweep.rotations_z.push_back(number(r[k], item("sweep.rotation_z", k)));
+        } else {
+          spec.sweep.rotations_z.push_back(number(r, "sweep.rotation_z"));
+        }
+      } else {
+        spec.sweep.rotations_z = {spec.pose.rotation_z()};
+      }
+      spec.sweep.orientation = Mat3::Identity();
+      guarded(sw, "sweep", [&] { spec.sweep.validate(); });
+      if (spec.sweep.size() > 1000000) fail(sw, "sweep", "more than 1,000,000 poses");
+      spec.has_sweep = true;
+    }
+    if (const YAML::Node n = root["analysis"]; n.IsDefined()) read_analysis(n);
+    out_.family = std::move(spec);
   }
 
   void read_materials(const YAML::Node& map) {

@@ -8,11 +8,15 @@
 /// (e.g. "beams[2].section", "materials.steel.E"). Unknown keys are errors with a "did you
 /// mean" suggestion; keys of the contract that are not implemented yet (family, parameters,
 /// pose, sweep, analysis.transient, formulation 'seed') are reported as "not implemented yet".
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "elements/beam.hpp"
+#include "models/family.hpp"
 #include "models/model.hpp"
+#include "solver/sweep.hpp"
 #include "solver/system.hpp"
 
 namespace pkmfe {
@@ -48,8 +52,18 @@ struct AnalysisSettings {
   std::string cartesian_where;  ///< "FILE:LINE: analysis.cartesian_stiffness.node"
 };
 
+/// A family file (`family:` instead of nodes/beams/...): the family with its parameters set,
+/// the pose the Model was built at, and the optional workspace grid.
+struct FamilySpec {
+  std::shared_ptr<Family> family;  ///< parameters already applied
+  Pose pose;
+  bool has_sweep = false;
+  SweepGrid sweep;
+};
+
 /// A model file once read: the Model, what to compute, and where it came from.
 struct ModelFile {
+  std::optional<FamilySpec> family;  ///< set for a family file; `model` is then built at its pose
   Model model;
   AnalysisSettings analysis;
   std::string source;                   ///< the path (or the name given to read_model_string)

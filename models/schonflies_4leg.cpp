@@ -28,78 +28,95 @@ Mat3 rod_inertia(double m, double L, const Vec3& d) {
 
 Schonflies4Leg::Schonflies4Leg() {
   const double inf = std::numeric_limits<double>::infinity();
-  add_parameter(FamilyParameter::make("base_radius", 0.30, "m", 0.0, 10.0,
-                      "distance from the base centre to each actuated axis (legs at 0, 90, 180, "
-                      "270 deg; axes tangential)"));
-  add_parameter(FamilyParameter::make("platform_radius", 0.10, "m", 0.0, 10.0,
-                      "distance from the platform reference point to each vertical revolute"));
-  add_parameter(FamilyParameter::make("leg_offset", 0.10, "m", 0.0, 10.0,
-                      "sideways offset of each leg along its axis direction e_i, alternating "
-                      "+, -, +, - (legs 1..4): the layout is symmetric about the base diagonals "
-                      "and the platform's rotation about z reaches the actuators",
-                      false));
-  add_parameter(
-      FamilyParameter::make("arm_length", 0.35, "m", 0.0, 10.0, "first link, actuated axis to elbow axis"));
+  add_parameter(FamilyParameter::make(
+      "base_radius", 0.30, "m", 0.0, 10.0,
+      "distance from the base centre to each actuated axis (legs at 0, 90, 180, "
+      "270 deg; axes tangential)"));
+  add_parameter(FamilyParameter::make(
+      "platform_radius", 0.10, "m", 0.0, 10.0,
+      "distance from the platform reference point to each vertical revolute"));
+  add_parameter(FamilyParameter::make(
+      "leg_offset", 0.10, "m", 0.0, 10.0,
+      "sideways offset of each leg along its axis direction e_i, alternating "
+      "+, -, +, - (legs 1..4): the layout is symmetric about the base diagonals "
+      "and the platform's rotation about z reaches the actuators",
+      false));
+  add_parameter(FamilyParameter::make("arm_length", 0.35, "m", 0.0, 10.0,
+                                      "first link, actuated axis to elbow axis"));
   add_parameter(FamilyParameter::make("coupler_length", 0.70, "m", 0.0, 10.0,
-                      "parallelogram couplers, revolute to revolute"));
-  add_parameter(FamilyParameter::make("pa_width", 0.15, "m", 0.0, 10.0,
-                      "parallelogram width: length of the rigid input and output links"));
-  add_parameter(FamilyParameter::make("link2_length", 0.08, "m", 0.0, 10.0,
-                      "second link, horizontal radial, from the output link's axis to the "
-                      "vertical revolute"));
-  add_parameter(FamilyParameter::make("home_z", -0.70, "m", -10.0, 10.0,
-                      "height of the platform reference point at the home pose (base plane z = 0)",
-                      false));
-  add_parameter(FamilyParameter::make("arm_diameter", 0.060, "m", 0.0, 1.0, "first link tube outer diameter"));
+                                      "parallelogram couplers, revolute to revolute"));
+  add_parameter(
+      FamilyParameter::make("pa_width", 0.15, "m", 0.0, 10.0,
+                            "parallelogram width: length of the rigid input and output links"));
+  add_parameter(
+      FamilyParameter::make("link2_length", 0.08, "m", 0.0, 10.0,
+                            "second link, horizontal radial, from the output link's axis to the "
+                            "vertical revolute"));
+  add_parameter(FamilyParameter::make(
+      "home_z", -0.70, "m", -10.0, 10.0,
+      "height of the platform reference point at the home pose (base plane z = 0)", false));
+  add_parameter(FamilyParameter::make("arm_diameter", 0.060, "m", 0.0, 1.0,
+                                      "first link tube outer diameter"));
   add_parameter(FamilyParameter::make("arm_wall", 0.003, "m", 0.0, 1.0, "first link tube wall"));
-  add_parameter(FamilyParameter::make("coupler_diameter", 0.030, "m", 0.0, 1.0, "coupler tube outer diameter"));
+  add_parameter(FamilyParameter::make("coupler_diameter", 0.030, "m", 0.0, 1.0,
+                                      "coupler tube outer diameter"));
   add_parameter(FamilyParameter::make("coupler_wall", 0.002, "m", 0.0, 1.0, "coupler tube wall"));
-  add_parameter(FamilyParameter::make("link2_diameter", 0.030, "m", 0.0, 1.0, "second link tube outer diameter"));
+  add_parameter(FamilyParameter::make("link2_diameter", 0.030, "m", 0.0, 1.0,
+                                      "second link tube outer diameter"));
   add_parameter(FamilyParameter::make("link2_wall", 0.003, "m", 0.0, 1.0, "second link tube wall"));
   add_parameter(FamilyParameter::make("youngs_modulus", 70e9, "Pa", 0.0, inf,
-                      "links' Young's modulus (aluminium alloy 6061-T6)"));
-  add_parameter(FamilyParameter::make("poisson_ratio", 0.33, "-", -1.0, 0.5, "links' Poisson's ratio"));
+                                      "links' Young's modulus (aluminium alloy 6061-T6)"));
+  add_parameter(
+      FamilyParameter::make("poisson_ratio", 0.33, "-", -1.0, 0.5, "links' Poisson's ratio"));
   add_parameter(FamilyParameter::make("density", 2700.0, "kg/m^3", 0.0, inf, "links' density"));
-  add_parameter(FamilyParameter::make("pa_link_mass", 0.10, "kg", 0.0, inf,
-                      "mass of each rigid input / output link of the parallelogram (with its "
-                      "bearings)",
-                      false));
-  add_parameter(FamilyParameter::make("platform_mass", 1.5, "kg", 0.0, inf, "moving platform mass", false));
-  add_parameter(FamilyParameter::make("platform_inertia_xx", 0.00375, "kg m^2", 0.0, inf,
-                      "platform inertia about x and y through its centre of mass (disc of "
-                      "radius 0.1 m: m r^2 / 4)",
-                      false));
+  add_parameter(
+      FamilyParameter::make("pa_link_mass", 0.10, "kg", 0.0, inf,
+                            "mass of each rigid input / output link of the parallelogram (with its "
+                            "bearings)",
+                            false));
+  add_parameter(
+      FamilyParameter::make("platform_mass", 1.5, "kg", 0.0, inf, "moving platform mass", false));
+  add_parameter(
+      FamilyParameter::make("platform_inertia_xx", 0.00375, "kg m^2", 0.0, inf,
+                            "platform inertia about x and y through its centre of mass (disc of "
+                            "radius 0.1 m: m r^2 / 4)",
+                            false));
   add_parameter(FamilyParameter::make("platform_inertia_zz", 0.0075, "kg m^2", 0.0, inf,
-                      "platform inertia about z (disc: m r^2 / 2)", false));
-  add_parameter(FamilyParameter::make("actuator_stiffness", 5.0e4, "N m/rad", 0.0, inf,
-                      "torsional stiffness of each actuated revolute (servo motor and gearbox)"));
-  add_parameter(FamilyParameter::make("actuator_mode", 2, "-", 0, 2,
-                      "actuated revolutes: 0 passive (mechanism), 1 locked, 2 elastic", false,
-                      true));
-  add_parameter(FamilyParameter::make("rigid_links", 0, "-", 0, 1,
-                      "1: first link, couplers and second link are rigid bodies (a different "
-                      "structure: for kinematic checks); 0: flexible beams",
-                      false, true));
+                                      "platform inertia about z (disc: m r^2 / 2)", false));
+  add_parameter(FamilyParameter::make(
+      "actuator_stiffness", 5.0e4, "N m/rad", 0.0, inf,
+      "torsional stiffness of each actuated revolute (servo motor and gearbox)"));
+  add_parameter(FamilyParameter::make(
+      "actuator_mode", 2, "-", 0, 2,
+      "actuated revolutes: 0 passive (mechanism), 1 locked, 2 elastic", false, true));
   add_parameter(
-      FamilyParameter::make("arm_elements", 3, "-", 1, 1000, "beam elements per first link", false, true));
+      FamilyParameter::make("rigid_links", 0, "-", 0, 1,
+                            "1: first link, couplers and second link are rigid bodies (a different "
+                            "structure: for kinematic checks); 0: flexible beams",
+                            false, true));
+  add_parameter(FamilyParameter::make("arm_elements", 3, "-", 1, 1000,
+                                      "beam elements per first link", false, true));
+  add_parameter(FamilyParameter::make("coupler_elements", 2, "-", 1, 1000,
+                                      "beam elements per coupler", false, true));
+  add_parameter(FamilyParameter::make("link2_elements", 1, "-", 1, 1000,
+                                      "beam elements per second link", false, true));
   add_parameter(
-      FamilyParameter::make("coupler_elements", 2, "-", 1, 1000, "beam elements per coupler", false, true));
-  add_parameter(
-      FamilyParameter::make("link2_elements", 1, "-", 1, 1000, "beam elements per second link", false, true));
-  add_parameter(FamilyParameter::make("branch", 1, "-", -1, 1,
-                      "inverse kinematics branch of each leg's planar 2R: +1 elbow out (arm "
-                      "below the line A-C's outer side), -1 elbow in",
-                      false, true));
+      FamilyParameter::make("branch", 1, "-", -1, 1,
+                            "inverse kinematics branch of each leg's planar 2R: +1 elbow out (arm "
+                            "below the line A-C's outer side), -1 elbow in",
+                            false, true));
   add_parameter(FamilyParameter::make("arm_angle_min", -60.0 * kDeg, "rad", -kPi, kPi,
-                      "lowest actuated angle (arm angle below horizontal)", false));
+                                      "lowest actuated angle (arm angle below horizontal)", false));
+  add_parameter(FamilyParameter::make("arm_angle_max", 80.0 * kDeg, "rad", -kPi, kPi,
+                                      "highest actuated angle", false));
   add_parameter(
-      FamilyParameter::make("arm_angle_max", 80.0 * kDeg, "rad", -kPi, kPi, "highest actuated angle", false));
-  add_parameter(FamilyParameter::make("pa_angle_max", 50.0 * kDeg, "rad", 0.0, kPi / 2,
-                      "largest parallelogram angle |alpha| (coupler tilt towards e)"));
-  add_parameter(FamilyParameter::make("elbow_margin", 10.0 * kDeg, "rad", 0.0, kPi / 2,
-                      "smallest distance of the elbow from its stretched / folded singularity: "
-                      "|cos(q - phi)| >= sin(elbow_margin)",
-                      false));
+      FamilyParameter::make("pa_angle_max", 50.0 * kDeg, "rad", 0.0, kPi / 2,
+                            "largest parallelogram angle |alpha| (coupler tilt towards e)"));
+  add_parameter(FamilyParameter::make(
+      "elbow_margin", 10.0 * kDeg, "rad", 0.0, kPi / 2,
+      "smallest distance of the elbow from its stretched / folded singularity: "
+      "|cos(q - phi)| >= sin(elbow_margin)",
+      false));
   validate_parameters();
 }
 

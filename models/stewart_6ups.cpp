@@ -40,64 +40,77 @@ double angle_between(const Vec3& a, const Vec3& b) {
 
 Stewart6Ups::Stewart6Ups() {
   const double inf = std::numeric_limits<double>::infinity();
-  add_parameter(FamilyParameter::make("base_radius", std::round(mean_radius(kBaseTable) * 1e6) / 1e6, "m", 0.0,
-                      10.0,
-                      "radius of the base attachment circle; the six points keep the angles of "
-                      "Ch.2 Table 2 (default: Table 2's radius = Table 3's r_base / 2)"));
-  add_parameter(FamilyParameter::make("platform_radius", std::round(mean_radius(kPlatformTable) * 1e6) / 1e6, "m",
-                      0.0, 10.0,
-                      "radius of the platform attachment circle; the points keep the angles of "
-                      "Ch.2 Table 1 (default: Table 1's radius = Table 3's r_p / 2)"));
-  add_parameter(FamilyParameter::make("home_height", 0.25, "m", 0.0, 10.0,
-                      "height of the platform reference point above the base plane at the home "
-                      "pose (Ch.2 eq 67: z = 0.25 m)"));
-  add_parameter(FamilyParameter::make("lower_tube_length", 0.22, "m", 0.0, 10.0,
-                      "lower (fixed) tube, U centre to the P joint (Ch.2 Table 3: l1 = 0.22 m)"));
-  add_parameter(FamilyParameter::make("leg_length_min", 0.242, "m", 0.0, 10.0,
-                      "shortest leg (U to S centre): home length 0.2672 m minus the 25 mm "
-                      "stroke of Ch.2 sec 4"));
+  add_parameter(FamilyParameter::make(
+      "base_radius", std::round(mean_radius(kBaseTable) * 1e6) / 1e6, "m", 0.0, 10.0,
+      "radius of the base attachment circle; the six points keep the angles of "
+      "Ch.2 Table 2 (default: Table 2's radius = Table 3's r_base / 2)"));
+  add_parameter(FamilyParameter::make(
+      "platform_radius", std::round(mean_radius(kPlatformTable) * 1e6) / 1e6, "m", 0.0, 10.0,
+      "radius of the platform attachment circle; the points keep the angles of "
+      "Ch.2 Table 1 (default: Table 1's radius = Table 3's r_p / 2)"));
+  add_parameter(FamilyParameter::make(
+      "home_height", 0.25, "m", 0.0, 10.0,
+      "height of the platform reference point above the base plane at the home "
+      "pose (Ch.2 eq 67: z = 0.25 m)"));
+  add_parameter(FamilyParameter::make(
+      "lower_tube_length", 0.22, "m", 0.0, 10.0,
+      "lower (fixed) tube, U centre to the P joint (Ch.2 Table 3: l1 = 0.22 m)"));
+  add_parameter(
+      FamilyParameter::make("leg_length_min", 0.242, "m", 0.0, 10.0,
+                            "shortest leg (U to S centre): home length 0.2672 m minus the 25 mm "
+                            "stroke of Ch.2 sec 4"));
   add_parameter(FamilyParameter::make("leg_length_max", 0.292, "m", 0.0, 10.0,
-                      "longest leg: home length plus the 25 mm stroke"));
-  add_parameter(FamilyParameter::make("u_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
-                      "largest angle of the leg from its home direction at the U joint"));
-  add_parameter(FamilyParameter::make("s_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
-                      "largest angle of the leg, seen in platform axes, from its home direction "
-                      "at the S joint"));
+                                      "longest leg: home length plus the 25 mm stroke"));
+  add_parameter(
+      FamilyParameter::make("u_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
+                            "largest angle of the leg from its home direction at the U joint"));
+  add_parameter(FamilyParameter::make(
+      "s_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
+      "largest angle of the leg, seen in platform axes, from its home direction "
+      "at the S joint"));
   add_parameter(FamilyParameter::make("lower_tube_diameter", 0.030, "m", 0.0, 1.0,
-                      "outer diameter of the lower tube (steel tube 30 x 2 mm)"));
-  add_parameter(FamilyParameter::make("lower_tube_wall", 0.002, "m", 0.0, 1.0, "wall thickness of the lower tube"));
-  add_parameter(FamilyParameter::make("upper_tube_diameter", 0.016, "m", 0.0, 1.0,
-                      "outer diameter of the upper (sliding) tube (steel tube 16 x 3 mm)"));
-  add_parameter(FamilyParameter::make("upper_tube_wall", 0.003, "m", 0.0, 1.0, "wall thickness of the upper tube"));
-  add_parameter(FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, inf, "tubes' Young's modulus (steel)"));
-  add_parameter(FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"));
+                                      "outer diameter of the lower tube (steel tube 30 x 2 mm)"));
+  add_parameter(FamilyParameter::make("lower_tube_wall", 0.002, "m", 0.0, 1.0,
+                                      "wall thickness of the lower tube"));
+  add_parameter(
+      FamilyParameter::make("upper_tube_diameter", 0.016, "m", 0.0, 1.0,
+                            "outer diameter of the upper (sliding) tube (steel tube 16 x 3 mm)"));
+  add_parameter(FamilyParameter::make("upper_tube_wall", 0.003, "m", 0.0, 1.0,
+                                      "wall thickness of the upper tube"));
+  add_parameter(FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, inf,
+                                      "tubes' Young's modulus (steel)"));
+  add_parameter(
+      FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"));
   add_parameter(FamilyParameter::make("density", 7850.0, "kg/m^3", 0.0, inf, "tubes' density"));
-  add_parameter(FamilyParameter::make("lower_extra_mass", 0.124, "kg", 0.0, inf,
-                      "motor and screw, lumped at the lower tube's U end: with the 30 x 2 tube "
-                      "(0.304 kg) the lower part weighs Ch.2 Table 3's m1 = 0.4279 kg",
-                      false));
-  add_parameter(FamilyParameter::make("upper_extra_mass", 0.078, "kg", 0.0, inf,
-                      "nut and rod end, lumped at the upper tube's S end: with the 16 x 3 tube at "
-                      "home (0.045 kg) the upper part weighs Table 3's m2 = 0.1228 kg",
-                      false));
+  add_parameter(FamilyParameter::make(
+      "lower_extra_mass", 0.124, "kg", 0.0, inf,
+      "motor and screw, lumped at the lower tube's U end: with the 30 x 2 tube "
+      "(0.304 kg) the lower part weighs Ch.2 Table 3's m1 = 0.4279 kg",
+      false));
+  add_parameter(FamilyParameter::make(
+      "upper_extra_mass", 0.078, "kg", 0.0, inf,
+      "nut and rod end, lumped at the upper tube's S end: with the 16 x 3 tube at "
+      "home (0.045 kg) the upper part weighs Table 3's m2 = 0.1228 kg",
+      false));
   add_parameter(FamilyParameter::make("platform_mass", 1.1324, "kg", 0.0, inf,
-                      "moving platform mass (Ch.2 Table 3: m_up)", false));
-  add_parameter(FamilyParameter::make("platform_inertia_xx", 0.0025, "kg m^2", 0.0, inf,
-                      "platform inertia about its centre of mass, platform x (Table 3: I_mf)",
-                      false));
+                                      "moving platform mass (Ch.2 Table 3: m_up)", false));
+  add_parameter(FamilyParameter::make(
+      "platform_inertia_xx", 0.0025, "kg m^2", 0.0, inf,
+      "platform inertia about its centre of mass, platform x (Table 3: I_mf)", false));
   add_parameter(FamilyParameter::make("platform_inertia_yy", 0.0025, "kg m^2", 0.0, inf,
-                      "platform inertia, platform y (Table 3)", false));
+                                      "platform inertia, platform y (Table 3)", false));
   add_parameter(FamilyParameter::make("platform_inertia_zz", 0.005, "kg m^2", 0.0, inf,
-                      "platform inertia, platform z (Table 3)", false));
-  add_parameter(FamilyParameter::make("actuator_stiffness", 2.0e7, "N/m", 0.0, inf,
-                      "axial stiffness of each actuator (ball screw, nut and bearings: 20 N/um)"));
-  add_parameter(FamilyParameter::make("actuator_mode", 2, "-", 0, 2,
-                      "prismatic actuators: 0 passive (mechanism), 1 locked, 2 elastic", false,
-                      true));
-  add_parameter(
-      FamilyParameter::make("lower_elements", 2, "-", 1, 1000, "beam elements per lower tube", false, true));
-  add_parameter(
-      FamilyParameter::make("upper_elements", 1, "-", 1, 1000, "beam elements per upper tube", false, true));
+                                      "platform inertia, platform z (Table 3)", false));
+  add_parameter(FamilyParameter::make(
+      "actuator_stiffness", 2.0e7, "N/m", 0.0, inf,
+      "axial stiffness of each actuator (ball screw, nut and bearings: 20 N/um)"));
+  add_parameter(FamilyParameter::make(
+      "actuator_mode", 2, "-", 0, 2,
+      "prismatic actuators: 0 passive (mechanism), 1 locked, 2 elastic", false, true));
+  add_parameter(FamilyParameter::make("lower_elements", 2, "-", 1, 1000,
+                                      "beam elements per lower tube", false, true));
+  add_parameter(FamilyParameter::make("upper_elements", 1, "-", 1, 1000,
+                                      "beam elements per upper tube", false, true));
   validate_parameters();
 }
 
