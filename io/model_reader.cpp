@@ -401,10 +401,16 @@ class Reader {
       read_family_file(root);
       return;
     }
+    for (const char* k : {"parameters", "pose", "sweep"})
+      for (auto it = root.begin(); it != root.end(); ++it)
+        if (it->first.IsScalar() && it->first.Scalar() == k)
+          fail(it->first, k,
+               std::string("'") + k +
+                   "' belongs to a family file: add 'family: NAME' and drop nodes, beams, ... "
+                   "(docs/model-format.md)");
     check_keys(root, "",
                {"pkmfe", "name", "description", "materials", "sections", "nodes", "beams",
-                "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"},
-               {"parameters", "pose", "sweep"});
+                "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"});
 
     if (const YAML::Node n = root["name"]; n.IsDefined()) {
       model().name = text(n, "name");

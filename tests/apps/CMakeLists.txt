@@ -65,7 +65,7 @@ set(PKMFE_BAD_CASES
     "universal_parallel|10|joints[0].axes|parallel"
     "modes_zero|18|analysis.modal.modes|at least 1"
     "modes_too_many|18|analysis.modal.modes|independent dofs"
-    "family|2|family|not implemented yet"
+    "family|3|materials|unknown key"
     "transient|17|analysis.transient|not implemented yet")
 foreach(case IN LISTS PKMFE_BAD_CASES)
   string(REPLACE "|" ";" f "${case}")

@@ -294,12 +294,15 @@ TEST(ReaderErrorTest, UnknownKeyWithSuggestion) {
   expect_input_error(with_line(18, "  zzzzzzzz: 1"), 18, "analysis.zzzzzzzz", "expected one of");
 }
 
-TEST(ReaderErrorTest, NotImplementedYet) {
-  expect_input_error(with_extra("family: stewart_6ups\n"), 19, "family", "not implemented yet");
-  expect_input_error(with_extra("sweep: {x: [0, 1, 0.1]}\n"), 19, "sweep", "not implemented yet");
+TEST(ReaderErrorTest, FamilyKeysAndNotImplementedYet) {
+  // A family file takes no explicit structure; family keys need a family.
+  expect_input_error(with_extra("family: stewart_6ups\n"), 2, "materials",
+                     "unknown key 'materials'");
+  expect_input_error(with_extra("sweep: {x: [0, 1, 0.1]}\n"), 19, "sweep",
+                     "belongs to a family file");
   expect_input_error(with_extra("pose: {position: [0, 0, 0]}\n"), 19, "pose",
-                     "not implemented yet");
-  expect_input_error(with_extra("parameters: {}\n"), 19, "parameters", "not implemented yet");
+                     "belongs to a family file");
+  expect_input_error(with_extra("parameters: {}\n"), 19, "parameters", "belongs to a family file");
   expect_input_error(with_extra("  transient: {t_end: 1}\n"), 19, "analysis.transient",
                      "not implemented yet");
   expect_input_error(with_extra("  formulation: sead\n"), 19, "analysis.formulation",
@@ -491,6 +494,39 @@ TEST(ReaderTest, EditDistance) {
   EXPECT_EQ(edit_distance("", "abc"), 3);
   EXPECT_EQ(edit_distance("section", "section"), 0);
   EXPECT_EQ(edit_distance("roh", "rho"), 1);  // a transposition counts once
+}
+
+}  // namespace
+}  // namespace pkmfe
+
+namespace pkmfe {
+namespace {
+
+// A family file: parameters applied, pose read, the Model built there, sweep grid read; bad
+// parameter names and values are named with their line.
+TEST(ReaderFamilyTest, ReadsAFamilyFile) {
+  const std::string yaml =
+      "pkmfe: 1\n"
+      "family: schonflies_4leg\n"
+      "parameters: {arm_elements: 2}\n"
+      "pose: {position: [0.05, 0, -0.7], rotation_z: 0.1}\n"
+      "analysis: {static: {loads: [fx_1000N]}, modal: {modes: 4}}\n"
+      "sweep: {x: [-0.1, 0.1, 0.05], z: [-0.75, -0.65, 0.05]}\n";
+  const ModelFile f = read_model_string(yaml, "fam.yaml");
+  ASSERT_TRUE(f.family.has_value());
+  EXPECT_EQ(f.family->family->parameter("arm_elements"), 2.0);
+  EXPECT_NEAR(f.family->pose.rotation_z(), 0.1, 1e-15);
+  EXPECT_TRUE(f.family->has_sweep);
+  EXPECT_EQ(f.family->sweep.size(), 5 * 1 * 3);
+  // The model is the family's at that pose.
+  const Model direct = f.family->family->build(f.family->pose);
+  EXPECT_EQ(f.model.nodes().size(), direct.nodes().size());
+  EXPECT_EQ(f.analysis.static_loads, std::vector<std::string>{"fx_1000N"});
+  expect_input_error("pkmfe: 1\nfamily: stewart_6ups\nparameters: {leg_stifness: 1}\n", 3,
+                     "parameters.leg_stifness", "unknown parameter");
+  expect_input_error("pkmfe: 1\nfamily: nope\n", 2, "family", "nope");
+  expect_input_error("pkmfe: 1\nfamily: schonflies_4leg\npose: {position: [0, 0, 5]}\n", 3,
+                     "pose", "unreachable");
 }
 
 }  // namespace
