@@ -16,6 +16,20 @@ if ! command -v "$cxx" >/dev/null; then
   exit 1
 fi
 mkdir -p "$out/obj" "$out/corpus" "$out/seeds" "$out/artifacts"
+# libFuzzer and the sanitizer runtimes come with libclang-rt-14-dev, which clang only
+# recommends: install it when missing (CI runs as root).
+probe() {
+  echo 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }' \
+    > "$out/probe.cpp"
+  "$cxx" -fsanitize=fuzzer,address,undefined "$out/probe.cpp" -o "$out/probe" 2>/dev/null
+}
+if ! probe; then
+  if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      libclang-rt-14-dev >/dev/null
+  fi
+  probe || { echo "fuzz.sh: $cxx cannot link -fsanitize=fuzzer (libclang-rt-14-dev?)" >&2; exit 1; }
+fi
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
        -fno-sanitize-recover=undefined -I. -isystem /usr/include/eigen3
        -isystem /usr/include/suitesparse)
@@ -26,7 +40,8 @@ pids=()
 for src in "${sources[@]}"; do
   obj="$out/obj/$(echo "$src" | tr / _).o"
   objects+=("$obj")
-  if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ]; then
+  if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ] ||
+     [ -n "$(find io models elements solver -name '*.hpp' -newer "$obj" -print -quit)" ]; then
     "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
     pids+=($!)
     # at most two compilers at a time
