@@ -33,8 +33,9 @@ fi
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
        -fno-sanitize-recover=undefined -I. -isystem /usr/include/eigen3
        -isystem /usr/include/suitesparse)
-sources=(io/model_reader.cpp io/sha256.cpp models/model.cpp elements/beam.cpp elements/joint.cpp
-         elements/material.cpp elements/section.cpp tests/fuzz/model_reader_fuzz.cpp)
+# The reader builds family models and validates sweep grids: it needs the whole library.
+sources=(io/model_reader.cpp io/sha256.cpp models/*.cpp elements/*.cpp solver/*.cpp
+         tests/fuzz/model_reader_fuzz.cpp)
 objects=()
 pids=()
 for src in "${sources[@]}"; do
@@ -49,7 +50,7 @@ for src in "${sources[@]}"; do
   fi
 done
 for p in "${pids[@]}"; do wait "$p"; done
-"$cxx" -fsanitize=fuzzer,address,undefined "${objects[@]}" -lyaml-cpp -o "$out/model_reader_fuzz"
+"$cxx" -fsanitize=fuzzer,address,undefined "${objects[@]}" -lyaml-cpp -lcholmod -lpthread -o "$out/model_reader_fuzz"
 
 cp examples/*.yaml tests/apps/bad/*.yaml "$out/seeds/"
 echo "fuzz.sh: running the model reader fuzzer for ${seconds} s"
