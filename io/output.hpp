@@ -15,4 +15,7 @@ void prepare_output_dir(const std::string& dir);
 /// Throws InputError("PATH: cannot write: reason") on failure (the temporary is removed).
 void write_file_atomic(const std::string& path, const std::string& contents);
 
+/// Escapes & < > " ' for XML text and attribute values (VTK files, SVG maps).
+std::string xml_escape(const std::string& s);
+
 }  // namespace pkmfe
