@@ -243,6 +243,22 @@ void bm_opsolve(benchmark::State& state, Case c) {
   set_common_counters(state, d);
 }
 
+/// Solves K x = b with `columns` right-hand sides in one call (CHOLMOD_A), reported per column:
+/// what a block eigensolver would pay per vector, against 1 column for a single-vector Lanczos.
+void bm_solve_block(benchmark::State& state, Case c, int columns) {
+  CaseData& d = data_for(c);
+  CholmodFactor& f = d.system->stiffness_factor();
+  const pkmfe::MatX B = pkmfe::MatX::Ones(d.system->K().rows(), columns);
+  const Stopwatch watch;
+  for (auto _ : state) {
+    const pkmfe::MatX X = f.solve(B);
+    benchmark::DoNotOptimize(X.data());
+  }
+  const Timing t = watch.per(state.iterations());
+  set_common_counters(state, d);
+  state.counters["ms_per_column"] = 1e3 * t.wall / columns;
+}
+
 /// (e) The 10 lowest modes by solve_modal (factorisation of K - sigma M on the kept analysis,
 /// Lanczos, missing-mode check, residuals, expansion), and (f) its ratio to the median numeric
 /// factorisation of K. The first call (symbolic analysis of K - sigma M) is not timed.
@@ -401,6 +417,8 @@ void register_all(const Settings& s) {
       tune(benchmark::RegisterBenchmark((k + "analyze").c_str(), bm_analyze, c));
       tune(benchmark::RegisterBenchmark((k + "factorize").c_str(), bm_factorize, c));
       tune(benchmark::RegisterBenchmark((k + "opsolve").c_str(), bm_opsolve, c));
+      tune(benchmark::RegisterBenchmark((k + "solve:1").c_str(), bm_solve_block, c, 1));
+      tune(benchmark::RegisterBenchmark((k + "solve:10").c_str(), bm_solve_block, c, 10));
       for (const ModalVariant& m : modal_variants())
         tune(benchmark::RegisterBenchmark((k + m.name).c_str(), bm_modal, c, m.options,
                                           m.shift_fraction));
