@@ -53,18 +53,15 @@ double shaft_hz(int n, double Jt, double Ip) {
   return (2.0 * n - 1.0) / (4.0 * kL) * std::sqrt(mat.G * Jt / (mat.rho * Ip));
 }
 
-TEST(TorsionShaft, CircularSection) {
-  const double d = 0.02, pi = validation::kPi;
-  Section s;
-  s.A = pi * d * d / 4.0;
-  s.Iy = s.Iz = pi * d * d * d * d / 64.0;
-  s.J = pi * d * d * d * d / 32.0;  // = Ip for a circle
+/// Solves the shaft and checks f1..f_kModes against the wave-equation frequencies (stiffness
+/// from the torsion constant J, inertia from the polar moment Iy + Iz), within 0.1%.
+void check_shaft(const Section& s, const std::string& case_name) {
   const ModalResult r = solve_shaft(s);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.frequencies_hz.size(), kModes);
   for (int n = 1; n <= kModes; ++n) {
     ReportRow row;
-    row.case_name = "fixed-free shaft, circular 20 mm, 100 el";
+    row.case_name = case_name;
     row.quantity = "f" + std::to_string(n) + " (Hz)";
     row.reference = shaft_hz(n, s.J, s.Iy + s.Iz);
     row.value = r.frequencies_hz(n - 1);
@@ -74,6 +71,15 @@ TEST(TorsionShaft, CircularSection) {
   }
 }
 
+TEST(TorsionShaft, CircularSection) {
+  const double d = 0.02, pi = validation::kPi;
+  Section s;
+  s.A = pi * d * d / 4.0;
+  s.Iy = s.Iz = pi * d * d * d * d / 64.0;
+  s.J = pi * d * d * d * d / 32.0;  // = Ip for a circle
+  check_shaft(s, "fixed-free shaft, circular 20 mm, 100 el");
+}
+
 // Square section: stiffness from the torsion constant Jt, inertia from the polar moment Ip.
 TEST(TorsionShaft, SquareSectionUsesThePolarMomentForInertia) {
   const double a = 0.02;
@@ -81,19 +87,7 @@ TEST(TorsionShaft, SquareSectionUsesThePolarMomentForInertia) {
   s.A = a * a;
   s.Iy = s.Iz = a * a * a * a / 12.0;
   s.J = 0.1406 * a * a * a * a;
-  const ModalResult r = solve_shaft(s);
-  ASSERT_TRUE(r.ok) << r.message;
-  ASSERT_EQ(r.frequencies_hz.size(), kModes);
-  for (int n = 1; n <= kModes; ++n) {
-    ReportRow row;
-    row.case_name = "fixed-free shaft, square 20 mm, 100 el";
-    row.quantity = "f" + std::to_string(n) + " (Hz)";
-    row.reference = shaft_hz(n, s.J, s.Iy + s.Iz);
-    row.value = r.frequencies_hz(n - 1);
-    row.tolerance = 1e-3;
-    row.source = validation::kShaft;
-    check(row);
-  }
+  check_shaft(s, "fixed-free shaft, square 20 mm, 100 el");
 }
 
 }  // namespace

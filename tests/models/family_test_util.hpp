@@ -1,10 +1,13 @@
 #pragma once
 /// Helpers shared by the family tests: matrix comparisons, platform twists of mobility modes,
 /// forward kinematics by Newton iteration on the family's own inverse kinematics.
+#include <gtest/gtest.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "models/family.hpp"
 #include "solver/analysis.hpp"
@@ -56,6 +59,33 @@ inline bool forward_kinematics(const Family& f, const VecX& q, const Pose& start
     x = f.displaced(x, J * dq);
   }
   return false;
+}
+
+/// Refill across poses: a System built at poses[0] and refilled at each other pose equals a
+/// fresh System there (K, M to 1e-9, no symbolic rebuild); a model moved with Family::update to
+/// poses[moved] has exactly the fresh model's node positions and refills to the same K.
+inline void expect_refill_matches_fresh_builds(const Family& f, const std::vector<Pose>& poses,
+                                               std::size_t moved_to) {
+  const Model first = f.build(poses[0]);
+  System sys(first);
+  std::vector<Model> models;
+  models.reserve(poses.size());
+  for (std::size_t k = 1; k < poses.size(); ++k) {
+    models.push_back(f.build(poses[k]));
+    sys.refill(models.back());
+    const System fresh(models.back());
+    EXPECT_LT(rel_diff(sys.K(), fresh.K()), 1e-9) << "pose " << k;
+    EXPECT_LT(rel_diff(sys.M(), fresh.M()), 1e-9) << "pose " << k;
+    EXPECT_EQ(sys.rebuilds(), 0);
+  }
+  Model moved = f.build(poses[0]);
+  f.update(moved, poses[moved_to]);
+  const Model target = f.build(poses[moved_to]);
+  for (std::size_t i = 0; i < target.nodes().size(); ++i)
+    EXPECT_EQ((moved.nodes()[i].x - target.nodes()[i].x).norm(), 0.0);
+  sys.refill(moved);
+  EXPECT_LT(rel_diff(sys.K(), System(target).K()), 1e-12);
+  EXPECT_EQ(sys.rebuilds(), 0);
 }
 
 }  // namespace pkmfe::testing

@@ -177,24 +177,7 @@ TEST(Schonflies, LockedOrElasticActuatorsGiveMobilityZero) {
 
 TEST(Schonflies, RefillAcrossPosesEqualsAFreshBuild) {
   Schonflies4Leg f;
-  const auto poses = interior_poses();
-  const Model first = f.build(poses[0]);
-  System sys(first);
-  std::vector<Model> models;
-  models.reserve(poses.size());
-  for (std::size_t k = 1; k < poses.size(); ++k) {
-    models.push_back(f.build(poses[k]));
-    sys.refill(models.back());
-    const System fresh(models.back());
-    EXPECT_LT(rel_diff(sys.K(), fresh.K()), 1e-9);
-    EXPECT_LT(rel_diff(sys.M(), fresh.M()), 1e-9);
-    EXPECT_EQ(sys.rebuilds(), 0);
-  }
-  Model moved = f.build(poses[0]);
-  f.update(moved, poses[3]);
-  sys.refill(moved);
-  EXPECT_LT(rel_diff(sys.K(), System(f.build(poses[3])).K()), 1e-12);
-  EXPECT_EQ(sys.rebuilds(), 0);
+  testing::expect_refill_matches_fresh_builds(f, interior_poses(), 3);
 }
 
 TEST(Schonflies, HomePoseStaticsModesAndCartesianStiffness) {

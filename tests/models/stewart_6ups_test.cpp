@@ -139,27 +139,7 @@ TEST(Stewart, LockedOrElasticActuatorsGiveMobilityZero) {
 // symbolic rebuild; update() moves a model to the pose build() gives.
 TEST(Stewart, RefillAcrossPosesEqualsAFreshBuild) {
   Stewart6Ups f;
-  const auto poses = interior_poses();
-  Model first = f.build(poses[0]);
-  System sys(first);
-  std::vector<Model> models;
-  models.reserve(poses.size());
-  for (std::size_t k = 1; k < poses.size(); ++k) {
-    models.push_back(f.build(poses[k]));
-    sys.refill(models.back());
-    const System fresh(models.back());
-    EXPECT_LT(rel_diff(sys.K(), fresh.K()), 1e-9);
-    EXPECT_LT(rel_diff(sys.M(), fresh.M()), 1e-9);
-    EXPECT_EQ(sys.rebuilds(), 0);
-  }
-  Model moved = f.build(poses[0]);
-  f.update(moved, poses[2]);
-  const Model target = f.build(poses[2]);
-  for (std::size_t i = 0; i < target.nodes().size(); ++i)
-    EXPECT_EQ((moved.nodes()[i].x - target.nodes()[i].x).norm(), 0.0);
-  sys.refill(moved);
-  EXPECT_LT(rel_diff(sys.K(), System(target).K()), 1e-12);
-  EXPECT_EQ(sys.rebuilds(), 0);
+  testing::expect_refill_matches_fresh_builds(f, interior_poses(), 2);
 }
 
 TEST(Stewart, HomePoseStaticsModesAndCartesianStiffness) {
