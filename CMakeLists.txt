@@ -32,24 +32,54 @@ add_library(pkmfe_warnings INTERFACE)
 target_compile_options(pkmfe_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${PKMFE_WERROR}>:-Werror>)
 
-# ---- the library ------------------------------------------------------------------------------
-file(GLOB PKMFE_SOURCES CONFIGURE_DEPENDS
+# ---- the libraries ----------------------------------------------------------------------------
+# The source folders stay at the root; the code includes its own headers with the project
+# prefix (<pkmfe/solver/system.hpp>), exactly as an installed consumer does. In the build tree
+# that prefix is a directory whose `pkmfe` entry is a link to the source root; the generated
+# version header lives in a second include directory under the same prefix.
+set(PKMFE_BUILD_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
+set(PKMFE_GENERATED_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+file(MAKE_DIRECTORY ${PKMFE_BUILD_INCLUDE} ${PKMFE_GENERATED_INCLUDE}/pkmfe)
+if(NOT EXISTS ${PKMFE_BUILD_INCLUDE}/pkmfe)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${PKMFE_BUILD_INCLUDE}/pkmfe SYMBOLIC)
+endif()
+configure_file(cmake/version.hpp.in ${PKMFE_GENERATED_INCLUDE}/pkmfe/version.hpp @ONLY)
+
+# pkmfe::core: elements, models, solver, studies (Eigen in its headers; CHOLMOD, Spectra and
+# SUNDIALS behind them).
+file(GLOB_RECURSE PKMFE_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/elements/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
-add_library(pkmfe ${PKMFE_SOURCES})
-add_library(pkmfe::pkmfe ALIAS pkmfe)
-target_include_directories(pkmfe PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pkmfe>)
-target_link_libraries(pkmfe PUBLIC Eigen3::Eigen CHOLMOD::CHOLMOD Spectra::Spectra Threads::Threads
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG SUNDIALS::ida_shared
+     ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/studies/*.cpp)
+add_library(pkmfe_core ${PKMFE_CORE_SOURCES})
+add_library(pkmfe::core ALIAS pkmfe_core)
+target_include_directories(pkmfe_core PUBLIC
+  $<BUILD_INTERFACE:${PKMFE_BUILD_INCLUDE}>
+  $<BUILD_INTERFACE:${PKMFE_GENERATED_INCLUDE}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pkmfe_core PUBLIC Eigen3::Eigen Threads::Threads
+                      PRIVATE CHOLMOD::CHOLMOD Spectra::Spectra SUNDIALS::ida_shared
                               SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                               $<BUILD_INTERFACE:pkmfe_warnings>)
-set_target_properties(pkmfe PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME pkmfe)
-configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pkmfe_version.hpp @ONLY)
+set_target_properties(pkmfe_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core
+                      OUTPUT_NAME pkmfe_core)
+
+# pkmfe::io: model files in, results out, the pipelines of the commands (yaml-cpp, JSON, PNG).
+file(GLOB_RECURSE PKMFE_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+add_library(pkmfe_io ${PKMFE_IO_SOURCES})
+add_library(pkmfe::io ALIAS pkmfe_io)
+target_link_libraries(pkmfe_io PUBLIC pkmfe_core
+                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG
+                              $<BUILD_INTERFACE:pkmfe_warnings>)
+set_target_properties(pkmfe_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io
+                      OUTPUT_NAME pkmfe_io)
+
+# pkmfe::pkmfe: both.
+add_library(pkmfe INTERFACE)
+add_library(pkmfe::pkmfe ALIAS pkmfe)
+target_link_libraries(pkmfe INTERFACE pkmfe_core pkmfe_io)
+set_target_properties(pkmfe PROPERTIES EXPORT_NAME pkmfe)
 
 # ---- the command ------------------------------------------------------------------------------
 if(PKMFE_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
@@ -69,13 +99,13 @@ if(PKMFE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt
 endif()
 
 # ---- install and package config ---------------------------------------------------------------
-foreach(dir elements solver models io)
+foreach(dir elements solver models studies io)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pkmfe/${dir}
-          FILES_MATCHING PATTERN "*.hpp")
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
 endforeach()
-install(FILES pkmfe.hpp ${CMAKE_CURRENT_BINARY_DIR}/generated/pkmfe_version.hpp
+install(FILES pkmfe.hpp ${PKMFE_GENERATED_INCLUDE}/pkmfe/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pkmfe)
-install(TARGETS pkmfe EXPORT pkmfeTargets
+install(TARGETS pkmfe_core pkmfe_io pkmfe EXPORT pkmfeTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,17 +1,17 @@
 #pragma once
 /// \file pkmfe.hpp
 /// Umbrella header of pkmfe: elements, the Model, the System and its analyses, model files.
-#include "elements/beam.hpp"
-#include "elements/error.hpp"
-#include "elements/joint.hpp"
-#include "elements/material.hpp"
-#include "elements/rigid_body.hpp"
-#include "elements/section.hpp"
-#include "elements/types.hpp"
-#include "io/model_reader.hpp"
-#include "models/model.hpp"
-#include "pkmfe_version.hpp"
-#include "solver/analysis.hpp"
-#include "solver/cholmod_factor.hpp"
-#include "solver/eigen_solver.hpp"
-#include "solver/system.hpp"
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/joint.hpp>
+#include <pkmfe/elements/material.hpp>
+#include <pkmfe/elements/rigid_body.hpp>
+#include <pkmfe/elements/section.hpp>
+#include <pkmfe/elements/types.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/version.hpp>

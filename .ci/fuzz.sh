@@ -30,11 +30,19 @@ if ! probe; then
   fi
   probe || { echo "fuzz.sh: $cxx cannot link -fsanitize=fuzzer (libclang-rt-14-dev?)" >&2; exit 1; }
 fi
+# The code includes its headers as <pkmfe/...>: a prefix directory whose pkmfe entry is the
+# source root, and the version header generated beside it (as CMake does).
+mkdir -p "$out/include" "$out/generated/pkmfe"
+[ -e "$out/include/pkmfe" ] || ln -s "$PWD" "$out/include/pkmfe"
+version=$(sed -n 's/^project(pkmfe VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
+sed "s/@PROJECT_VERSION@/$version/g" cmake/version.hpp.in > "$out/generated/pkmfe/version.hpp.new"
+cmp -s "$out/generated/pkmfe/version.hpp.new" "$out/generated/pkmfe/version.hpp" ||
+  mv "$out/generated/pkmfe/version.hpp.new" "$out/generated/pkmfe/version.hpp"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
-       -fno-sanitize-recover=undefined -I. -isystem /usr/include/eigen3
+       -fno-sanitize-recover=undefined -I"$out/include" -I"$out/generated" -isystem /usr/include/eigen3
        -isystem /usr/include/suitesparse)
 # The reader builds family models and validates sweep grids: it needs the whole library.
-sources=(io/model_reader.cpp io/sha256.cpp io/trajectory_yaml.cpp models/*.cpp elements/*.cpp solver/*.cpp
+sources=(io/input/*.cpp models/*.cpp elements/*.cpp solver/*.cpp studies/*.cpp
          tests/fuzz/model_reader_fuzz.cpp)
 objects=()
 pids=()
@@ -42,7 +50,7 @@ for src in "${sources[@]}"; do
   obj="$out/obj/$(echo "$src" | tr / _).o"
   objects+=("$obj")
   if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ] ||
-     [ -n "$(find io models elements solver -name '*.hpp' -newer "$obj" -print -quit)" ]; then
+     [ -n "$(find io models elements solver studies -name '*.hpp' -newer "$obj" -print -quit)" ]; then
     "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
     pids+=($!)
     # at most two compilers at a time

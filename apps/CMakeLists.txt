@@ -1,4 +1,4 @@
-# The pkmfe command: a thin CLI11 front end over the library's io/run.hpp pipeline.
+# The pkmfe command: a thin CLI11 front end over the library's io/pipelines (solve, simulate, sweep).
 find_package(CLI11 2 CONFIG REQUIRED)
 
 add_executable(pkmfe_cli main.cpp)

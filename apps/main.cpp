@@ -11,23 +11,22 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/results_csv.hpp>
+#include <pkmfe/io/output/results_json.hpp>
+#include <pkmfe/io/output/sweep_output.hpp>
+#include <pkmfe/io/output/transient_output.hpp>
+#include <pkmfe/io/output/vtk.hpp>
+#include <pkmfe/io/pipelines/simulate.hpp>
+#include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/io/pipelines/sweep_partial.hpp>
+#include <pkmfe/studies/sweep.hpp>
+#include <pkmfe/version.hpp>
 #include <string>
 #include <system_error>
 #include <vector>
-
-#include "elements/error.hpp"
-#include "io/model_reader.hpp"
-#include "io/output.hpp"
-#include "io/results_csv.hpp"
-#include "io/results_json.hpp"
-#include "io/run.hpp"
-#include "io/simulate.hpp"
-#include "io/sweep_output.hpp"
-#include "io/sweep_partial.hpp"
-#include "io/transient_output.hpp"
-#include "io/vtk.hpp"
-#include "pkmfe_version.hpp"
-#include "solver/sweep.hpp"
 
 namespace {
 

@@ -4,7 +4,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(pkmfe_bench_frame bench_frame.cpp)
 target_include_directories(pkmfe_bench_frame PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(pkmfe_bench_frame PRIVATE pkmfe::pkmfe benchmark::benchmark pkmfe_warnings)
+target_link_libraries(pkmfe_bench_frame PRIVATE pkmfe::pkmfe CHOLMOD::CHOLMOD benchmark::benchmark
+                      pkmfe_warnings)
 
 # Smallest size, one iteration per stage: a few hundred milliseconds.
 add_test(NAME bench_frame_smoke

@@ -30,18 +30,17 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/studies/sweep.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "io/model_reader.hpp"
-#include "models/family.hpp"
-#include "solver/analysis.hpp"
-#include "solver/cholmod_factor.hpp"
-#include "solver/eigen_solver.hpp"
-#include "solver/sweep.hpp"
-#include "solver/system.hpp"
 
 #ifndef PKMFE_SOURCE_DIR
 #error "PKMFE_SOURCE_DIR must point at the source tree (examples/schonflies_sweep.yaml)"

@@ -21,6 +21,10 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/system.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -28,10 +32,6 @@
 #include <vector>
 
 #include "bench/frame_model.hpp"
-#include "solver/analysis.hpp"
-#include "solver/cholmod_factor.hpp"
-#include "solver/eigen_solver.hpp"
-#include "solver/system.hpp"
 
 namespace {
 

@@ -12,16 +12,15 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/models/trajectory.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/solver/transient.hpp>
+#include <pkmfe/studies/trajectory_response.hpp>
 #include <string>
 #include <vector>
-
-#include "models/family.hpp"
-#include "models/trajectory.hpp"
-#include "solver/analysis.hpp"
-#include "solver/cholmod_factor.hpp"
-#include "solver/system.hpp"
-#include "solver/trajectory_response.hpp"
-#include "solver/transient.hpp"
 
 namespace {
 

@@ -14,9 +14,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <pkmfe/models/model.hpp>
 #include <string>
-
-#include "models/model.hpp"
 
 namespace pkmfe::bench {
 

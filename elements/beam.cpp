@@ -1,10 +1,8 @@
-#include "elements/beam.hpp"
-
 #include <Eigen/Geometry>
 #include <cmath>
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/elements/error.hpp>
 #include <sstream>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 
@@ -180,10 +178,9 @@ Mat12 beam_stiffness_local(double L, const Section& s, const Material& m, BeamTh
 /// lumped: Ch.5 eqs 35-36 — each end node carries half the mass m = rho A L in each translation
 /// and the mass dyad's inertia of its half-beam about the half's own centre of mass (eq 35 is a
 /// dyad about the centre of mass; the offset to the node is what a diagonal matrix cannot hold):
-/// rho Ip L/2 about x (Ip = Iy + Iz), rho A (L/2)^3 / 12 + rho Iy L/2 about y, rho A (L/2)^3 / 12 + rho Iz L/2
-/// about z. (The inertia about the node, (L/2)^3/3, over-weights the rotations fourfold and
-/// slows convergence.)
-/// lumped_translational: the same translations, no rotational inertia.
+/// rho Ip L/2 about x (Ip = Iy + Iz), rho A (L/2)^3 / 12 + rho Iy L/2 about y, rho A (L/2)^3 / 12 +
+/// rho Iz L/2 about z. (The inertia about the node, (L/2)^3/3, over-weights the rotations fourfold
+/// and slows convergence.) lumped_translational: the same translations, no rotational inertia.
 Mat12 beam_mass_local(double L, const Section& s, const Material& m, MassModel mass,
                       BeamTheory theory) {
   check_length(L);

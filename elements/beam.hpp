@@ -12,12 +12,13 @@
 /// shared/seed/NOTES.md), optionally with Timoshenko shear flexibility (Przemieniecki eq 5.139,
 /// Phi_y = 12 E Iz / (G Asy L^2), Phi_z = 12 E Iy / (G Asz L^2)).
 /// Mass: consistent (Przemieniecki eq 11.41 with rotary inertia rho*Iy, rho*Iz per length and
-/// polar inertia rho*Ip*L/3, L/6 with Ip = Iy + Iz (the torsion constant J is for stiffness only); Timoshenko: eq 11.53 with the shear terms), or lumped (Ch.5
-/// eqs 35-36: half the mass to each end node, with the rotary inertia of each half-beam about its
-/// own centre of mass), or lumped translational (half the mass, massless rotations).
-#include "elements/material.hpp"
-#include "elements/section.hpp"
-#include "elements/types.hpp"
+/// polar inertia rho*Ip*L/3, L/6 with Ip = Iy + Iz (the torsion constant J is for stiffness only);
+/// Timoshenko: eq 11.53 with the shear terms), or lumped (Ch.5 eqs 35-36: half the mass to each end
+/// node, with the rotary inertia of each half-beam about its own centre of mass), or lumped
+/// translational (half the mass, massless rotations).
+#include <pkmfe/elements/material.hpp>
+#include <pkmfe/elements/section.hpp>
+#include <pkmfe/elements/types.hpp>
 
 namespace pkmfe {
 

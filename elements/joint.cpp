@@ -1,9 +1,7 @@
-#include "elements/joint.hpp"
-
 #include <Eigen/Geometry>
 #include <cmath>
-
-#include "elements/error.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/joint.hpp>
 
 namespace pkmfe {
 
@@ -14,10 +12,10 @@ struct TypeName {
   const char* name;
 };
 constexpr TypeName kNames[] = {
-    {JointType::fixed, "fixed"},           {JointType::revolute, "revolute"},
-    {JointType::prismatic, "prismatic"},   {JointType::cylindrical, "cylindrical"},
-    {JointType::universal, "universal"},   {JointType::spherical, "spherical"},
-    {JointType::planar, "planar"},         {JointType::flexure, "flexure"},
+    {JointType::fixed, "fixed"},         {JointType::revolute, "revolute"},
+    {JointType::prismatic, "prismatic"}, {JointType::cylindrical, "cylindrical"},
+    {JointType::universal, "universal"}, {JointType::spherical, "spherical"},
+    {JointType::planar, "planar"},       {JointType::flexure, "flexure"},
 };
 
 Vec3 unit_axis(const Vec3& a, const std::string& context) {

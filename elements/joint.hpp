@@ -5,14 +5,22 @@
 /// H is 6 x m, m the number of free joint coordinates theta. Columns are unit twists at the
 /// joint point (translation part first): a revolute about n is [0; n], a prismatic along n is
 /// [n; 0]. All axes are in global coordinates.
+#include <pkmfe/elements/types.hpp>
 #include <string>
 #include <vector>
 
-#include "elements/types.hpp"
-
 namespace pkmfe {
 
-enum class JointType { fixed, revolute, prismatic, cylindrical, universal, spherical, planar, flexure };
+enum class JointType {
+  fixed,
+  revolute,
+  prismatic,
+  cylindrical,
+  universal,
+  spherical,
+  planar,
+  flexure
+};
 
 /// Name used in model files ("revolute", ...).
 const char* to_string(JointType type);

@@ -1,9 +1,7 @@
-#include "elements/material.hpp"
-
 #include <cmath>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/material.hpp>
 #include <sstream>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// \file rigid_body.hpp
 /// Rigid-body kinematic map and mass dyad.
-#include "elements/types.hpp"
+#include <pkmfe/elements/types.hpp>
 
 namespace pkmfe {
 
@@ -26,8 +26,7 @@ inline Mat6 mass_dyad(double m, const Mat3& Ic) {
 
 /// Inertia tensor from [Ixx Iyy Izz Ixy Ixz Iyz] (products with the sign convention
 /// I = [[Ixx Ixy Ixz], [Ixy Iyy Iyz], [Ixz Iyz Izz]]).
-inline Mat3 inertia_tensor(double Ixx, double Iyy, double Izz, double Ixy, double Ixz,
-                           double Iyz) {
+inline Mat3 inertia_tensor(double Ixx, double Iyy, double Izz, double Ixy, double Ixz, double Iyz) {
   Mat3 I;
   I << Ixx, Ixy, Ixz, Ixy, Iyy, Iyz, Ixz, Iyz, Izz;
   return I;

@@ -1,10 +1,8 @@
-#include "elements/section.hpp"
-
 #include <algorithm>
 #include <cmath>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/section.hpp>
 #include <sstream>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 

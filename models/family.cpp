@@ -1,13 +1,11 @@
-#include "models/family.hpp"
-
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
-
-#include "elements/error.hpp"
-#include "models/schonflies_4leg.hpp"
-#include "models/stewart_6ups.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/models/schonflies_4leg.hpp>
+#include <pkmfe/models/stewart_6ups.hpp>
 
 namespace pkmfe {
 

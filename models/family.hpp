@@ -9,11 +9,10 @@
 /// family moves in a subspace of dimension dof() described by its task coordinates (Stewart:
 /// all six; Schoenflies: vx vy vz wz); task_basis() maps task rates to the 6-twist.
 #include <memory>
+#include <pkmfe/elements/types.hpp>
+#include <pkmfe/models/model.hpp>
 #include <string>
 #include <vector>
-
-#include "elements/types.hpp"
-#include "models/model.hpp"
 
 namespace pkmfe {
 

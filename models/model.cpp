@@ -1,9 +1,7 @@
-#include "models/model.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <cmath>
-
-#include "elements/error.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/model.hpp>
 
 namespace pkmfe {
 
@@ -85,7 +83,8 @@ int Model::add_beam(const std::string& beam_name, int node_a, int node_b, const 
 int Model::add_rigid_body(const RigidBody& body) {
   const std::string ctx = "rigid body " + quoted(body.name);
   if (body.name.empty()) throw InputError("rigid body with an empty name");
-  if (body_index_.count(body.name)) throw InputError("duplicate rigid body name " + quoted(body.name));
+  if (body_index_.count(body.name))
+    throw InputError("duplicate rigid body name " + quoted(body.name));
   check_finite(body.com, ctx + ": com");
   check_inertia(body.mass, body.inertia, ctx);
   const int id = static_cast<int>(bodies_.size());
@@ -105,7 +104,8 @@ int Model::add_rigid_body(const RigidBody& body) {
 int Model::add_joint(const Joint& joint) {
   const std::string ctx = "joint " + quoted(joint.name);
   if (joint.name.empty()) throw InputError("joint with an empty name");
-  if (joint_index_.count(joint.name)) throw InputError("duplicate joint name " + quoted(joint.name));
+  if (joint_index_.count(joint.name))
+    throw InputError("duplicate joint name " + quoted(joint.name));
   const int n_nodes = static_cast<int>(nodes_.size());
   if (joint.node_a < 0 || joint.node_a >= n_nodes || joint.node_b < 0 || joint.node_b >= n_nodes)
     throw InputError(ctx + ": node index out of range");
@@ -137,7 +137,8 @@ int Model::add_joint(const Joint& joint) {
                        " needs a positive actuator stiffness");
   if (joint.stiffness.size() != 0) {
     if (joint.stiffness.rows() != m || joint.stiffness.cols() != m)
-      throw InputError(ctx + ": stiffness must be " + std::to_string(m) + " x " + std::to_string(m));
+      throw InputError(ctx + ": stiffness must be " + std::to_string(m) + " x " +
+                       std::to_string(m));
     if (!joint.stiffness.allFinite()) throw InputError(ctx + ": stiffness is not finite");
     if ((joint.stiffness - joint.stiffness.transpose()).norm() >
         1e-12 * (1.0 + joint.stiffness.norm()))
@@ -158,7 +159,8 @@ int Model::add_joint(const Joint& joint) {
 
 int Model::add_spring(const Spring& spring) {
   const std::string ctx = "spring " + quoted(spring.name);
-  if (spring_index_.count(spring.name)) throw InputError("duplicate spring name " + quoted(spring.name));
+  if (spring_index_.count(spring.name))
+    throw InputError("duplicate spring name " + quoted(spring.name));
   const int n_nodes = static_cast<int>(nodes_.size());
   if (spring.node_a < 0 || spring.node_a >= n_nodes || spring.node_b < -1 ||
       spring.node_b >= n_nodes || spring.node_a == spring.node_b)
@@ -176,8 +178,7 @@ void Model::add_support(int node, const std::array<bool, 6>& fixed) {
   if (node < 0 || node >= static_cast<int>(nodes_.size()))
     throw InputError("support: node index out of range");
   for (const auto& s : supports_)
-    if (s.node == node)
-      throw InputError("duplicate support on node " + quoted(nodes_[node].name));
+    if (s.node == node) throw InputError("duplicate support on node " + quoted(nodes_[node].name));
   supports_.push_back({node, fixed});
 }
 
@@ -196,7 +197,8 @@ int Model::add_load_case(const LoadCase& load_case) {
   for (const auto& l : load_case.loads) {
     const int n = l.target.kind == DofOwner::Kind::node ? static_cast<int>(nodes_.size())
                                                         : static_cast<int>(bodies_.size());
-    if (l.target.index < 0 || l.target.index >= n) throw InputError(ctx + ": load target out of range");
+    if (l.target.index < 0 || l.target.index >= n)
+      throw InputError(ctx + ": load target out of range");
     check_finite(l.F, ctx + ": force");
     check_finite(l.M, ctx + ": moment");
   }

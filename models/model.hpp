@@ -9,15 +9,14 @@
 /// named "<beam>.<k>", k = 1 .. elements-1.
 #include <array>
 #include <optional>
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/elements/joint.hpp>
+#include <pkmfe/elements/material.hpp>
+#include <pkmfe/elements/section.hpp>
+#include <pkmfe/elements/types.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
-
-#include "elements/beam.hpp"
-#include "elements/joint.hpp"
-#include "elements/material.hpp"
-#include "elements/section.hpp"
-#include "elements/types.hpp"
 
 namespace pkmfe {
 
@@ -42,10 +41,10 @@ struct BeamElement {
 /// the ground: its reference is restrained.
 struct RigidBody {
   std::string name;
-  double mass = 0.0;                 ///< kg (0 allowed: a massless rigid connector)
-  Vec3 com = Vec3::Zero();           ///< m
-  Mat3 inertia = Mat3::Zero();       ///< kg m^2 about the centre of mass, global axes
-  std::vector<int> nodes;            ///< attached nodes
+  double mass = 0.0;            ///< kg (0 allowed: a massless rigid connector)
+  Vec3 com = Vec3::Zero();      ///< m
+  Mat3 inertia = Mat3::Zero();  ///< kg m^2 about the centre of mass, global axes
+  std::vector<int> nodes;       ///< attached nodes
   bool fixed = false;
 };
 
@@ -66,7 +65,7 @@ struct Joint {
   std::string name;
   JointType type = JointType::spherical;
   int node_a = -1, node_b = -1;
-  std::vector<Vec3> axes;  ///< as required by the type (joint_axis_count)
+  std::vector<Vec3> axes;     ///< as required by the type (joint_axis_count)
   bool flexure_real = false;  ///< flexure with H = I6 and a 6x6 stiffness
   /// Actuation of each free coordinate (size m, or empty = all passive).
   std::vector<Actuation> actuation;
@@ -130,8 +129,7 @@ class Model {
   /// nodes "<name>.<k>"). Validates section, material and length. Returns the index of the first
   /// element.
   int add_beam(const std::string& name, int node_a, int node_b, const Section& section,
-               const Material& material, int elements = 1,
-               const BeamOrientation& orientation = {});
+               const Material& material, int elements = 1, const BeamOrientation& orientation = {});
   int add_rigid_body(const RigidBody& body);
   /// Adds a joint. Validates coincident nodes (|xa - xb| <= 1e-9 (1 + |xa|)), axes, actuation
   /// size and stiffness size (m x m, symmetric positive semi-definite).

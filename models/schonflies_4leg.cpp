@@ -1,10 +1,8 @@
-#include "models/schonflies_4leg.hpp"
-
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
-
-#include "elements/error.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/schonflies_4leg.hpp>
 
 namespace pkmfe {
 

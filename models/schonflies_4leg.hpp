@@ -36,7 +36,7 @@
 ///   Y = l2 sin(alpha), and with rho = l2 cos(alpha) a planar 2R chain
 ///   X = l1 cos q - rho sin phi, -Z = l1 sin q + rho cos phi,
 /// solved by the circle intersection with the elbow-out branch (parameter `branch`).
-#include "models/family.hpp"
+#include <pkmfe/models/family.hpp>
 
 namespace pkmfe {
 

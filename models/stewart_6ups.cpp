@@ -1,9 +1,7 @@
-#include "models/stewart_6ups.hpp"
-
 #include <cmath>
 #include <limits>
-
-#include "elements/error.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/stewart_6ups.hpp>
 
 namespace pkmfe {
 

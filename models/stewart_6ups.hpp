@@ -16,7 +16,7 @@
 /// coordinate is the extension (upper relative to lower). The lower tube has the fixed length
 /// lower_tube_length from the U centre to the P joint; the upper tube takes up the rest of the
 /// leg length. See docs/families.md for the parameter table.
-#include "models/family.hpp"
+#include <pkmfe/models/family.hpp>
 
 namespace pkmfe {
 

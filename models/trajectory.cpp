@@ -1,11 +1,9 @@
-#include "models/trajectory.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/trajectory.hpp>
 #include <vector>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 

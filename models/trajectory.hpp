@@ -16,10 +16,9 @@
 /// 3.0); Kane's transition function is Ch.10 eq 6 of that book; the butterfly is Ch.1 eqs 57-58.
 #include <memory>
 #include <optional>
+#include <pkmfe/elements/types.hpp>
+#include <pkmfe/models/family.hpp>
 #include <string>
-
-#include "elements/types.hpp"
-#include "models/family.hpp"
 
 namespace pkmfe {
 

@@ -1,5 +1,3 @@
-#include "solver/analysis.hpp"
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -8,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-
-#include "elements/error.hpp"
-#include "solver/system_impl.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/detail/system_impl.hpp>
 
 namespace pkmfe {
 

@@ -2,11 +2,10 @@
 /// \file analysis.hpp
 /// Analyses on a System: mobility, statics, Cartesian stiffness, natural frequencies.
 /// Numerical outcomes are reported through `ok` and `message`; nothing here prints or exits.
+#include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/system.hpp>
 #include <string>
 #include <vector>
-
-#include "solver/eigen_solver.hpp"
-#include "solver/system.hpp"
 
 namespace pkmfe {
 

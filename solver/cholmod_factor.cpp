@@ -10,18 +10,16 @@
 /// - Solves go through cholmod_solve2 with persistent X/Y/E workspace.
 /// - CHOLMOD never prints (Common->print = 0); its messages are recorded by an error handler
 ///   into thread-local storage and attached to the exceptions we throw.
-#include "solver/cholmod_factor.hpp"
-
 #include <cholmod.h>
 
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 

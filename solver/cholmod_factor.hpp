@@ -16,8 +16,7 @@
 /// members mutate that workspace, so one object must not be shared by concurrent callers.
 /// A moved-from object is empty (analyzed() false) and usable again, with the same Kind.
 #include <memory>
-
-#include "elements/types.hpp"
+#include <pkmfe/elements/types.hpp>
 
 namespace pkmfe {
 

@@ -6,8 +6,6 @@
 /// phi = P' L^{-T} y. S is symmetric positive semi-definite even for a semi-definite M; its
 /// zero eigenvalues are the infinite eigenvalues of massless directions, which are the smallest
 /// nu and so never among the wanted (largest nu, lowest lambda) ones.
-#include "solver/eigen_solver.hpp"
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -15,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <pkmfe/solver/eigen_solver.hpp>
 #include <random>
 #include <sstream>
 #include <string>
@@ -31,7 +30,7 @@
 #pragma GCC diagnostic pop
 #endif
 
-#include "solver/cholmod_factor.hpp"
+#include <pkmfe/solver/cholmod_factor.hpp>
 
 namespace pkmfe {
 

@@ -8,9 +8,8 @@
 /// S = L^{-1} P M P' L^{-T}, where P (K - sigma M) P' = L L' is a CHOLMOD factorisation; its
 /// eigenvalues are nu = 1/(lambda - sigma) and phi = P' L^{-T} y. Dense path: the same
 /// transformation with Eigen's LLT and SelfAdjointEigenSolver (all eigenpairs).
+#include <pkmfe/elements/types.hpp>
 #include <string>
-
-#include "elements/types.hpp"
 
 namespace pkmfe {
 

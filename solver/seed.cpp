@@ -20,9 +20,8 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
-
-#include "elements/error.hpp"
-#include "solver/system_impl.hpp"
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/detail/system_impl.hpp>
 
 namespace pkmfe::detail {
 

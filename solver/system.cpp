@@ -1,13 +1,11 @@
-#include "solver/system.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/rigid_body.hpp>
+#include <pkmfe/solver/detail/system_impl.hpp>
+#include <pkmfe/solver/system.hpp>
 #include <utility>
-
-#include "elements/error.hpp"
-#include "elements/rigid_body.hpp"
-#include "solver/system_impl.hpp"
 
 namespace pkmfe {
 

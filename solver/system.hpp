@@ -14,12 +14,11 @@
 /// Build once per structure; refill() for new numbers (a new pose, new section properties) with
 /// the same topology reuses the DOF map, the pivot sequence, the patterns and the scatter map.
 #include <memory>
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
 #include <string>
 #include <vector>
-
-#include "elements/beam.hpp"
-#include "models/model.hpp"
-#include "solver/cholmod_factor.hpp"
 
 namespace pkmfe {
 

@@ -2,8 +2,6 @@
 /// Time integration of M z'' + C z' + K z = f(t): IDA and CVODE (SUNDIALS 6.4) with a
 /// matrix-embedded SUNLinearSolver on CHOLMOD, and modal superposition with exact oscillator
 /// steps. See transient.hpp for the formulation.
-#include "solver/transient.hpp"
-
 #include <cvode/cvode.h>
 #include <ida/ida.h>
 #include <nvector/nvector_serial.h>
@@ -16,13 +14,13 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/detail/transient_detail.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/solver/transient.hpp>
 #include <sstream>
-
-#include "elements/error.hpp"
-#include "solver/cholmod_factor.hpp"
-#include "solver/eigen_solver.hpp"
-#include "solver/system.hpp"
-#include "solver/transient_detail.hpp"
 
 namespace pkmfe {
 

@@ -21,10 +21,9 @@
 /// integrators stop exactly at every time where a history jumps or kinks (step start, ramp end,
 /// impulse ends, table rows) and restart there, so discontinuities are resolved, not smeared.
 #include <functional>
+#include <pkmfe/elements/types.hpp>
 #include <string>
 #include <vector>
-
-#include "elements/types.hpp"
 
 namespace pkmfe {
 

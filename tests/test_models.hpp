@@ -1,8 +1,7 @@
 #pragma once
 /// Small model builders shared by the tests (no stored results: geometry and properties only).
+#include <pkmfe/models/model.hpp>
 #include <string>
-
-#include "models/model.hpp"
 
 namespace pkmfe::testing {
 

@@ -14,10 +14,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/elements/error.hpp>
 #include <sstream>
-
-#include "elements/beam.hpp"
-#include "elements/error.hpp"
 
 namespace pkmfe::validation {
 

@@ -10,10 +10,9 @@
 /// silently ignores).
 #include <map>
 #include <optional>
+#include <pkmfe/models/model.hpp>
 #include <string>
 #include <vector>
-
-#include "models/model.hpp"
 
 namespace pkmfe::validation {
 

@@ -27,13 +27,13 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <string>
 #include <vector>
 
 #include "calculix.hpp"
-#include "models/model.hpp"
 #include "report.hpp"
-#include "solver/analysis.hpp"
 
 namespace pkmfe {
 namespace {

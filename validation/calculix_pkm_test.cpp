@@ -28,15 +28,15 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "calculix.hpp"
-#include "models/family.hpp"
-#include "models/model.hpp"
 #include "report.hpp"
-#include "solver/analysis.hpp"
 
 namespace pkmfe {
 namespace {

@@ -9,14 +9,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <random>
 #include <set>
 #include <string>
 #include <utility>
 
-#include "models/model.hpp"
 #include "report.hpp"
-#include "solver/analysis.hpp"
 
 namespace pkmfe {
 namespace {

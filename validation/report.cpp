@@ -9,9 +9,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
+#include <pkmfe/version.hpp>
 #include <sstream>
-
-#include "pkmfe_version.hpp"
 
 namespace pkmfe::validation {
 

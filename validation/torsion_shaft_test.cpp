@@ -14,11 +14,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <string>
 
-#include "models/model.hpp"
 #include "report.hpp"
-#include "solver/analysis.hpp"
 
 namespace pkmfe {
 namespace {

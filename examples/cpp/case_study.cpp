@@ -11,10 +11,9 @@
 /// chapter does not give it, so the values are comparable in form, not in value.
 #include <chrono>
 #include <cstdio>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <string>
-
-#include "models/family.hpp"
-#include "solver/analysis.hpp"
 
 using namespace pkmfe;
 

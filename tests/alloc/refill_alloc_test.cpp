@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 #include <atomic>
 #include <cstdlib>
+#include <pkmfe/solver/analysis.hpp>
 
-#include "solver/analysis.hpp"
 #include "test_models.hpp"
 
 extern "C" void* __libc_malloc(size_t);

@@ -1,8 +1,6 @@
 /// Tests of the 3D beam element (elements/beam.hpp): frame, stiffness, mass, end forces.
 /// Every expectation is a physical or mathematical property (analytic solutions, rigid-body
 /// modes, invariance, energy-derived matrices), never a number stored from our own output.
-#include "elements/beam.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -10,11 +8,11 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/rigid_body.hpp>
 #include <random>
 #include <vector>
-
-#include "elements/error.hpp"
-#include "elements/rigid_body.hpp"
 
 namespace pkmfe {
 namespace {
@@ -500,10 +498,8 @@ TEST(BeamMass, ConsistentMassRotatingAboutTheMidpointHasTheExactBarInertia) {
   // bar's rho A L^3/12).
   const Mat12 Ml = beam_mass_local(L, s, m, MassModel::lumped, BeamTheory::euler_bernoulli);
   const Mat12x6 G = rigid_modes(xa, xb, mid);
-  EXPECT_NEAR(G.col(4).dot(Ml * G.col(4)), rA * L * L * L * 13.0 / 48.0 + m.rho * s.Iy * L,
-              1e-12);
-  EXPECT_NEAR(G.col(5).dot(Ml * G.col(5)), rA * L * L * L * 13.0 / 48.0 + m.rho * s.Iz * L,
-              1e-12);
+  EXPECT_NEAR(G.col(4).dot(Ml * G.col(4)), rA * L * L * L * 13.0 / 48.0 + m.rho * s.Iy * L, 1e-12);
+  EXPECT_NEAR(G.col(5).dot(Ml * G.col(5)), rA * L * L * L * 13.0 / 48.0 + m.rho * s.Iz * L, 1e-12);
 }
 
 TEST(BeamMass, ConsistentMassGivesTheExactRigidBodyMassMatrixAboutAnyPoint) {

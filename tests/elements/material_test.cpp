@@ -1,13 +1,11 @@
 /// Tests of the isotropic material (elements/material.hpp).
-#include "elements/material.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/material.hpp>
 #include <string>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 namespace {

@@ -1,16 +1,14 @@
 /// Tests of the cross-section helpers (elements/section.hpp) against closed forms, published
 /// values and an independent finite-difference solution of Saint-Venant torsion.
-#include "elements/section.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <limits>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/section.hpp>
+#include <pkmfe/elements/types.hpp>
 #include <vector>
-
-#include "elements/error.hpp"
-#include "elements/types.hpp"
 
 namespace pkmfe {
 namespace {

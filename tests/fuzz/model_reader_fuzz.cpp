@@ -8,10 +8,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
 #include <string>
-
-#include "elements/error.hpp"
-#include "io/model_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 65536) return 0;

@@ -1,11 +1,10 @@
 /// The family interface: registry, parameter table and validation, poses, generic Jacobians.
-#include "models/family.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/family.hpp>
 
-#include "elements/error.hpp"
 #include "family_test_util.hpp"
 
 namespace pkmfe {

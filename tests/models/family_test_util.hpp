@@ -7,10 +7,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <vector>
-
-#include "models/family.hpp"
-#include "solver/analysis.hpp"
 
 namespace pkmfe::testing {
 

@@ -1,11 +1,10 @@
 /// Model building: every invalid input is refused with an InputError that names the item.
-#include "models/model.hpp"
-
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/model.hpp>
 
-#include "elements/error.hpp"
 #include "test_models.hpp"
 
 namespace pkmfe {

@@ -1,12 +1,11 @@
 /// The four-leg Schoenflies family (Ch.5 sec 7 architecture): the solver itself proves the
 /// kinematics (four zero modes spanning vx vy vz wz with passive actuators, none when locked).
-#include "models/schonflies_4leg.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/schonflies_4leg.hpp>
 
-#include "elements/error.hpp"
 #include "family_test_util.hpp"
 
 namespace pkmfe {

@@ -1,12 +1,11 @@
 /// The 6-UPS Stewart family (Ch.2 of the seed book): kinematics checked against the model the
 /// family builds and against the solver's own mobility analysis.
-#include "models/stewart_6ups.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/stewart_6ups.hpp>
 
-#include "elements/error.hpp"
 #include "family_test_util.hpp"
 
 namespace pkmfe {

@@ -2,15 +2,13 @@
 /// (Biagiotti & Melchiorri 2008 Sec. 3.2/3.4; the Ch.12 moves of the seed book), Kane's
 /// transition function (Ch.10 eq 6), the circle's kinematics, the butterfly of Ch.1 eqs 57-58,
 /// twist and acceleration against finite differences of the pose, input errors, model-file specs.
-#include "models/trajectory.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/trajectory.hpp>
 #include <vector>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 namespace {

@@ -1,16 +1,14 @@
 /// \file cholmod_factor_test.cpp
 /// CholmodFactor: solves, failure detection, refactorisation with the same pattern, the split
 /// triangular operators used by the eigensolver, moves and one object per thread.
-#include "solver/cholmod_factor.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
 #include <random>
 #include <thread>
 #include <vector>
-
-#include "elements/error.hpp"
 
 namespace pkmfe {
 namespace {

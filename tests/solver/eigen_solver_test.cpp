@@ -2,18 +2,16 @@
 /// solve_generalized_eigs against closed forms (spring-mass chains, the 2D Dirichlet
 /// Laplacian), static condensation of massless dofs, the dense path against the sparse one,
 /// repeated eigenvalues, a singular K, reuse of the factorisation, and invalid input.
-#include "solver/eigen_solver.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
 #include <random>
 #include <string>
 #include <vector>
-
-#include "solver/cholmod_factor.hpp"
 
 namespace pkmfe {
 namespace {

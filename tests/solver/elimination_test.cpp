@@ -4,12 +4,12 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/detail/system_impl.hpp>
 #include <random>
 
-#include "elements/error.hpp"
 #include "random_models.hpp"
-#include "solver/analysis.hpp"
-#include "solver/system_impl.hpp"
 #include "test_models.hpp"
 
 namespace pkmfe {

@@ -1,7 +1,8 @@
 /// Mobility (zero-stiffness modes), redundant constraints and mechanism reporting.
 #include <gtest/gtest.h>
 
-#include "solver/analysis.hpp"
+#include <pkmfe/solver/analysis.hpp>
+
 #include "test_models.hpp"
 
 namespace pkmfe {

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <pkmfe/solver/analysis.hpp>
 
-#include "solver/analysis.hpp"
 #include "test_models.hpp"
 
 namespace pkmfe {

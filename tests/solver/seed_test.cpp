@@ -2,11 +2,11 @@
 /// frequencies never below the exact ones (Rayleigh-Ritz on a subspace).
 #include <gtest/gtest.h>
 
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/analysis.hpp>
 #include <tuple>
 
-#include "elements/error.hpp"
 #include "random_models.hpp"
-#include "solver/analysis.hpp"
 #include "test_models.hpp"
 
 namespace pkmfe {

@@ -1,11 +1,10 @@
 /// System: DOF map, descriptions, constraint summary, warnings and option checks.
-#include "solver/system.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/system.hpp>
 
-#include "elements/error.hpp"
 #include "test_models.hpp"
 
 namespace pkmfe {

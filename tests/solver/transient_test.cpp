@@ -1,16 +1,15 @@
 // Transient analysis against closed forms (single dof), modal closed forms (cantilever), and the
 // three methods against each other.
-#include "solver/transient.hpp"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <complex>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/solver/transient.hpp>
 
-#include "elements/error.hpp"
-#include "solver/analysis.hpp"
-#include "solver/system.hpp"
 #include "test_models.hpp"
 
 namespace pkmfe {

@@ -3,14 +3,13 @@
 // reader. The same include lines work in-tree and installed.
 #include <cmath>
 #include <cstdio>
-
-#include "elements/material.hpp"
-#include "elements/section.hpp"
-#include "io/model_reader.hpp"
-#include "models/model.hpp"
-#include "pkmfe_version.hpp"
-#include "solver/analysis.hpp"
-#include "solver/system.hpp"
+#include <pkmfe/elements/material.hpp>
+#include <pkmfe/elements/section.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/version.hpp>
 
 int main() {
   using namespace pkmfe;

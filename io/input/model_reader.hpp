@@ -1,0 +1,149 @@
+#pragma once
+/// \file model_reader.hpp
+/// Reader of pkmfe model files (YAML, format version 1; docs/model-format.md is the reference
+/// of every key, its type, unit and default).
+///
+/// Every problem in the input is reported as an InputError whose message is one line,
+/// "FILE:LINE: KEY: what is wrong", LINE 1-based and KEY the dotted path of the offending key
+/// (e.g. "beams[2].section", "materials.steel.E"). Unknown keys are errors with a "did you
+/// mean" suggestion. A load history's CSV table (analysis.transient.loads[].history.table) is
+/// read with the model, relative to the model file's directory; its errors name the model key
+/// and "TABLE:LINE".
+#include <memory>
+#include <optional>
+#include <pkmfe/elements/beam.hpp>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/models/model.hpp>
+#include <pkmfe/models/trajectory.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/solver/transient.hpp>
+#include <pkmfe/studies/sweep.hpp>
+#include <string>
+#include <vector>
+
+namespace pkmfe {
+
+/// Model-file spellings: "exact", "consistent", "euler-bernoulli", ...
+const char* formulation_name(Formulation f);
+const char* mass_model_name(MassModel m);
+const char* beam_theory_name(BeamTheory b);
+
+/// Model-file spelling of a transient method: "ida", "cvode", "modal".
+const char* transient_method_name(TransientMethod m);
+
+/// One entry of analysis.transient.loads: a load case scaled by a history.
+struct TransientLoadSpec {
+  std::string load;     ///< load case name
+  LoadHistory history;  ///< validated; a table's rows already read
+};
+
+/// analysis.transient (docs/model-format.md "analysis.transient"). Times in s.
+struct TransientSettings {
+  TransientMethod method = TransientMethod::ida;
+  double t_end = 0.0;               ///< > 0 (0: not given; the --t-end option must then supply it)
+  double dt_out = 0.0;              ///< 0 < dt_out <= t_end (0: not given, t_end / 1000)
+  double rtol = 1e-8;               ///< ida/cvode
+  double atol = 1e-12;              ///< ida/cvode, m and m/s
+  double max_step = 0.0;            ///< ida/cvode largest internal step, 0 = no limit
+  bool control_velocities = false;  ///< ida/cvode: velocities in the error test too
+  int modes = 20;                   ///< modal superposition modes; modes damped by modal damping
+  bool modes_given = false;         ///< `modes` written in the file (otherwise capped to the dofs)
+  Damping damping;
+  /// initial: rest, or {static: case}: the static deflection under that case, at rest.
+  std::string initial_static;
+  std::vector<TransientLoadSpec> loads;
+  /// Names of the nodes and bodies whose 6 dofs are recorded (resolved, in `outputs` order);
+  /// default: the nodes and bodies loaded by the transient loads (and the initial case).
+  std::vector<std::string> outputs;
+  std::vector<DofOwner> output_owners;
+  int snapshot_every = 0;  ///< keep every k-th output time for VTK (0: about 100 frames)
+
+  // Along a family file's `trajectory` (docs/model-format.md "Along a trajectory"); the keys
+  // below are errors without one, and t_end, loads, initial, outputs, snapshot_every and
+  // control_velocities are errors with one.
+  bool trajectory = false;         ///< the file has a trajectory: `pkmfe simulate` follows it
+  double move_duration = 0.0;      ///< s, the trajectory's duration (t_end = it + settle_window)
+  double settle_window = 0.5;      ///< s simulated after the end of the move
+  double update_interval = 0.0;    ///< s between re-evaluations of K, M and the load (0: dt_out)
+  Vec3 gravity = Vec3::Zero();     ///< m/s^2 (zero: none)
+  double settle_tolerance = 1e-5;  ///< m, for the settling time
+  /// "FILE:LINE: analysis.transient" and the same for some keys, prefixes of errors found
+  /// once the dof count is known or an option overrides the file.
+  std::string where, modes_where;
+};
+
+/// Largest number of output times of a transient analysis, and of recorded values
+/// (6 x outputs x output times).
+inline constexpr long kMaxTransientOutputTimes = 1000000;
+inline constexpr long kMaxTransientRecordedValues = 5000000;
+
+/// The `analysis` section of a model file.
+struct AnalysisSettings {
+  Formulation formulation = Formulation::exact;  ///< solver/system.hpp
+  MassModel mass = MassModel::consistent;
+  BeamTheory beam = BeamTheory::euler_bernoulli;
+
+  /// analysis.static: solve these load cases (all of the model's cases when `loads` is omitted).
+  bool run_static = false;
+  std::vector<std::string> static_loads;
+
+  /// analysis.modal: the `modes` lowest modes, shift-and-invert around `shift` (rad^2/s^2).
+  bool run_modal = false;
+  int modes = 10;
+  bool has_shift = false;
+  double shift = -1.0;
+  /// "FILE:LINE: analysis.modal.modes" (or "FILE:LINE: analysis.modal"), the prefix of errors
+  /// about the number of modes found only once the dof count is known.
+  std::string modes_where;
+
+  /// analysis.cartesian_stiffness: the 6x6 stiffness at a node or a rigid body's reference.
+  bool run_cartesian = false;
+  std::string cartesian_target;  ///< the node's or body's name
+  DofOwner cartesian_owner;
+  std::string cartesian_where;  ///< "FILE:LINE: analysis.cartesian_stiffness.node"
+
+  /// analysis.transient: time integration (run by `pkmfe simulate`, not by `pkmfe solve`).
+  bool has_transient = false;
+  TransientSettings transient;
+};
+
+/// A family file (`family:` instead of nodes/beams/...): the family with its parameters set,
+/// the pose the Model was built at, and the optional workspace grid.
+struct FamilySpec {
+  std::shared_ptr<Family> family;  ///< parameters already applied
+  Pose pose;
+  bool has_sweep = false;
+  SweepGrid sweep;
+  /// `trajectory:` (docs/trajectories.md): the platform's rigid motion from `pose`, run by
+  /// `pkmfe simulate` with analysis.transient's settings; null without one.
+  std::shared_ptr<const Trajectory> trajectory;
+  std::string trajectory_where;  ///< "FILE:LINE: trajectory", the prefix of run-time errors
+};
+
+/// A model file once read: the Model, what to compute, and where it came from.
+struct ModelFile {
+  std::optional<FamilySpec> family;  ///< set for a family file; `model` is then built at its pose
+  Model model;
+  AnalysisSettings analysis;
+  std::string source;                   ///< the path (or the name given to read_model_string)
+  std::string sha256;                   ///< SHA-256 of the file's bytes, hex
+  std::vector<std::string> user_nodes;  ///< node names as written in `nodes`, in file order
+  std::vector<std::string> warnings;    ///< non-fatal remarks ("FILE:LINE: KEY: ...")
+};
+
+/// Limits that keep a hostile or mistyped file from exhausting memory.
+inline constexpr int kMaxElementsPerBeam = 10000;
+inline constexpr long kMaxElementsTotal = 1000000;
+
+/// Reads and validates a model file. Throws InputError (one line, "FILE:LINE: KEY: ...") for
+/// any problem, including a file that does not exist or cannot be read ("FILE: cannot read").
+ModelFile read_model_file(const std::string& path);
+
+/// Same, from a string; `name_for_errors` replaces FILE in messages and is stored as `source`.
+ModelFile read_model_string(const std::string& yaml, const std::string& name_for_errors);
+
+/// Edit distance (optimal string alignment: insertions, deletions, substitutions and adjacent
+/// transpositions), used for "did you mean".
+int edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace pkmfe

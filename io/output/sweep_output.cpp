@@ -1,0 +1,460 @@
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/sweep_output.hpp>
+#include <sstream>
+
+namespace pkmfe {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string fmt(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+ojson finite_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+ojson range_json(const SweepRange& r) {
+  return ojson{{"min", r.min}, {"max", r.max}, {"step", r.step}, {"count", r.count()}};
+}
+
+/// "#rrggbb" of sweep_colour(t).
+std::string ramp(double t) {
+  const Rgb c = sweep_colour(t);
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+  return buf;
+}
+
+/// Grid value k of a range for a label: round-off next to zero (2.8e-17 for -0.15 + 3 x 0.05)
+/// printed as 0.
+double tick_value(const SweepRange& r, int k) {
+  const double v = r.value(k);
+  return std::abs(v) < 1e-9 * r.step ? 0.0 : v;
+}
+
+/// Minimum and maximum f1 over the valid cells of a slice; false if there are none.
+bool slice_range(const SweepResult& result, int iz, int ir, double& lo, double& hi) {
+  const SweepGrid& g = result.grid;
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (int iy = 0; iy < g.ny(); ++iy)
+    for (int ix = 0; ix < g.nx(); ++ix) {
+      const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
+      if (!p.valid()) continue;
+      lo = std::min(lo, p.f1());
+      hi = std::max(hi, p.f1());
+    }
+  if (lo <= hi) return true;
+  lo = hi = 0.0;
+  return false;
+}
+
+void check_slice(const SweepResult& result, int iz, int ir, const char* who) {
+  const SweepGrid& g = result.grid;
+  if (iz < 0 || iz >= g.nz() || ir < 0 || ir >= g.nr())
+    throw InputError(std::string(who) + ": slice out of range");
+  if (static_cast<int>(result.points.size()) != g.size())
+    throw InputError(std::string(who) + ": result has " + std::to_string(result.points.size()) +
+                     " points for a grid of " + std::to_string(g.size()));
+}
+
+std::string slice_name(const std::string& stem, const SweepGrid& g, int iz, int ir) {
+  std::string name = stem + "_z" + std::to_string(iz);
+  if (g.nr() > 1) name += "_r" + std::to_string(ir);
+  return name;
+}
+
+}  // namespace
+
+Rgb sweep_colour(double t) {
+  t = std::min(1.0, std::max(0.0, std::isfinite(t) ? t : 0.0));
+  static const double stops[5][3] = {
+      {49, 54, 149}, {69, 180, 210}, {120, 198, 121}, {254, 224, 100}, {215, 48, 39}};
+  const double s = t * 4.0;
+  const int k = std::min(3, static_cast<int>(s));
+  const double u = s - k;
+  std::uint8_t c[3];
+  for (int i = 0; i < 3; ++i)
+    c[i] =
+        static_cast<std::uint8_t>(std::lround(stops[k][i] + u * (stops[k + 1][i] - stops[k][i])));
+  return Rgb{c[0], c[1], c[2]};
+}
+
+namespace {}  // namespace
+
+std::string sweep_csv(const SweepResult& result) {
+  std::ostringstream os;
+  os << "index,x,y,z,rot_z,reachable,singular";
+  for (int k = 1; k <= result.modes; ++k) os << ",f" << k;
+  os << ",kmin,reason\n";
+  for (const SweepPoint& p : result.points) {
+    if (p.skipped) continue;
+    os << p.index << ',' << num(p.pose.position.x()) << ',' << num(p.pose.position.y()) << ','
+       << num(p.pose.position.z()) << ',' << num(p.rotation_z) << ',' << (p.reachable ? 1 : 0)
+       << ',' << (p.singular ? 1 : 0);
+    for (int k = 0; k < result.modes; ++k)
+      os << ',' << (k < p.frequencies_hz.size() ? num(p.frequencies_hz(k)) : std::string());
+    os << ',' << (p.reachable ? num(p.kmin) : std::string()) << ','
+       << csv_quote(p.reachable ? p.message : p.reason) << '\n';
+  }
+  return os.str();
+}
+
+void write_sweep_csv(const std::string& path, const SweepResult& result) {
+  write_file_atomic(path, sweep_csv(result));
+}
+
+std::set<int> read_sweep_csv_indices(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open sweep CSV");
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("index,x,y,z,rot_z,reachable,singular", 0) != 0)
+    throw InputError(path + ":1: not a sweep CSV (bad header)");
+  std::set<int> out;
+  int lineno = 1;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::string field = line.substr(0, line.find(','));
+    std::size_t used = 0;
+    long v = -1;
+    try {
+      v = std::stol(field, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != field.size() || field.empty() || v < 0 || v > std::numeric_limits<int>::max())
+      throw InputError(path + ":" + std::to_string(lineno) + ": bad index '" + field + "'");
+    out.insert(static_cast<int>(v));
+  }
+  return out;
+}
+
+std::string sweep_json(const Family& family, const SweepResult& result) {
+  const SweepGrid& g = result.grid;
+  ojson params = ojson::object();
+  for (const FamilyParameter& p : family.parameters()) params[p.name] = p.value;
+  ojson orientation = ojson::array();
+  for (int i = 0; i < 3; ++i)
+    orientation.push_back({g.orientation(i, 0), g.orientation(i, 1), g.orientation(i, 2)});
+  ojson grid{{"x", range_json(g.x)},
+             {"y", range_json(g.y)},
+             {"z", range_json(g.z)},
+             {"rotations_z", g.rotations_z},
+             {"orientation", orientation},
+             {"size", g.size()},
+             {"order", "index = ir + nr (ix + nx (iy + ny iz))"}};
+  ojson points = ojson::array();
+  for (const SweepPoint& p : result.points) {
+    ojson f = ojson::array();
+    for (int k = 0; k < p.frequencies_hz.size(); ++k)
+      f.push_back(finite_or_null(p.frequencies_hz(k)));
+    const Vec3& x = p.pose.position;
+    points.push_back(ojson{{"index", p.index},
+                           {"position", {x.x(), x.y(), x.z()}},
+                           {"rotation_z", p.rotation_z},
+                           {"skipped", p.skipped},
+                           {"reachable", p.reachable},
+                           {"reason", p.reason},
+                           {"ok", p.ok},
+                           {"message", p.message},
+                           {"singular", p.singular},
+                           {"frequencies_hz", f},
+                           {"kmin", finite_or_null(p.kmin)}});
+  }
+  ojson j{{"family", family.name()},
+          {"parameters", params},
+          {"grid", grid},
+          {"modes", result.modes},
+          {"omega_1", finite_or_null(global_index_f1(result))},
+          {"omega_k", finite_or_null(global_index_kmin(result))},
+          {"max_f1", result.max_f1},
+          {"max_kmin", result.max_kmin},
+          {"summary", result.summary()},
+          {"points", points}};
+  return j.dump(1) + "\n";
+}
+
+void write_sweep_json(const std::string& path, const Family& family, const SweepResult& result) {
+  write_file_atomic(path, sweep_json(family, result));
+}
+
+std::string sweep_svg(const SweepResult& result, int iz, int ir) {
+  const SweepGrid& g = result.grid;
+  check_slice(result, iz, ir, "sweep_svg");
+  const int nx = g.nx(), ny = g.ny();
+  const double cell = std::max(8.0, std::min(40.0, 480.0 / std::max(nx, ny)));
+  const double left = 70, top = 50, bar_gap = 30, bar_w = 20;
+  const double plot_w = nx * cell, plot_h = ny * cell;
+  const double width = left + plot_w + bar_gap + bar_w + 80, height = top + plot_h + 60;
+
+  double lo, hi;
+  const bool any = slice_range(result, iz, ir, lo, hi);
+
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width, 6) << "\" height=\""
+     << fmt(height, 6) << "\" viewBox=\"0 0 " << fmt(width, 6) << ' ' << fmt(height, 6)
+     << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
+     << "<defs><pattern id=\"hatch\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\">"
+     << "<path d=\"M0,6 L6,0\" stroke=\"black\" stroke-width=\"1\"/></pattern></defs>\n";
+  const double omega = global_index_f1(result);
+  os << "<text x=\"" << fmt(left, 6) << "\" y=\"20\" font-size=\"13\">"
+     << xml_escape("f1 (Hz) at z = " + fmt(tick_value(g.z, iz), 6) + " m" +
+                   (g.nr() > 1 ? ", rot_z = " + fmt(g.rotations_z[ir], 6) + " rad" : "") +
+                   ", Omega_1 = " + (std::isfinite(omega) ? fmt(omega, 6) + " Hz" : "n/a"))
+     << "</text>\n";
+
+  // Cells: y grows upwards.
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix) {
+      const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
+      const double px = left + ix * cell, py = top + (ny - 1 - iy) * cell;
+      std::string fill = "#bdbdbd";  // unreachable
+      if (p.skipped || (p.reachable && !p.ok))
+        fill = "#ffffff";
+      else if (p.valid())
+        fill = ramp(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
+      os << "<rect x=\"" << fmt(px, 8) << "\" y=\"" << fmt(py, 8) << "\" width=\"" << fmt(cell, 8)
+         << "\" height=\"" << fmt(cell, 8) << "\" fill=\"" << fill << "\"";
+      if (p.valid() && p.singular)
+        os << " stroke=\"black\" stroke-width=\"2\"";
+      else
+        os << " stroke=\"#ffffff\" stroke-width=\"0.5\"";
+      os << "><title>"
+         << xml_escape("x = " + fmt(p.pose.position.x(), 6) +
+                       " m, y = " + fmt(p.pose.position.y(), 6) + " m: " +
+                       (p.valid()
+                            ? "f1 = " + fmt(p.f1(), 6) + " Hz" + (p.singular ? " (singular)" : "")
+                        : p.skipped   ? std::string("skipped")
+                        : p.reachable ? "failed: " + p.message
+                                      : "unreachable: " + p.reason))
+         << "</title></rect>\n";
+      if (p.valid() && p.singular)
+        os << "<path d=\"M" << fmt(px, 8) << ',' << fmt(py, 8) << " h" << fmt(cell, 8) << " v"
+           << fmt(cell, 8) << " h" << fmt(-cell, 8) << " z\" fill=\"url(#hatch)\"/>\n";
+    }
+
+  // Axes: labels and tick values (at most about 8 per axis).
+  const int sx = std::max(1, nx / 8), sy = std::max(1, ny / 8);
+  for (int ix = 0; ix < nx; ix += sx)
+    os << "<text x=\"" << fmt(left + (ix + 0.5) * cell, 8) << "\" y=\"" << fmt(top + plot_h + 14, 8)
+       << "\" text-anchor=\"middle\">" << fmt(tick_value(g.x, ix), 4) << "</text>\n";
+  for (int iy = 0; iy < ny; iy += sy)
+    os << "<text x=\"" << fmt(left - 4, 8) << "\" y=\""
+       << fmt(top + (ny - 1 - iy + 0.5) * cell + 4, 8) << "\" text-anchor=\"end\">"
+       << fmt(tick_value(g.y, iy), 4) << "</text>\n";
+  os << "<text x=\"" << fmt(left + plot_w / 2, 8) << "\" y=\"" << fmt(top + plot_h + 34, 8)
+     << "\" text-anchor=\"middle\">x (m)</text>\n";
+  os << "<text x=\"16\" y=\"" << fmt(top + plot_h / 2, 8) << "\" text-anchor=\"middle\" "
+     << "transform=\"rotate(-90 16 " << fmt(top + plot_h / 2, 8) << ")\">y (m)</text>\n";
+
+  // Colour bar, min at the bottom.
+  const double bx = left + plot_w + bar_gap;
+  const double bh = plot_h / sweep_svg_colour_bar_cells;
+  for (int k = 0; k < sweep_svg_colour_bar_cells; ++k) {
+    const double t = (k + 0.5) / sweep_svg_colour_bar_cells;
+    os << "<rect x=\"" << fmt(bx, 8) << "\" y=\"" << fmt(top + plot_h - (k + 1) * bh, 8)
+       << "\" width=\"" << fmt(bar_w, 8) << "\" height=\"" << fmt(bh, 8) << "\" fill=\"" << ramp(t)
+       << "\"/>\n";
+  }
+  os << "<text x=\"" << fmt(bx + bar_w + 4, 8) << "\" y=\"" << fmt(top + 10, 8) << "\">"
+     << (any ? fmt(hi, 5) + " Hz" : std::string("n/a")) << "</text>\n";
+  os << "<text x=\"" << fmt(bx + bar_w + 4, 8) << "\" y=\"" << fmt(top + plot_h, 8) << "\">"
+     << (any ? fmt(lo, 5) + " Hz" : std::string("n/a")) << "</text>\n";
+  os << "</svg>\n";
+  return os.str();
+}
+
+namespace {
+
+/// One file per (z, rotation) slice: DIR/<slice_name>.<ext>, written by write(path, iz, ir).
+template <class Write>
+std::vector<std::string> write_slices(const std::string& dir, const std::string& stem,
+                                      const SweepResult& result, const char* ext, Write write) {
+  prepare_output_dir(dir);
+  std::vector<std::string> paths;
+  const SweepGrid& g = result.grid;
+  for (int iz = 0; iz < g.nz(); ++iz)
+    for (int ir = 0; ir < g.nr(); ++ir) {
+      const std::string path = dir + "/" + slice_name(stem, g, iz, ir) + ext;
+      write(path, iz, ir);
+      paths.push_back(path);
+    }
+  return paths;
+}
+
+}  // namespace
+
+std::vector<std::string> write_sweep_svgs(const std::string& dir, const std::string& stem,
+                                          const SweepResult& result) {
+  return write_slices(dir, stem, result, ".svg", [&](const std::string& path, int iz, int ir) {
+    write_file_atomic(path, sweep_svg(result, iz, ir));
+  });
+}
+
+namespace {
+
+constexpr Rgb kBlack{0, 0, 0};
+
+/// Tick labels every `step` cells so that labels of width `w` px do not overlap.
+int tick_step(int label_extent, int cell, int n) {
+  const int s = (label_extent + 8 + cell - 1) / cell;
+  return std::max(1, std::min(s, std::max(1, n)));
+}
+
+std::string png_title(const SweepResult& result, int iz, int ir) {
+  const SweepGrid& g = result.grid;
+  return "f1 [Hz], z = " + fmt(tick_value(g.z, iz), 6) + " m" +
+         (g.nr() > 1 ? ", rot_z = " + fmt(g.rotations_z[ir], 6) + " rad" : "");
+}
+
+std::string png_omega(const SweepResult& result) {
+  const double omega = global_index_f1(result);
+  return "Omega_1 = " + (std::isfinite(omega) ? fmt(omega, 6) + " Hz" : std::string("n/a")) +
+         " (all slices)";
+}
+
+void png_bar_labels(const SweepResult& result, int iz, int ir, std::string& top,
+                    std::string& bottom) {
+  double lo, hi;
+  const bool any = slice_range(result, iz, ir, lo, hi);
+  top = any ? fmt(hi, 5) + " Hz" : "n/a";
+  bottom = any ? fmt(lo, 5) + " Hz" : "n/a";
+}
+
+}  // namespace
+
+SweepPngLayout sweep_png_layout(const SweepResult& result, int iz, int ir) {
+  check_slice(result, iz, ir, "sweep_png");
+  const SweepGrid& g = result.grid;
+  constexpr int S = sweep_png_text_scale;
+  const int th = Canvas::text_height(S);
+  SweepPngLayout L;
+  L.ny = g.ny();
+  L.cell = std::max(8, std::min(40, 480 / std::max(g.nx(), g.ny())));
+  int ylab = Canvas::text_width("y [m]", S) / 2;
+  for (int iy = 0; iy < g.ny(); ++iy)
+    ylab = std::max(ylab, Canvas::text_width(fmt(tick_value(g.y, iy), 4), S));
+  L.left = 10 + ylab + 8;
+  L.top = 10 + th + 6 + th + 12 + th + 8;  // title, Omega_1 line, "y [m]"
+  L.plot_w = g.nx() * L.cell;
+  L.plot_h = g.ny() * L.cell;
+  L.bar_x = L.left + L.plot_w + 24;
+  L.bar_w = 20;
+  std::string top, bottom;
+  png_bar_labels(result, iz, ir, top, bottom);
+  const int bar_lab = std::max(Canvas::text_width(top, S), Canvas::text_width(bottom, S));
+  L.width = std::max({L.bar_x + L.bar_w + 6 + bar_lab + 10,
+                      10 + Canvas::text_width(png_title(result, iz, ir), S) + 10,
+                      10 + Canvas::text_width(png_omega(result), S) + 10});
+  L.height = L.top + L.plot_h + 6 + th + 8 + th + 10;  // ticks, "x [m]"
+  return L;
+}
+
+Canvas sweep_png(const SweepResult& result, int iz, int ir) {
+  const SweepPngLayout L = sweep_png_layout(result, iz, ir);
+  const SweepGrid& g = result.grid;
+  constexpr int S = sweep_png_text_scale;
+  const int th = Canvas::text_height(S);
+  Canvas c(L.width, L.height);
+  double lo, hi;
+  slice_range(result, iz, ir, lo, hi);
+
+  c.text(10, 10, png_title(result, iz, ir), kBlack, S);
+  c.text(10, 10 + th + 6, png_omega(result), kBlack, S);
+
+  // Cells, y upwards.
+  for (int iy = 0; iy < g.ny(); ++iy)
+    for (int ix = 0; ix < g.nx(); ++ix) {
+      const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
+      const int x = L.cell_x(ix), y = L.cell_y(iy);
+      Rgb fill = sweep_unreachable_colour;
+      if (p.skipped || (p.reachable && !p.ok))
+        fill = sweep_missing_colour;
+      else if (p.valid())
+        fill = sweep_colour(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
+      c.fill_rect(x, y, L.cell, L.cell, fill);
+      if (p.valid() && p.singular) {
+        for (int d = 6; d < 2 * L.cell; d += 6)  // hatching "/" every 6 px, inside the cell
+          for (int k = 0; k < L.cell; ++k) {
+            const int j = d - k;
+            if (j >= 0 && j < L.cell) c.set(x + k, y + j, kBlack);
+          }
+        c.outline_rect(x, y, L.cell, L.cell, kBlack, 2);
+      }
+    }
+  c.outline_rect(L.left - 1, L.top - 1, L.plot_w + 2, L.plot_h + 2, kBlack);
+
+  // Ticks and values: x below the cells, y on their left.
+  int xlab = 0;
+  for (int ix = 0; ix < g.nx(); ++ix)
+    xlab = std::max(xlab, Canvas::text_width(fmt(tick_value(g.x, ix), 4), S));
+  const int bottom = L.top + L.plot_h;
+  for (int ix = 0; ix < g.nx(); ix += tick_step(xlab, L.cell, g.nx())) {
+    const int cx = L.cell_x(ix) + L.cell / 2;
+    const std::string s = fmt(tick_value(g.x, ix), 4);
+    c.line(cx, bottom, cx, bottom + 4, kBlack);
+    c.text(cx - Canvas::text_width(s, S) / 2, bottom + 6, s, kBlack, S);
+  }
+  for (int iy = 0; iy < g.ny(); iy += tick_step(th, L.cell, g.ny())) {
+    const int cy = L.cell_y(iy) + L.cell / 2;
+    const std::string s = fmt(tick_value(g.y, iy), 4);
+    c.line(L.left - 5, cy, L.left - 1, cy, kBlack);
+    c.text(L.left - 8 - Canvas::text_width(s, S), cy - th / 2, s, kBlack, S);
+  }
+  const std::string xl = "x [m]", yl = "y [m]";
+  c.text(L.left + L.plot_w / 2 - Canvas::text_width(xl, S) / 2, bottom + 6 + th + 8, xl, kBlack, S);
+  c.text(std::max(2, L.left - Canvas::text_width(yl, S) / 2), L.top - 8 - th, yl, kBlack, S);
+
+  // Colour bar: max at the top.
+  for (int j = 0; j < L.plot_h; ++j)
+    c.fill_rect(L.bar_x, L.top + j, L.bar_w, 1, sweep_colour(1.0 - (j + 0.5) / L.plot_h));
+  c.outline_rect(L.bar_x - 1, L.top - 1, L.bar_w + 2, L.plot_h + 2, kBlack);
+  std::string top_label, bottom_label;
+  png_bar_labels(result, iz, ir, top_label, bottom_label);
+  c.text(L.bar_x + L.bar_w + 6, L.top, top_label, kBlack, S);
+  c.text(L.bar_x + L.bar_w + 6, bottom - th, bottom_label, kBlack, S);
+  return c;
+}
+
+std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::string& stem,
+                                          const SweepResult& result) {
+  return write_slices(dir, stem, result, ".png", [&](const std::string& path, int iz, int ir) {
+    write_png(path, sweep_png(result, iz, ir));
+  });
+}
+
+std::vector<std::string> write_sweep(const std::string& dir, const std::string& stem,
+                                     const Family& family, const SweepResult& result,
+                                     SweepImages images) {
+  prepare_output_dir(dir);
+  std::vector<std::string> paths{dir + "/" + stem + ".csv", dir + "/" + stem + ".json"};
+  write_sweep_csv(paths[0], result);
+  write_sweep_json(paths[1], family, result);
+  if (images != SweepImages::png)
+    for (const std::string& p : write_sweep_svgs(dir, stem, result)) paths.push_back(p);
+  if (images != SweepImages::svg)
+    for (const std::string& p : write_sweep_pngs(dir, stem, result)) paths.push_back(p);
+  return paths;
+}
+
+}  // namespace pkmfe

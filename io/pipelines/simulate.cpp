@@ -1,0 +1,378 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/pipelines/simulate.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/studies/trajectory_response.hpp>
+#include <pkmfe/version.hpp>
+
+namespace pkmfe {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+long output_times(double t_end, double dt_out) {
+  return static_cast<long>(std::floor(t_end / dt_out * (1.0 + 1e-12))) + 1;
+}
+
+}  // namespace
+
+TransientSettings effective_transient(const ModelFile& file, const SimulateOptions& o) {
+  const AnalysisSettings& a = file.analysis;
+  const Model& model = file.model;
+  TransientSettings s;
+  if (a.transient.trajectory) {
+    // Along a trajectory: the time span is the move plus settle_window, no --t-end.
+    s = a.transient;
+    if (o.method && *o.method == TransientMethod::modal)
+      throw InputError(file.source +
+                       ": --method: 'modal' is not available along a trajectory (K and M change "
+                       "along the path): use ida or cvode");
+    if (o.t_end > 0.0)
+      throw InputError(
+          file.source +
+          ": --t-end: not allowed with a trajectory: the simulated time is the move (" +
+          num(s.move_duration) + " s) plus analysis.transient.settle_window (" +
+          num(s.settle_window) + " s)");
+  } else if (a.has_transient) {
+    s = a.transient;
+  } else {
+    if (!(o.t_end > 0.0))
+      throw InputError(file.source +
+                       ": analysis.transient: the model has no transient analysis (add "
+                       "'analysis: {transient: ...}' or give --t-end)");
+    s.where = file.source + ": --t-end";
+    s.modes_where = s.where;
+    for (const auto& lc : model.load_cases()) s.loads.push_back({lc.name, LoadHistory{}});
+    if (s.loads.empty())
+      throw InputError(file.source + ": loads: the model has no load case to apply");
+    for (const auto& lc : model.load_cases())
+      for (const PointLoad& pl : lc.loads) {
+        const std::string n = model.owner_name(pl.target);
+        if (std::find(s.outputs.begin(), s.outputs.end(), n) == s.outputs.end()) {
+          s.outputs.push_back(n);
+          s.output_owners.push_back(pl.target);
+        }
+      }
+    if (s.outputs.empty()) {
+      for (const auto& n : file.user_nodes) {
+        s.outputs.push_back(n);
+        s.output_owners.push_back(DofOwner::node(*model.find_node(n)));
+      }
+      for (std::size_t b = 0; b < model.bodies().size(); ++b) {
+        s.outputs.push_back(model.bodies()[b].name);
+        s.output_owners.push_back(DofOwner::body(static_cast<int>(b)));
+      }
+    }
+  }
+  if (o.method) s.method = *o.method;
+  std::string t_where = s.where + ".t_end", dt_where = s.where + ".dt_out";
+  if (o.t_end > 0.0) {
+    s.t_end = o.t_end;
+    t_where = file.source + ": --t-end";
+  }
+  if (o.dt_out > 0.0) {
+    s.dt_out = o.dt_out;
+    dt_where = file.source + ": --dt-out";
+  }
+  if (o.modes > 0) {
+    s.modes = o.modes;
+    s.modes_given = true;
+    s.modes_where = file.source + ": --modes";
+  }
+  if (!(s.t_end > 0.0))
+    throw InputError(t_where + ": missing: the end time t_end (s) is required (or --t-end)");
+  if (!(s.dt_out > 0.0)) {
+    s.dt_out = s.t_end / 1000.0;
+    dt_where = t_where;
+  }
+  if (s.dt_out > s.t_end)
+    throw InputError(dt_where + ": must not exceed t_end (" + num(s.t_end) + " s), got " +
+                     num(s.dt_out));
+  const long times = output_times(s.t_end, s.dt_out);
+  if (times > kMaxTransientOutputTimes || times < 0)
+    throw InputError(dt_where + ": t_end / dt_out gives " + num(static_cast<double>(times)) +
+                     " output times (at most " + std::to_string(kMaxTransientOutputTimes) + ")");
+  const double values = 6.0 * static_cast<double>(s.outputs.size()) * static_cast<double>(times);
+  if (values > static_cast<double>(kMaxTransientRecordedValues))
+    throw InputError(dt_where + ": " + std::to_string(s.outputs.size()) + " outputs at " +
+                     std::to_string(times) + " output times are " + num(values) +
+                     " recorded values (at most " + std::to_string(kMaxTransientRecordedValues) +
+                     "; fewer outputs or a larger dt_out)");
+  if (s.max_step > s.t_end)
+    throw InputError(s.where + ".max_step: must not exceed t_end (" + num(s.t_end) + " s)");
+  return s;
+}
+
+namespace {
+
+/// End time of a trajectory response: the move plus the settling window.
+double res_end_time(const FamilySpec& spec, const TransientSettings& ts) {
+  return spec.trajectory->duration() + ts.settle_window;
+}
+
+/// The System of a model file for `pkmfe simulate`, with its build and mobility timings and
+/// warnings in the report; a mechanism is a NumericalError ("the model is a mechanism<where>,
+/// <free directions> (<hint>)").
+System build_structure(const ModelFile& file, SolveReport& rep, const std::string& where,
+                       const std::string& hint) {
+  auto t = Clock::now();
+  System sys(file.model, system_options(file.analysis));
+  rep.timings_s.emplace_back("build", seconds_since(t));
+  for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
+  t = Clock::now();
+  const MobilityResult mob = analyse_mobility(sys);
+  rep.timings_s.emplace_back("mobility", seconds_since(t));
+  rep.model = summarize(file, sys, mob);
+  if (mob.mobility > 0)
+    throw NumericalError(file.source + ": the model is a mechanism" + where + ", " + mob.summary() +
+                         " (" + hint + ")");
+  return sys;
+}
+
+/// The modes the integrator uses: those asked for, or (when not given) as many as the model
+/// allows; asking for as many as the model has independent dofs is an input error.
+int usable_modes(const TransientSettings& ts, const System& sys, bool needs_modes) {
+  if (!needs_modes || ts.modes < sys.reduced_dofs()) return ts.modes;
+  if (ts.modes_given)
+    throw InputError(ts.modes_where + ": " + std::to_string(ts.modes) +
+                     " modes requested but the model has only " +
+                     std::to_string(sys.reduced_dofs()) +
+                     " independent dofs (modes must be less than that)");
+  return std::max(1, sys.reduced_dofs() - 1);
+}
+
+/// `pkmfe simulate` of a family file's trajectory: solve_trajectory_response() with the
+/// settings of analysis.transient, the result by the report's names.
+void run_trajectory(const ModelFile& file, const TransientSettings& ts,
+                    const SimulateOptions& options, SolveReport& rep) {
+  const FamilySpec& spec = *file.family;
+  const AnalysisSettings& a = file.analysis;
+  System sys =
+      build_structure(file, rep, " at the start pose", "a trajectory response needs a structure");
+
+  TrajectoryResponseOptions o;
+  o.method = ts.method;
+  o.dt_out = ts.dt_out;
+  o.settle_window = ts.settle_window;
+  o.update_interval = ts.update_interval;
+  o.rtol = ts.rtol;
+  o.atol = ts.atol;
+  o.max_step = ts.max_step;
+  o.damping = ts.damping;
+  o.modes = usable_modes(ts, sys, ts.damping.kind == Damping::Kind::modal);
+  o.gravity = ts.gravity;
+  o.settle_tolerance = ts.settle_tolerance;
+  o.progress = options.progress;
+  if (options.snapshots) {
+    // About 100 frames unless analysis.transient.snapshot_every says otherwise.
+    const long times = output_times(o.dt_out > 0 ? res_end_time(spec, ts) : 0.0, o.dt_out);
+    o.snapshot_every =
+        ts.snapshot_every > 0 ? ts.snapshot_every : static_cast<int>(std::max(1L, times / 100));
+  }
+
+  auto t = Clock::now();
+  TrajectoryResponseResult res;
+  try {
+    res = solve_trajectory_response(*spec.family, *spec.trajectory, system_options(a), o);
+  } catch (const InputError& e) {
+    // An unreachable pose on the way ("trajectory response: at t = ... s: ..."), bad options.
+    throw InputError(spec.trajectory_where + ": " + e.what());
+  }
+  rep.timings_s.emplace_back("trajectory", seconds_since(t));
+  if (!res.ok) throw NumericalError(file.source + ": trajectory response: " + res.message);
+
+  TrajectoryReport r;
+  r.description = spec.trajectory->describe();
+  r.method = transient_method_name(ts.method);
+  r.damping = ts.damping.describe();
+  r.move_end = res.move_end;
+  r.settle_window = ts.settle_window;
+  r.t_end = res.move_end + ts.settle_window;
+  r.dt_out = ts.dt_out;
+  r.update_interval = ts.update_interval > 0.0 ? ts.update_interval : ts.dt_out;
+  r.rtol = ts.rtol;
+  r.atol = ts.atol;
+  r.max_step = ts.max_step;
+  r.gravity = ts.gravity;
+  r.settle_tolerance = ts.settle_tolerance;
+  const Eigen::Index nt = res.time.size();
+  r.time_s.assign(res.time.data(), res.time.data() + nt);
+  for (Eigen::Index k = 0; k < nt; ++k) {
+    r.path.push_back(res.path.col(k));
+    r.deviation.push_back(res.deviation.col(k));
+  }
+  r.kinetic.assign(res.kinetic.data(), res.kinetic.data() + res.kinetic.size());
+  r.strain.assign(res.strain.data(), res.strain.data() + res.strain.size());
+  r.peak_deviation = res.peak_deviation;
+  r.peak_time = res.peak_time;
+  r.residual_amplitude = res.residual_amplitude;
+  if (res.settling_time >= 0.0) r.settling_time = res.settling_time;
+  r.end_static = res.end_static;
+  r.updates = res.updates;
+  r.rebuilds = res.rebuilds;
+  r.stats = res.stats;
+  for (std::size_t k = 0; k < res.snapshots.size(); ++k) {
+    const double tk = res.snapshot_time(static_cast<Eigen::Index>(k));
+    Model posed = file.model;
+    spec.family->update(posed, spec.trajectory->at(tk).pose);
+    const VecX& x = res.snapshots[k];
+    ModeShape shape;
+    for (std::size_t i = 0; i < posed.nodes().size(); ++i)
+      shape.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
+    for (std::size_t b = 0; b < posed.bodies().size(); ++b)
+      shape.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
+    r.snapshot_time.push_back(tk);
+    r.snapshot_models.push_back(std::move(posed));
+    r.snapshots.push_back(std::move(shape));
+  }
+  rep.trajectory = std::move(r);
+}
+
+}  // namespace
+
+SolveReport run_simulation(const ModelFile& file, const SimulateOptions& options) {
+  const auto t_all = Clock::now();
+  const Model& model = file.model;
+  const TransientSettings ts = effective_transient(file, options);
+
+  SolveReport rep = report_of(file);
+  if (ts.trajectory && file.family && file.family->trajectory) {
+    run_trajectory(file, ts, options, rep);
+    rep.timings_s.emplace_back("total", seconds_since(t_all));
+    return rep;
+  }
+
+  System sys = build_structure(file, rep, "",
+                               "lock, actuate or support these freedoms; a transient analysis at "
+                               "a frozen pose needs a structure");
+  if (sys.reduced_dofs() == 0)
+    throw NumericalError(file.source + ": the model has no free unknowns (everything is fixed)");
+
+  // Modes: the modal method and modal damping need fewer modes than independent dofs.
+  TransientOptions to;
+  to.method = ts.method;
+  to.t_end = ts.t_end;
+  to.dt_out = ts.dt_out;
+  to.rtol = ts.rtol;
+  to.atol = ts.atol;
+  to.max_step = ts.max_step;
+  to.control_velocities = ts.control_velocities;
+  to.damping = ts.damping;
+  to.modes = usable_modes(
+      ts, sys, ts.method == TransientMethod::modal || ts.damping.kind == Damping::Kind::modal);
+
+  std::vector<TransientLoad> loads;
+  for (const TransientLoadSpec& l : ts.loads) {
+    const auto idx = model.find_load_case(l.load);
+    if (!idx) throw InputError(ts.where + ".loads: unknown load case '" + l.load + "'");
+    loads.push_back({l.load, sys.load_vector(model.load_cases()[*idx]), l.history});
+  }
+
+  TransientInitial initial;
+  auto t = Clock::now();
+  if (!ts.initial_static.empty()) {
+    const auto idx = model.find_load_case(ts.initial_static);
+    if (!idx)
+      throw InputError(ts.where + ".initial.static: unknown load case '" + ts.initial_static + "'");
+    // The static deflection z0 = K^-1 T' f on the cached factorisation of K.
+    CholmodFactor& K = sys.stiffness_factor();
+    if (!K.ok())
+      throw NumericalError(file.source + ": initial static deflection under '" + ts.initial_static +
+                           "': the stiffness matrix is not positive definite");
+    initial.z = K.solve(sys.reduce(sys.load_vector(model.load_cases()[*idx])));
+    rep.timings_s.emplace_back("initial_static", seconds_since(t));
+  }
+
+  std::vector<int> owner_first;
+  for (const DofOwner& o : ts.output_owners) {
+    owner_first.push_back(static_cast<int>(to.record.size()));
+    for (int d = 0; d < 6; ++d) to.record.push_back(sys.dof(o, d));
+  }
+  const long times = output_times(ts.t_end, ts.dt_out);
+  if (options.snapshots)
+    to.snapshot_every = ts.snapshot_every > 0
+                            ? ts.snapshot_every
+                            : static_cast<int>(std::max(1L, (times - 1 + 99) / 100));
+  if (to.snapshot_every > 0) {
+    const double frames = static_cast<double>((times - 1) / to.snapshot_every + 1);
+    const double values = frames * sys.full_dofs();
+    if (frames > 10000 || values > 5e7)
+      throw InputError(ts.where + ".snapshot_every: " + std::to_string(to.snapshot_every) +
+                       " keeps " + std::to_string(static_cast<long>(frames)) + " VTK frames of " +
+                       std::to_string(sys.full_dofs()) +
+                       " unknowns (at most 10000 frames and 5e7 values: a larger snapshot_every)");
+  }
+  to.progress = options.progress;
+
+  t = Clock::now();
+  const TransientResult res = solve_transient(sys, loads, to, initial);
+  rep.timings_s.emplace_back("transient", seconds_since(t));
+  if (!res.ok) throw NumericalError(file.source + ": transient analysis: " + res.message);
+
+  TransientReport tr;
+  tr.method = transient_method_name(ts.method);
+  tr.damping = ts.damping.describe();
+  tr.initial = ts.initial_static.empty() ? "rest" : "static " + ts.initial_static;
+  tr.t_end = ts.t_end;
+  tr.dt_out = ts.dt_out;
+  tr.rtol = ts.rtol;
+  tr.atol = ts.atol;
+  tr.max_step = ts.max_step;
+  tr.control_velocities = ts.control_velocities;
+  for (const auto& l : ts.loads) tr.loads.emplace_back(l.load, l.history.describe());
+  const int nt = static_cast<int>(res.time.size());
+  tr.time_s.assign(res.time.data(), res.time.data() + nt);
+  for (std::size_t k = 0; k < ts.outputs.size(); ++k) {
+    TransientReport::Output out;
+    out.name = ts.outputs[k];
+    out.body = ts.output_owners[k].kind == DofOwner::Kind::body;
+    const int r0 = owner_first[k];
+    for (int i = 0; i < nt; ++i) {
+      Vec6 u = Vec6::Zero(), v = Vec6::Zero();
+      for (int d = 0; d < 6; ++d) {
+        if (r0 + d < res.recorded.rows() && i < res.recorded.cols()) u(d) = res.recorded(r0 + d, i);
+        if (r0 + d < res.recorded_velocity.rows() && i < res.recorded_velocity.cols())
+          v(d) = res.recorded_velocity(r0 + d, i);
+      }
+      out.displacement.push_back(u);
+      out.velocity.push_back(v);
+    }
+    tr.outputs.push_back(std::move(out));
+  }
+  tr.kinetic.assign(res.kinetic.data(), res.kinetic.data() + res.kinetic.size());
+  tr.strain.assign(res.strain.data(), res.strain.data() + res.strain.size());
+  tr.load_power.assign(res.load_power.data(), res.load_power.data() + res.load_power.size());
+  for (std::size_t k = 0; k < res.snapshots.size(); ++k) {
+    const VecX& x = res.snapshots[k];
+    ModeShape shape;
+    for (std::size_t i = 0; i < model.nodes().size(); ++i)
+      shape.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
+    for (std::size_t b = 0; b < model.bodies().size(); ++b)
+      shape.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
+    tr.snapshots.push_back(std::move(shape));
+    tr.snapshot_time.push_back(static_cast<Eigen::Index>(k) < res.snapshot_time.size()
+                                   ? res.snapshot_time(static_cast<Eigen::Index>(k))
+                                   : 0.0);
+  }
+  tr.stats = res.stats;
+  rep.transient = std::move(tr);
+  rep.timings_s.emplace_back("total", seconds_since(t_all));
+  return rep;
+}
+
+}  // namespace pkmfe

@@ -1,0 +1,380 @@
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/elements/joint.hpp>
+#include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/version.hpp>
+#include <set>
+
+namespace pkmfe {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string fmt(double v, const char* f = "%.4g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string fmt3(const Vec3& v, const char* f = "%.4g") {
+  return "[" + fmt(v.x(), f) + ", " + fmt(v.y(), f) + ", " + fmt(v.z(), f) + "]";
+}
+
+const char* actuation_name(Actuation a) {
+  switch (a) {
+    case Actuation::locked:
+      return "locked";
+    case Actuation::elastic:
+      return "elastic";
+    default:
+      return "passive";
+  }
+}
+
+}  // namespace
+
+ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityResult& mob) {
+  const Model& m = file.model;
+  ModelSummary s;
+  s.name = m.name;
+  s.source = file.source;
+  s.nodes = static_cast<int>(m.nodes().size());
+  s.user_nodes = static_cast<int>(file.user_nodes.size());
+  std::set<std::string> members;
+  for (const auto& b : m.beams()) members.insert(b.member);
+  s.members = static_cast<int>(members.size());
+  s.beam_elements = static_cast<int>(m.beams().size());
+  s.bodies = static_cast<int>(m.bodies().size());
+  for (const auto& b : m.bodies()) s.fixed_bodies += b.fixed ? 1 : 0;
+  s.joints = static_cast<int>(m.joints().size());
+  s.springs = static_cast<int>(m.springs().size());
+  s.supports = static_cast<int>(m.supports().size());
+  s.point_masses = static_cast<int>(m.point_masses().size());
+  s.load_cases = static_cast<int>(m.load_cases().size());
+  s.full_dofs = sys.full_dofs();
+  s.dofs = sys.reduced_dofs();
+  s.constraint_rows = sys.constraints().rows;
+  s.redundant_constraints = sys.constraints().redundant;
+  s.mobility = mob.mobility;
+  s.mobility_summary = mob.summary();
+  for (const auto& fd : mob.free) {
+    std::string line;
+    for (const auto& c : fd.components) line += (line.empty() ? "" : ", ") + c;
+    s.free_directions.push_back(line);
+  }
+  for (int j = 0; j < s.joints; ++j) {
+    const Joint& jt = m.joints()[j];
+    ModelSummary::JointLine jl;
+    jl.name = jt.name;
+    jl.type = to_string(jt.type);
+    if (jt.type == JointType::flexure && jt.flexure_real) jl.type = "flexure (real)";
+    jl.node_a = m.nodes()[jt.node_a].name;
+    jl.node_b = m.nodes()[jt.node_b].name;
+    const auto names = joint_coordinate_names(m.joint_matrix(j));
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const Actuation a = k < jt.actuation.size() ? jt.actuation[k] : Actuation::passive;
+      std::string c = names[k] + " " + actuation_name(a);
+      if (a == Actuation::elastic && k < jt.actuator_stiffness.size())
+        c += " " + fmt(jt.actuator_stiffness[k]);
+      jl.coordinates.push_back(c);
+    }
+    s.joint_lines.push_back(jl);
+  }
+  return s;
+}
+
+SystemOptions system_options(const AnalysisSettings& a) {
+  SystemOptions so;
+  so.formulation = a.formulation;
+  so.mass = a.mass;
+  so.beam = a.beam;
+  return so;
+}
+
+ModelSummary inspect_model(const ModelFile& file) {
+  System sys(file.model, system_options(file.analysis));
+  const MobilityResult mob = analyse_mobility(sys);
+  return summarize(file, sys, mob);
+}
+
+SolveReport report_of(const ModelFile& file) {
+  const AnalysisSettings& a = file.analysis;
+  SolveReport rep;
+  rep.version = version_string;
+  rep.formulation = formulation_name(a.formulation);
+  rep.mass = mass_model_name(a.mass);
+  rep.beam = beam_theory_name(a.beam);
+  rep.sha256 = file.sha256;
+  rep.warnings = file.warnings;
+  for (const auto& n : file.model.nodes()) rep.node_names.push_back(n.name);
+  for (const auto& b : file.model.bodies()) rep.body_names.push_back(b.name);
+  return rep;
+}
+
+SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
+  const auto t_all = Clock::now();
+  const Model& model = file.model;
+  const AnalysisSettings& a = file.analysis;
+  SolveReport rep = report_of(file);
+  rep.threads = options.threads;
+
+  auto t = Clock::now();
+  System sys(model, system_options(a));
+  rep.timings_s.emplace_back("build", seconds_since(t));
+  for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
+
+  t = Clock::now();
+  const MobilityResult mob = analyse_mobility(sys);
+  rep.timings_s.emplace_back("mobility", seconds_since(t));
+  rep.model = summarize(file, sys, mob);
+
+  const bool run_modal = a.run_modal || options.modes > 0;
+  const int modes = options.modes > 0 ? options.modes : a.modes;
+  if (run_modal && modes >= sys.reduced_dofs()) {
+    const std::string where = options.modes > 0 ? file.source + ": --modes" : a.modes_where;
+    throw InputError(
+        where + ": " + std::to_string(modes) + " modes requested but the model has only " +
+        std::to_string(sys.reduced_dofs()) + " independent dofs (modes must be less than that)");
+  }
+  if (mob.mobility > 0 && (a.run_static || a.run_cartesian))
+    throw NumericalError(file.source + ": the model is a mechanism, " + mob.summary() +
+                         " (lock, actuate or support these freedoms; static and Cartesian "
+                         "stiffness analyses need a structure)");
+
+  if (a.run_static) {
+    t = Clock::now();
+    for (const std::string& name : a.static_loads) {
+      const auto idx = model.find_load_case(name);
+      if (!idx)
+        throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
+      const LoadCase& lc = model.load_cases()[*idx];
+      const StaticResult r = solve_static(sys, lc);
+      if (!r.ok)
+        throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
+      StaticCaseReport c;
+      c.name = name;
+      c.strain_energy = r.strain_energy;
+      for (std::size_t i = 0; i < model.nodes().size(); ++i)
+        c.displacements.push_back(
+            {model.nodes()[i].name, r.displacement(sys, DofOwner::node(static_cast<int>(i)))});
+      for (std::size_t b = 0; b < model.bodies().size(); ++b)
+        c.bodies.push_back(
+            {model.bodies()[b].name, r.displacement(sys, DofOwner::body(static_cast<int>(b)))});
+      for (std::size_t k = 0; k < model.supports().size() && k < r.support_reactions.size(); ++k)
+        c.reactions.push_back(
+            {model.nodes()[model.supports()[k].node].name, r.support_reactions[k]});
+      for (std::size_t b = 0; b < model.bodies().size() && b < r.body_reactions.size(); ++b)
+        if (model.bodies()[b].fixed)
+          c.reactions.push_back({model.bodies()[b].name, r.body_reactions[b]});
+      for (std::size_t j = 0; j < model.joints().size(); ++j) {
+        const VecX th = r.joint_coordinates(sys, static_cast<int>(j));
+        c.joints.emplace_back(model.joints()[j].name,
+                              std::vector<double>(th.data(), th.data() + th.size()));
+        if (j < r.joint_wrenches.size())
+          c.joint_wrenches.push_back({model.joints()[j].name, r.joint_wrenches[j]});
+      }
+      std::set<std::string> seen;
+      for (const PointLoad& pl : lc.loads) {
+        const std::string n = model.owner_name(pl.target);
+        if (seen.insert(n).second) c.loaded.push_back({n, r.displacement(sys, pl.target)});
+      }
+      rep.statics.push_back(std::move(c));
+    }
+    rep.timings_s.emplace_back("static", seconds_since(t));
+  }
+
+  if (run_modal) {
+    t = Clock::now();
+    EigenOptions eo;
+    eo.modes = modes;
+    if (a.has_shift) eo.shift = a.shift;
+    const ModalResult mr = solve_modal(sys, eo);
+    if (!mr.ok) throw NumericalError(file.source + ": modal analysis: " + mr.message);
+    ModalReport m;
+    m.dense = mr.dense;
+    for (int k = 0; k < mr.frequencies_hz.size(); ++k) {
+      m.frequencies_hz.push_back(mr.frequencies_hz(k));
+      m.eigenvalues.push_back(mr.eigenvalues(k));
+      m.residuals.push_back(k < mr.residuals.size() ? mr.residuals(k) : 0.0);
+    }
+    if (options.mode_shapes) {
+      for (int k = 0; k < mr.modes.cols(); ++k) {
+        ModeShape s;
+        const VecX x = mr.modes.col(k);
+        for (std::size_t i = 0; i < model.nodes().size(); ++i)
+          s.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
+        for (std::size_t b = 0; b < model.bodies().size(); ++b)
+          s.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
+        m.shapes.push_back(std::move(s));
+      }
+    }
+    rep.modal = std::move(m);
+    rep.timings_s.emplace_back("modal", seconds_since(t));
+  }
+
+  if (a.run_cartesian) {
+    t = Clock::now();
+    const CartesianStiffnessResult cr = cartesian_stiffness(sys, a.cartesian_owner);
+    if (!cr.ok) throw NumericalError(a.cartesian_where + ": " + cr.message);
+    CartesianReport c;
+    c.target = a.cartesian_target;
+    c.body = a.cartesian_owner.kind == DofOwner::Kind::body;
+    c.K = cr.K;
+    c.C = cr.C;
+    rep.cartesian = c;
+    rep.timings_s.emplace_back("cartesian_stiffness", seconds_since(t));
+  }
+  rep.transient_skipped = a.has_transient || a.transient.trajectory;
+  rep.timings_s.emplace_back("total", seconds_since(t_all));
+  return rep;
+}
+
+std::string format_summary(const SolveReport& r) {
+  const ModelSummary& m = r.model;
+  std::string s = "model '" + m.name + "' (" + m.source + "): " + std::to_string(m.nodes) +
+                  " nodes, " + std::to_string(m.beam_elements) + " beam elements, " +
+                  std::to_string(m.bodies) + " rigid bodies, " + std::to_string(m.joints) +
+                  " joints\n";
+  s += "dofs: " + std::to_string(m.dofs) + " independent (" + std::to_string(m.full_dofs) +
+       " unknowns, " + std::to_string(m.constraint_rows) + " constraint rows, " +
+       std::to_string(m.redundant_constraints) + " redundant); " + m.mobility_summary + "\n";
+  for (const auto& c : r.statics) {
+    s += "static '" + c.name + "':";
+    for (std::size_t k = 0; k < c.loaded.size() && k < 3; ++k) {
+      const Vec6& u = c.loaded[k].value;
+      s += (k ? ";" : "") + std::string(" ") + c.loaded[k].name + " u = " + fmt3(u.head<3>()) +
+           " m, r = " + fmt3(u.tail<3>()) + " rad";
+    }
+    if (c.loaded.size() > 3) s += "; ...";
+    double umax = 0.0;
+    std::string at;
+    for (const auto& d : c.displacements) {
+      if (d.value.head<3>().norm() > umax) {
+        umax = d.value.head<3>().norm();
+        at = d.name;
+      }
+    }
+    s += (c.loaded.empty() ? " " : "; ") + std::string("max |u| ") + fmt(umax) + " m" +
+         (at.empty() ? "" : " at " + at) + "\n";
+  }
+  if (r.modal) {
+    s += "modal: " + std::to_string(r.modal->frequencies_hz.size()) + " modes (Hz):";
+    for (std::size_t k = 0; k < r.modal->frequencies_hz.size() && k < 10; ++k)
+      s += " " + fmt(r.modal->frequencies_hz[k]);
+    if (r.modal->frequencies_hz.size() > 10) s += " ...";
+    s += "\n";
+  }
+  if (r.cartesian) {
+    s += "cartesian stiffness at " + std::string(r.cartesian->body ? "body " : "node ") +
+         r.cartesian->target + ": diag K = [";
+    for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + fmt(r.cartesian->K(i, i));
+    s += "] (N/m, N m/rad)\n";
+  }
+  if (r.transient) {
+    const TransientReport& t = *r.transient;
+    s += "transient (" + t.method + ", damping " + t.damping + ", from " + t.initial +
+         "): " + std::to_string(t.time_s.size()) + " output times over " + fmt(t.t_end) + " s; " +
+         std::to_string(t.stats.steps) + " steps, " + std::to_string(t.stats.setups) +
+         " factorisations" +
+         (t.stats.modes > 0 ? ", " + std::to_string(t.stats.modes) + " modes" : "") + "\n";
+    for (std::size_t k = 0; k < t.outputs.size() && k < 3; ++k) {
+      const auto& o = t.outputs[k];
+      double peak = 0.0, at = 0.0;
+      for (std::size_t i = 0; i < o.displacement.size(); ++i) {
+        const double u = o.displacement[i].head<3>().norm();
+        if (u > peak) {
+          peak = u;
+          at = i < t.time_s.size() ? t.time_s[i] : 0.0;
+        }
+      }
+      const Vec6 last = o.displacement.empty() ? Vec6::Zero() : o.displacement.back();
+      s += "  " + o.name + ": peak |u| " + fmt(peak) + " m at t = " + fmt(at) +
+           " s; at t_end u = " + fmt3(last.head<3>()) + " m\n";
+    }
+    if (t.outputs.size() > 3)
+      s += "  ... (" + std::to_string(t.outputs.size() - 3) + " more outputs)\n";
+    if (!t.kinetic.empty())
+      s += "  energy at t_end: kinetic " + fmt(t.kinetic.back()) + " J, strain " +
+           fmt(t.strain.back()) + " J\n";
+  }
+  if (r.trajectory) {
+    const TrajectoryReport& t = *r.trajectory;
+    s += "trajectory (" + t.method + ", damping " + t.damping + "): " + t.description + "\n";
+    s += "  move " + fmt(t.move_end) + " s + settle window " + fmt(t.settle_window) +
+         " s: " + std::to_string(t.time_s.size()) + " output times, " + std::to_string(t.updates) +
+         " updates of K and M (" + std::to_string(t.rebuilds) + " rebuilds), " +
+         std::to_string(t.stats.steps) + " steps, " + std::to_string(t.stats.setups) +
+         " factorisations\n";
+    s += "  platform: peak deviation " + fmt(t.peak_deviation) + " m at t = " + fmt(t.peak_time) +
+         " s (during the move)\n";
+    s += "  after the stop: residual amplitude " + fmt(t.residual_amplitude) +
+         " m about the static deflection " + fmt3(t.end_static) + " m; settling time " +
+         (t.settling_time ? fmt(*t.settling_time) + " s"
+                          : std::string("not settled within ") + fmt(t.settle_window) + " s") +
+         " (tolerance " + fmt(t.settle_tolerance) + " m)\n";
+  }
+  if (r.transient_skipped)
+    s += "transient: not run by 'pkmfe solve'; run 'pkmfe simulate " + m.source + "'\n";
+  s += "timings:";
+  for (const auto& [name, sec] : r.timings_s) s += " " + name + " " + fmt(sec, "%.3g") + " s,";
+  if (!r.timings_s.empty()) s.pop_back();
+  s += "\n";
+  return s;
+}
+
+std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
+  std::string s = "model '" + m.name + "' (" + m.source + ")\n";
+  s += "  nodes " + std::to_string(m.nodes) + " (" + std::to_string(m.user_nodes) + " named, " +
+       std::to_string(m.nodes - m.user_nodes) + " internal), beams " + std::to_string(m.members) +
+       " (" + std::to_string(m.beam_elements) + " elements), rigid bodies " +
+       std::to_string(m.bodies) + " (" + std::to_string(m.fixed_bodies) + " fixed), joints " +
+       std::to_string(m.joints) + ", springs " + std::to_string(m.springs) + ", supports " +
+       std::to_string(m.supports) + ", point masses " + std::to_string(m.point_masses) +
+       ", load cases " + std::to_string(m.load_cases) + "\n";
+  s += "  dofs: " + std::to_string(m.dofs) + " independent of " + std::to_string(m.full_dofs) +
+       " unknowns; " + std::to_string(m.constraint_rows) + " constraint rows (" +
+       std::to_string(m.redundant_constraints) + " redundant)\n";
+  s += "  " + m.mobility_summary + "\n";
+  if (!m.joint_lines.empty()) s += "  joints (free coordinates):\n";
+  for (const auto& j : m.joint_lines) {
+    s += "    " + j.name + ": " + j.type + " " + j.node_a + " - " + j.node_b + ":";
+    if (j.coordinates.empty()) s += " none";
+    for (std::size_t k = 0; k < j.coordinates.size(); ++k) s += (k ? ", " : " ") + j.coordinates[k];
+    s += "\n";
+  }
+  s += "  analyses: formulation " + std::string(formulation_name(a.formulation)) + ", mass " +
+       mass_model_name(a.mass) + ", beam " + beam_theory_name(a.beam);
+  if (a.run_static) {
+    s += "; static [";
+    for (std::size_t k = 0; k < a.static_loads.size(); ++k)
+      s += (k ? ", " : "") + a.static_loads[k];
+    s += "]";
+  }
+  if (a.run_modal) s += "; modal " + std::to_string(a.modes) + " modes";
+  if (a.run_cartesian) s += "; cartesian stiffness at " + a.cartesian_target;
+  if (a.transient.trajectory) {
+    const TransientSettings& t = a.transient;
+    s += "; trajectory " + std::string(transient_method_name(t.method)) + ", move " +
+         fmt(t.move_duration) + " s + settle window " + fmt(t.settle_window) +
+         " s (pkmfe simulate)";
+  } else if (a.has_transient) {
+    const TransientSettings& t = a.transient;
+    s += "; transient " + std::string(transient_method_name(t.method)) +
+         (t.t_end > 0.0 ? " to " + fmt(t.t_end) + " s, " : " (t_end: --t-end), ") +
+         std::to_string(t.loads.size()) + " loads, " + std::to_string(t.outputs.size()) +
+         " outputs (pkmfe simulate)";
+  }
+  s += "\n";
+  return s;
+}
+
+}  // namespace pkmfe

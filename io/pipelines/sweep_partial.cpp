@@ -1,0 +1,302 @@
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/pipelines/sweep_partial.hpp>
+#include <set>
+#include <sstream>
+
+namespace pkmfe {
+
+namespace {
+
+constexpr const char* kMagic =
+    "# pkmfe sweep partial file 1: one row per computed pose, appended while the sweep runs";
+
+/// Exact digits; a missing (non-finite) value is an empty field.
+std::string num(double v) { return std::isfinite(v) ? format_exact(v) : std::string(); }
+
+std::string column_header(int modes) {
+  std::string h = "index,x,y,z,rot_z,reachable,ok,singular";
+  for (int k = 1; k <= modes; ++k) h += ",f" + std::to_string(k);
+  return h + ",kmin,reason,message";
+}
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Splits a CSV line: fields separated by ',', a field may be double-quoted with "" for '"'.
+/// Returns false for an unterminated quote or text after a closing quote.
+bool split_csv(const std::string& line, std::vector<std::string>& fields) {
+  fields.clear();
+  std::string cur;
+  std::size_t i = 0;
+  for (;;) {
+    cur.clear();
+    if (i < line.size() && line[i] == '"') {
+      ++i;
+      for (;;) {
+        if (i >= line.size()) return false;
+        if (line[i] == '"') {
+          if (i + 1 < line.size() && line[i + 1] == '"') {
+            cur += '"';
+            i += 2;
+            continue;
+          }
+          ++i;
+          break;
+        }
+        cur += line[i++];
+      }
+      if (i < line.size() && line[i] != ',') return false;
+    } else {
+      while (i < line.size() && line[i] != ',') cur += line[i++];
+    }
+    fields.push_back(cur);
+    if (i >= line.size()) return true;
+    ++i;  // the comma
+  }
+}
+
+}  // namespace
+
+std::string sweep_grid_signature(const SweepGrid& g) {
+  std::ostringstream os;
+  auto range = [&os](const char* name, const SweepRange& r) {
+    os << name << "=[" << num(r.min) << ',' << num(r.max) << ',' << num(r.step) << "] ";
+  };
+  range("x", g.x);
+  range("y", g.y);
+  range("z", g.z);
+  os << "rotations_z=[";
+  for (std::size_t i = 0; i < g.rotations_z.size(); ++i)
+    os << (i ? "," : "") << num(g.rotations_z[i]);
+  os << "] orientation=[";
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) os << (i + j ? "," : "") << num(g.orientation(i, j));
+  os << "]";
+  return os.str();
+}
+
+void check_sweep_partial_header(const std::string& path, const SweepPartialHeader& found,
+                                const SweepPartialHeader& expected) {
+  auto refuse = [&path](const std::string& field, const std::string& a, const std::string& b,
+                        const std::string& hint) {
+    throw InputError(path + ": cannot resume: the partial file was computed for " + field + " = " +
+                     a + ", this run has " + field + " = " + b + " (" + hint +
+                     "; delete the partial file to start again)");
+  };
+  if (found.input_sha256 != expected.input_sha256)
+    refuse("input_sha256", found.input_sha256, expected.input_sha256,
+           "the model file changed since '" + found.input + "' was swept");
+  if (found.grid != expected.grid) refuse("grid", found.grid, expected.grid, "another sweep grid");
+  if (found.modes != expected.modes)
+    refuse("modes", std::to_string(found.modes), std::to_string(expected.modes),
+           "another number of frequencies (--modes)");
+  if (found.formulation != expected.formulation)
+    refuse("formulation", found.formulation, expected.formulation, "another formulation");
+  if (found.mass != expected.mass) refuse("mass", found.mass, expected.mass, "another mass model");
+  if (found.beam != expected.beam) refuse("beam", found.beam, expected.beam, "another beam theory");
+}
+
+std::string sweep_partial_row(const SweepPoint& p, int modes) {
+  std::string row = std::to_string(p.index) + ',' + num(p.pose.position.x()) + ',' +
+                    num(p.pose.position.y()) + ',' + num(p.pose.position.z()) + ',' +
+                    num(p.rotation_z) + ',' + (p.reachable ? '1' : '0') + ',' + (p.ok ? '1' : '0') +
+                    ',' + (p.singular ? '1' : '0');
+  for (int k = 0; k < modes; ++k)
+    row += ',' + (k < p.frequencies_hz.size() ? num(p.frequencies_hz(k)) : std::string());
+  row += ',' + num(p.kmin) + ',' + csv_quote(p.reason) + ',' + csv_quote(p.message) + '\n';
+  return row;
+}
+
+SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open sweep partial file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+
+  SweepPartial out;
+  std::size_t end = text.size();
+  if (!text.empty() && text.back() != '\n') {
+    end = text.rfind('\n');
+    end = end == std::string::npos ? 0 : end + 1;
+    out.truncated_tail = true;  // the fragment after the last '\n' is ignored
+  }
+
+  int lineno = 0;
+  std::size_t pos = 0;
+  auto next_line = [&](std::string& line) {
+    if (pos >= end) return false;
+    const std::size_t nl = text.find('\n', pos);
+    line = text.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  auto where = [&] { return path + ":" + std::to_string(lineno) + ": "; };
+
+  std::string line;
+  if (!next_line(line) || line != kMagic)
+    throw InputError(path + ":1: not a pkmfe sweep partial file (bad first line)");
+  std::map<std::string, std::string> keys;
+  for (;;) {
+    if (!next_line(line)) throw InputError(where() + "partial file ends inside its header");
+    if (line.rfind("# ", 0) != 0) break;
+    const std::size_t colon = line.find(": ");
+    if (colon == std::string::npos) throw InputError(where() + "bad header line '" + line + "'");
+    keys[line.substr(2, colon - 2)] = line.substr(colon + 2);
+  }
+  const int header_line = lineno;
+  for (const char* k : {"input_sha256", "grid", "modes", "formulation", "mass", "beam"})
+    if (!keys.count(k))
+      throw InputError(path + ":" + std::to_string(header_line) + ": header key '" + k +
+                       "' missing");
+  SweepPartialHeader& h = out.header;
+  h.input = keys["input"];
+  h.input_sha256 = keys["input_sha256"];
+  h.grid = keys["grid"];
+  h.formulation = keys["formulation"];
+  h.mass = keys["mass"];
+  h.beam = keys["beam"];
+  try {
+    std::size_t used = 0;
+    h.modes = std::stoi(keys["modes"], &used);
+    if (used != keys["modes"].size() || h.modes < 1) throw std::invalid_argument("modes");
+  } catch (const std::exception&) {
+    throw InputError(path + ": header key 'modes': expected an integer >= 1, got '" +
+                     keys["modes"] + "'");
+  }
+  if (line != column_header(h.modes))
+    throw InputError(where() + "bad column header (expected '" + column_header(h.modes) + "')");
+
+  const int ncols = 8 + h.modes + 3;
+  const int n = grid.size();
+  std::set<int> seen;
+  std::vector<std::string> f;
+  while (next_line(line)) {
+    if (line.empty()) continue;
+    if (!split_csv(line, f) || static_cast<int>(f.size()) != ncols)
+      throw InputError(where() + "bad row: expected " + std::to_string(ncols) + " fields");
+    auto number = [&](const std::string& s, const char* what, bool allow_empty) {
+      if (s.empty()) {
+        if (allow_empty) return std::numeric_limits<double>::quiet_NaN();
+        throw InputError(where() + what + ": missing value");
+      }
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(s, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != s.size() || !std::isfinite(v))
+        throw InputError(where() + what + ": bad number '" + s + "'");
+      return v;
+    };
+    auto flag = [&](const std::string& s, const char* what) {
+      if (s != "0" && s != "1") throw InputError(where() + what + ": expected 0 or 1");
+      return s == "1";
+    };
+    const double idx = number(f[0], "index", false);
+    if (idx != std::floor(idx) || idx < 0 || idx >= n)
+      throw InputError(where() + "index '" + f[0] + "' outside the grid (" + std::to_string(n) +
+                       " poses)");
+    SweepPoint p;
+    p.index = static_cast<int>(idx);
+    if (!seen.insert(p.index).second)
+      throw InputError(where() + "index " + f[0] + " appears twice");
+    p.pose = grid.pose(p.index);
+    p.rotation_z = grid.rotation_z(p.index);
+    const double x[4] = {number(f[1], "x", false), number(f[2], "y", false),
+                         number(f[3], "z", false), number(f[4], "rot_z", false)};
+    const double g[4] = {p.pose.position.x(), p.pose.position.y(), p.pose.position.z(),
+                         p.rotation_z};
+    for (int k = 0; k < 4; ++k)
+      if (std::abs(x[k] - g[k]) > 1e-9)
+        throw InputError(where() + "pose of index " + f[0] + " is not the grid's (another grid?)");
+    p.reachable = flag(f[5], "reachable");
+    p.ok = flag(f[6], "ok");
+    p.singular = flag(f[7], "singular");
+    int nf = 0;
+    while (nf < h.modes && !f[8 + nf].empty()) ++nf;
+    for (int k = nf; k < h.modes; ++k)
+      if (!f[8 + k].empty())
+        throw InputError(where() + "f" + std::to_string(k + 1) + " after a gap");
+    p.frequencies_hz.resize(nf);
+    for (int k = 0; k < nf; ++k) p.frequencies_hz(k) = number(f[8 + k], "f", false);
+    p.kmin = number(f[8 + h.modes], "kmin", true);
+    p.reason = f[9 + h.modes];
+    p.message = f[10 + h.modes];
+    out.points.push_back(std::move(p));
+  }
+  return out;
+}
+
+SweepPartialWriter::SweepPartialWriter(const std::string& path, const SweepPartialHeader& h,
+                                       const std::vector<SweepPoint>& points)
+    : path_(path), modes_(h.modes) {
+  std::string text = std::string(kMagic) + "\n";
+  text += "# input: " + h.input + "\n";
+  text += "# input_sha256: " + h.input_sha256 + "\n";
+  text += "# grid: " + h.grid + "\n";
+  text += "# modes: " + std::to_string(h.modes) + "\n";
+  text += "# formulation: " + h.formulation + "\n";
+  text += "# mass: " + h.mass + "\n";
+  text += "# beam: " + h.beam + "\n";
+  text += column_header(h.modes) + "\n";
+  for (const SweepPoint& p : points) text += sweep_partial_row(p, modes_);
+  write_file_atomic(path_, text);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+  last_sync_ = now_s();
+}
+
+SweepPartialWriter::~SweepPartialWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+void SweepPartialWriter::append(const SweepPoint& p) {
+  if (fd_ < 0) throw InputError(path_ + ": cannot write: the partial file is closed");
+  const std::string row = sweep_partial_row(p, modes_);
+  // O_APPEND + one write: the row lands whole at the end (a short write on a full disk is
+  // completed by the loop, or reported).
+  const char* data = row.data();
+  std::size_t left = row.size();
+  while (left > 0) {
+    const ssize_t w = ::write(fd_, data, left);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+    }
+    data += w;
+    left -= static_cast<std::size_t>(w);
+  }
+  const double t = now_s();
+  if (t - last_sync_ > 1.0) {
+    ::fdatasync(fd_);
+    last_sync_ = t;
+  }
+}
+
+void SweepPartialWriter::close() {
+  if (fd_ < 0) return;
+  ::fdatasync(fd_);
+  const int rc = ::close(fd_);
+  fd_ = -1;
+  if (rc != 0) throw InputError(path_ + ": cannot write: " + std::strerror(errno));
+}
+
+}  // namespace pkmfe

@@ -1,0 +1,340 @@
+/// \file trajectory_response.cpp
+/// Elastic response of a PKM moving along a trajectory (see trajectory_response.hpp).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/detail/system_impl.hpp>
+#include <pkmfe/solver/detail/transient_detail.hpp>
+#include <pkmfe/studies/trajectory_response.hpp>
+#include <sstream>
+
+namespace pkmfe {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Rotation vector of the rigid rotation that best maps points a (centred) onto points b
+/// (centred), Kabsch; for (nearly) collinear points the smallest rotation turning the line.
+Vec3 fitted_rotation(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  const std::size_t n = a.size();
+  if (n < 2) return Vec3::Zero();
+  Vec3 ca = Vec3::Zero(), cb = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    ca += a[i];
+    cb += b[i];
+  }
+  ca /= static_cast<double>(n);
+  cb /= static_cast<double>(n);
+  Mat3 H = Mat3::Zero();
+  for (std::size_t i = 0; i < n; ++i) H += (a[i] - ca) * (b[i] - cb).transpose();
+  Eigen::JacobiSVD<Mat3> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec3 s = svd.singularValues();
+  if (!(s(0) > 0.0)) return Vec3::Zero();
+  if (s(1) < 1e-9 * s(0)) {
+    // Collinear: rotate the principal direction only.
+    const Vec3 da = svd.matrixU().col(0);
+    Vec3 db = svd.matrixV().col(0);
+    if (da.dot(db) < 0) db = -db;
+    const Eigen::AngleAxisd aa(Eigen::Quaterniond::FromTwoVectors(da, db));
+    return aa.angle() * aa.axis();
+  }
+  Mat3 D = Mat3::Identity();
+  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  const Mat3 R = svd.matrixV() * D * svd.matrixU().transpose();
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+/// Points whose motion defines a body's rotation: its centre of mass and attached nodes.
+std::vector<Vec3> body_points(const Model& m, int b) {
+  std::vector<Vec3> p{m.bodies()[b].com};
+  for (int i : m.bodies()[b].nodes) p.push_back(m.nodes()[i].x);
+  return p;
+}
+
+}  // namespace
+
+VecX rigid_motion_load(const Family& family, const Trajectory& trajectory, const Model& model,
+                       const System& system, double t, const TrajectoryResponseOptions& o) {
+  const int nfull = system.full_dofs();
+  VecX acc = VecX::Zero(nfull), grav = VecX::Zero(nfull);
+  const double T = trajectory.duration();
+  const double h = o.fd_step;
+  const int nn = static_cast<int>(model.nodes().size());
+  const int nb = static_cast<int>(model.bodies().size());
+  std::vector<Vec3> omega(nb, Vec3::Zero());
+  if (t < T && T > 0.0) {
+    // Central differences on a stencil inside the move (one-sided at its ends).
+    const double tc = T > 2 * h ? std::min(std::max(t, h), T - h) : 0.5 * T;
+    const double hh = T > 2 * h ? h : 0.5 * T;
+    Model m0 = model, mm = model, mp = model;
+    family.update(m0, trajectory.at(tc).pose);
+    family.update(mm, trajectory.at(tc - hh).pose);
+    family.update(mp, trajectory.at(tc + hh).pose);
+    const double ih2 = 1.0 / (hh * hh);
+    for (int i = 0; i < nn; ++i) {
+      const Vec3 a = (mp.nodes()[i].x - 2.0 * m0.nodes()[i].x + mm.nodes()[i].x) * ih2;
+      for (int d = 0; d < 3; ++d) acc(system.dof(DofOwner::node(i), d)) = a(d);
+    }
+    for (int b = 0; b < nb; ++b) {
+      if (model.bodies()[b].fixed) continue;
+      const Vec3 a = (mp.bodies()[b].com - 2.0 * m0.bodies()[b].com + mm.bodies()[b].com) * ih2;
+      const auto p0 = body_points(m0, b);
+      const Vec3 fp = fitted_rotation(p0, body_points(mp, b));
+      const Vec3 fm = fitted_rotation(p0, body_points(mm, b));
+      const Vec3 alpha = (fp + fm) * ih2;
+      omega[b] = (fp - fm) / (2.0 * hh);
+      for (int d = 0; d < 3; ++d) {
+        acc(system.dof(DofOwner::body(b), d)) = a(d);
+        acc(system.dof(DofOwner::body(b), 3 + d)) = alpha(d);
+      }
+    }
+  }
+  for (int i = 0; i < nn; ++i)
+    for (int d = 0; d < 3; ++d) grav(system.dof(DofOwner::node(i), d)) = o.gravity(d);
+  for (int b = 0; b < nb; ++b)
+    if (!model.bodies()[b].fixed)
+      for (int d = 0; d < 3; ++d) grav(system.dof(DofOwner::body(b), d)) = o.gravity(d);
+  VecX f = system.M_full() * (grav - acc);
+  if (o.gyroscopic)
+    for (int b = 0; b < nb; ++b) {
+      const Vec3 w = omega[b];
+      const Vec3 g = w.cross(model.bodies()[b].inertia * w);
+      for (int d = 0; d < 3; ++d) f(system.dof(DofOwner::body(b), 3 + d)) -= g(d);
+    }
+  return f;
+}
+
+TrajectoryResponseResult solve_trajectory_response(const Family& family,
+                                                   const Trajectory& trajectory,
+                                                   const SystemOptions& so,
+                                                   const TrajectoryResponseOptions& o) {
+  const auto t_start = Clock::now();
+  auto bad = [](const std::string& w) { throw InputError("trajectory response: " + w); };
+  if (o.method == TransientMethod::modal)
+    bad("method modal is not available along a trajectory (K and M change): use ida or cvode");
+  if (!(o.dt_out > 0.0)) bad("dt_out must be > 0 s");
+  if (!(o.settle_window >= 0.0)) bad("settle_window must be >= 0 s");
+  if (!(o.update_interval >= 0.0)) bad("update_interval must be >= 0 s");
+  if (!(o.fd_step > 0.0)) bad("fd_step must be > 0 s");
+  if (!(o.settle_tolerance > 0.0)) bad("settle_tolerance must be > 0 m");
+  if (!o.gravity.allFinite()) bad("gravity must be finite");
+  const double T = trajectory.duration();
+  const double t_end = T + o.settle_window;
+  if (!(t_end > 0.0)) bad("the trajectory has zero duration and settle_window is 0");
+  if (t_end / o.dt_out > 1e7) bad("more than 10 million output times: raise dt_out");
+  const double ui = o.update_interval > 0.0 ? o.update_interval : o.dt_out;
+
+  TrajectoryResponseResult res;
+  res.move_end = T;
+  const Pose start = trajectory.at(0.0).pose;
+  Model model = family.build(start);
+  System sys(model, so);
+  const int pb = family.platform_body(model);
+  TransientOptions to;
+  to.method = o.method;
+  to.t_end = t_end;
+  to.dt_out = o.dt_out;
+  to.rtol = o.rtol;
+  to.atol = o.atol;
+  to.max_step = o.max_step;
+  to.damping = o.damping;
+  to.modes = o.modes;
+  to.refactor_ratio = o.refactor_ratio;
+  for (int d = 0; d < 6; ++d) to.record.push_back(sys.dof(DofOwner::body(pb), d));
+  to.progress = o.progress;
+  if (o.snapshot_every < 0) bad("snapshot_every must be >= 0");
+  to.snapshot_every = o.snapshot_every;
+  const Vec3 com0_minus_p0 = model.bodies()[pb].com - start.position;
+  const Mat3 R0 = start.rotation;
+
+  // Update times: the grid, the stop and the end.
+  std::vector<double> up;
+  for (long k = 0; k * ui < t_end - 1e-12 * t_end; ++k) up.push_back(k * ui);
+  up.push_back(T);
+  up.push_back(t_end);
+  std::sort(up.begin(), up.end());
+  up.erase(std::unique(up.begin(), up.end(),
+                       [&](double a, double b) { return std::abs(a - b) <= 1e-12 * t_end; }),
+           up.end());
+  if (up.size() > 1 && up[0] > 0.0) up.insert(up.begin(), 0.0);
+  const auto outs = detail::output_times(t_end, o.dt_out);
+  TransientResult tr;
+  detail::Recorder rec(to, tr, static_cast<int>(outs.size()));
+  const int n = sys.reduced_dofs();
+  VecX z = VecX::Zero(n), v = VecX::Zero(n);
+  if (o.initial_static && o.gravity.norm() > 0.0) {
+    // At rest in the static deflection under gravity (the load of the integration at rest).
+    VecX grav = VecX::Zero(sys.full_dofs());
+    for (int i = 0; i < static_cast<int>(model.nodes().size()); ++i)
+      for (int d = 0; d < 3; ++d) grav(sys.dof(DofOwner::node(i), d)) = o.gravity(d);
+    for (int b = 0; b < static_cast<int>(model.bodies().size()); ++b)
+      if (!model.bodies()[b].fixed)
+        for (int d = 0; d < 3; ++d) grav(sys.dof(DofOwner::body(b), d)) = o.gravity(d);
+    CholmodFactor& K = sys.stiffness_factor();
+    if (!K.ok()) {
+      res.message =
+          "trajectory response: static deflection at the start pose: the stiffness matrix is not "
+          "positive definite";
+      return res;
+    }
+    z = K.solve(sys.reduce(sys.M_full() * grav));
+  }
+  int rebuilds0 = sys.rebuilds();
+  std::size_t next_out = 0;
+  std::unique_ptr<detail::SundialsDriver> driver;
+  bool carry_on = false;  // continue with the integrator's history across updates
+  for (std::size_t k = 0; k + 1 < up.size(); ++k) {
+    const double a = up[k], b = up[k + 1];
+    if (k > 0) {
+      const VecX x = sys.expand(z), xv = sys.expand(v);
+      try {
+        family.update(model, trajectory.at(a).pose);
+      } catch (const InputError& e) {
+        std::ostringstream s;
+        s << "trajectory response: at t = " << a << " s: " << e.what();
+        throw InputError(s.str());
+      }
+      sys.refill(model);
+      if (sys.rebuilds() != rebuilds0) {
+        // The independent unknowns changed: carry the state over through x.
+        rebuilds0 = sys.rebuilds();
+        if (so.formulation != Formulation::exact) {
+          res.message =
+              "trajectory response: the elimination pivots changed along the path; use the "
+              "exact formulation";
+          return res;
+        }
+        z.resize(sys.reduced_dofs());
+        v.resize(sys.reduced_dofs());
+        for (int j = 0; j < sys.reduced_dofs(); ++j) {
+          z(j) = x(sys.internals().x_of_z(j));
+          v(j) = xv(sys.internals().x_of_z(j));
+        }
+        ++res.rebuilds;
+        carry_on = false;  // other unknowns: restart the integrator
+      }
+    }
+    ++res.updates;
+    const VecX fa = sys.reduce(rigid_motion_load(family, trajectory, model, sys, a, o));
+    const VecX fb = sys.reduce(rigid_motion_load(family, trajectory, model, sys, b, o));
+    MatX F(sys.reduced_dofs(), 2);
+    F.col(0) = fa;
+    F.col(1) = fb;
+    detail::SegmentLoad load(F, {LoadHistory::make_table({a, b}, {1.0, 0.0}),
+                                 LoadHistory::make_table({a, b}, {0.0, 1.0})});
+    MatX Phi;
+    VecX omega;
+    if (o.damping.kind == Damping::Kind::modal &&
+        !detail::reduced_modes(sys, sys.K(), sys.M(), std::min(o.modes, sys.reduced_dofs()), Phi,
+                               omega, res.message))
+      return res;
+    detail::LinearDynamics ld(sys.K(), sys.M(), o.damping, Phi, omega);
+    if (!ld.factor_mass(res.message, sys)) return res;
+    rec.set_matrices(sys.T(), sys.K(), sys.M());
+    std::vector<double> local;
+    while (next_out < outs.size() && outs[next_out] <= b + 1e-12 * t_end)
+      local.push_back(outs[next_out++]);
+    bool ok = false;
+    try {
+      if (!driver || !carry_on)
+        driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
+      const bool carry = carry_on && o.keep_history && o.method == TransientMethod::ida;
+      const VecX z0 = z, v0 = v;
+      const int count0 = rec.count;
+      const std::size_t snaps0 = tr.snapshots.size();
+      ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, carry);
+      if (!ok && carry) {
+        // The history did not survive the change of the matrices (seen with CVODE at tight
+        // tolerances): redo the interval from a restart.
+        z = z0;
+        v = v0;
+        rec.count = count0;
+        tr.snapshots.resize(snaps0);
+        tr.snapshot_time.conservativeResize(static_cast<Eigen::Index>(snaps0));
+        driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
+        ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, false);
+      }
+      carry_on = true;
+    } catch (const NumericalError& e) {
+      tr.message = std::string("transient: ") + e.what();
+    }
+    tr.stats.setups += ld.setups();
+    tr.stats.solves += ld.solves();
+    if (!ok) {
+      res.message = tr.message;
+      return res;
+    }
+  }
+  if (rec.count != static_cast<int>(outs.size())) {
+    res.message = "trajectory response: internal error: missing output times";
+    return res;
+  }
+
+  // The platform reference point: u_P = u_G + theta x (P - G).
+  const int nt = static_cast<int>(tr.time.size());
+  res.time = tr.time;
+  res.kinetic = tr.kinetic;
+  res.strain = tr.strain;
+  res.snapshots = std::move(tr.snapshots);
+  res.snapshot_time = tr.snapshot_time;
+  res.deviation.resize(6, nt);
+  res.path.resize(3, nt);
+  for (int k = 0; k < nt; ++k) {
+    const Pose p = trajectory.at(tr.time(k)).pose;
+    const Vec3 g_minus_p = p.rotation * R0.transpose() * com0_minus_p0;
+    const Vec3 uG = tr.recorded.col(k).head<3>(), th = tr.recorded.col(k).tail<3>();
+    res.deviation.col(k).head<3>() = uG + th.cross(-g_minus_p);
+    res.deviation.col(k).tail<3>() = th;
+    res.path.col(k) = p.position;
+  }
+  // The static deflection at the end pose (gravity), centre of the residual vibration.
+  if (o.gravity.norm() > 0.0) {
+    family.update(model, trajectory.at(T).pose);
+    sys.refill(model);
+    LoadCase lc;
+    lc.name = "gravity";
+    lc.gravity = o.gravity;
+    const StaticResult st = solve_static(sys, lc);
+    if (!st.ok) {
+      res.message = "trajectory response: static deflection at the end pose: " + st.message;
+      return res;
+    }
+    const Vec6 ub = st.displacement(sys, DofOwner::body(pb));
+    const Pose p = trajectory.at(T).pose;
+    const Vec3 g_minus_p = p.rotation * R0.transpose() * com0_minus_p0;
+    res.end_static = ub.head<3>() + ub.tail<3>().cross(-g_minus_p);
+  }
+  int last_out = -1;
+  for (int k = 0; k < nt; ++k) {
+    const double t = res.time(k);
+    const Vec3 u = res.deviation.col(k).head<3>();
+    if (t <= T + 1e-12 * t_end) {
+      if (u.norm() > res.peak_deviation) {
+        res.peak_deviation = u.norm();
+        res.peak_time = t;
+      }
+    } else {
+      const double r = (u - res.end_static).norm();
+      res.residual_amplitude = std::max(res.residual_amplitude, r);
+      if (r > o.settle_tolerance) last_out = k;
+    }
+  }
+  if (last_out < 0)
+    res.settling_time = 0.0;
+  else if (last_out + 1 < nt)
+    res.settling_time = res.time(last_out + 1) - T;
+  else
+    res.settling_time = -1.0;
+  res.stats = tr.stats;
+  res.stats.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  res.ok = true;
+  return res;
+}
+
+}  // namespace pkmfe

@@ -1,0 +1,97 @@
+#pragma once
+/// \file trajectory_response.hpp
+/// Kineto-elastodynamics of a PKM family along a rigid-body trajectory of its platform.
+///
+/// The rigid motion comes from the inverse kinematics: at each time the family's model is moved
+/// to the trajectory's pose. The elastic deflection z (independent unknowns of the System at that
+/// pose) obeys the frozen-configuration equations  M(t) z'' + C z' + K(t) z = T(t)' f(t), with
+///   f = M_full (g - a_rigid) - [0; w x J w]_bodies,
+/// where a_rigid is the acceleration of the rigid motion of every node (translations) and rigid
+/// body (centre of mass and angular acceleration), obtained by central differences of the
+/// positions of the models at t -/+ h (bodies: the rotation fitted to their attachment points
+/// and centre of mass). K, M, T and the load are re-evaluated every `update_interval`; the load
+/// is linear in time in between, the matrices are frozen at the start of each interval.
+/// Approximations (documented in docs/transient.md): the rotational acceleration of beam nodes
+/// is not applied (the rotary inertia of slender sections, O((r/L)^2) of the translational
+/// inertia); Coriolis and centrifugal coupling of the elastic motion with the rigid motion are
+/// neglected (small deflections relative to a moving frame).
+#include <functional>
+#include <pkmfe/models/family.hpp>
+#include <pkmfe/models/trajectory.hpp>
+#include <pkmfe/solver/system.hpp>
+#include <pkmfe/solver/transient.hpp>
+#include <string>
+#include <vector>
+
+namespace pkmfe {
+
+struct TrajectoryResponseOptions {
+  TransientMethod method = TransientMethod::ida;  ///< ida or cvode
+  double dt_out = 1e-3;                           ///< output interval, s
+  double settle_window = 0.5;                     ///< time simulated after the end of the move, s
+  double update_interval = 0.0;  ///< re-evaluation of K, M and the load, s (0: dt_out)
+  double rtol = 1e-6;
+  double atol = 1e-10;
+  double max_step = 0.0;
+  Damping damping;                 ///< modal damping: modes recomputed at every update
+  int modes = 10;                  ///< modes for modal damping
+  Vec3 gravity = Vec3::Zero();     ///< m/s^2, e.g. (0, 0, -9.81)
+  double settle_tolerance = 1e-5;  ///< m: the platform has settled when its residual deviation
+                                   ///< stays within this
+  double fd_step = 1e-4;           ///< s, central-difference step for the rigid accelerations
+  bool gyroscopic = true;          ///< include -w x J w on the rigid bodies
+  double refactor_ratio = 0.3;     ///< as TransientOptions::refactor_ratio
+  /// IDA: continue the integrator across updates with its BDF history (the matrices change by
+  /// small steps) instead of restarting it at order 1 at every update; an interval where that
+  /// fails is redone from a restart. CVODE always restarts (carried across the jumps of its
+  /// right-hand side M^-1 (f - K z) it lost accuracy: 1.4e-5 instead of 3.5e-7 at rtol 1e-8).
+  bool keep_history = true;
+  /// Start in the static deflection under gravity at the start pose (the robot at rest before
+  /// the move) rather than undeformed, so that switching gravity on does not excite a
+  /// vibration of its own. No effect without gravity.
+  bool initial_static = true;
+  /// Keep the full elastic x at every k-th output time (0 = never), e.g. for a VTK animation.
+  int snapshot_every = 0;
+  /// Called after every output time with (t, t_end); may be empty.
+  std::function<void(double, double)> progress;
+};
+
+struct TrajectoryResponseResult {
+  bool ok = false;
+  std::string message;
+  VecX time;              ///< output times, s
+  MatX deviation;         ///< 6 x time: elastic [u; r] of the platform reference point (m, rad)
+  MatX path;              ///< 3 x time: rigid position of the platform reference point
+  VecX kinetic, strain;   ///< elastic kinetic and strain energy, J
+  double move_end = 0.0;  ///< duration of the move, s
+  double peak_deviation = 0.0;  ///< max |u| during the move (translation norm), m
+  double peak_time = 0.0;       ///< when, s
+  /// Static deflection of the platform point at the end pose under gravity (zero without),
+  /// the centre of the residual vibration.
+  Vec3 end_static = Vec3::Zero();
+  double residual_amplitude = 0.0;  ///< max |u - end_static| after the stop, m
+  /// Time after the stop from which |u - end_static| stays <= settle_tolerance, s; negative
+  /// if the platform has not settled within settle_window.
+  double settling_time = -1.0;
+  std::vector<VecX> snapshots;  ///< elastic x (full unknowns) at the snapshot times
+  VecX snapshot_time;
+  int updates = 0;   ///< re-evaluations of the configuration
+  int rebuilds = 0;  ///< of those, how many had to redo the symbolic work
+  TransientStats stats;
+};
+
+/// Integrates the elastic response along the trajectory, starting at rest at the trajectory's
+/// start pose (in the static deflection under gravity, see initial_static). Throws InputError for
+/// invalid options or an unreachable pose on the way (naming the time); numerical failures give ok
+/// = false and a message.
+TrajectoryResponseResult solve_trajectory_response(const Family& family,
+                                                   const Trajectory& trajectory,
+                                                   const SystemOptions& system_options,
+                                                   const TrajectoryResponseOptions& options);
+
+/// The load of the rigid motion at time t (over the full unknowns of `system`, which must be
+/// at the pose of time t): M_full (g - a_rigid) - gyroscopic moments. Exposed for tests.
+VecX rigid_motion_load(const Family& family, const Trajectory& trajectory, const Model& model,
+                       const System& system, double t, const TrajectoryResponseOptions& options);
+
+}  // namespace pkmfe
