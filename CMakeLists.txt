@@ -58,8 +58,10 @@ target_include_directories(pkmfe_core PUBLIC
   $<BUILD_INTERFACE:${PKMFE_BUILD_INCLUDE}>
   $<BUILD_INTERFACE:${PKMFE_GENERATED_INCLUDE}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Spectra is header-only: needed to compile, not to link, so the package does not ask for it.
 target_link_libraries(pkmfe_core PUBLIC Eigen3::Eigen Threads::Threads
-                      PRIVATE CHOLMOD::CHOLMOD Spectra::Spectra SUNDIALS::ida_shared
+                      PRIVATE CHOLMOD::CHOLMOD $<BUILD_INTERFACE:Spectra::Spectra>
+                              SUNDIALS::ida_shared
                               SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                               $<BUILD_INTERFACE:pkmfe_warnings>)
 set_target_properties(pkmfe_core PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME core
@@ -70,7 +72,7 @@ file(GLOB_RECURSE PKMFE_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(pkmfe_io ${PKMFE_IO_SOURCES})
 add_library(pkmfe::io ALIAS pkmfe_io)
 target_link_libraries(pkmfe_io PUBLIC pkmfe_core
-                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json PNG::PNG
+                      PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PNG::PNG
                               $<BUILD_INTERFACE:pkmfe_warnings>)
 set_target_properties(pkmfe_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io
                       OUTPUT_NAME pkmfe_io)
@@ -99,26 +101,64 @@ if(PKMFE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt
 endif()
 
 # ---- install and package config ---------------------------------------------------------------
+# Headers: every .hpp of the library rooms except `detail/` folders and the implementation-only
+# headers below (helpers of the io code and of the command; they may use types of private
+# dependencies or make no promise of stability). tests/install checks that each installed header
+# compiles on its own against the installed prefix, so a public header including one of these
+# fails there.
+set(PKMFE_PRIVATE_HEADERS
+  io/input/sha256.hpp             # the input hash of results.json
+  io/input/trajectory_yaml.hpp    # the reader's trajectory part (YAML::Node in its interface)
+  io/output/output.hpp            # atomic writes, CSV/XML quoting of the writers
+  io/output/png.hpp               # the raster and libpng writer of the heat maps and plots
+  io/output/sweep_output.hpp      # the command's sweep files (its interface uses the raster)
+  io/output/transient_output.hpp  # the command's transient files (includes output.hpp)
+  io/pipelines/sweep_partial.hpp  # the resume file of `pkmfe sweep`
+)
+foreach(h ${PKMFE_PRIVATE_HEADERS})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${h})
+    message(AUTHOR_WARNING "PKMFE_PRIVATE_HEADERS: ${h} does not exist (moved or renamed?)")
+  endif()
+endforeach()
 foreach(dir elements solver models studies io)
+  set(_excl)
+  foreach(h ${PKMFE_PRIVATE_HEADERS})
+    if(h MATCHES "^${dir}/(.*)$")
+      # install(DIRECTORY) matches REGEX against the full path: anchor it at this room.
+      string(REPLACE "." "\\." _re "/${dir}/${CMAKE_MATCH_1}$")
+      list(APPEND _excl REGEX "${_re}" EXCLUDE)
+    endif()
+  endforeach()
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pkmfe/${dir}
-          FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE)
+          FILES_MATCHING PATTERN "*.hpp" PATTERN "detail" EXCLUDE ${_excl})
 endforeach()
 install(FILES pkmfe.hpp ${PKMFE_GENERATED_INCLUDE}/pkmfe/version.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pkmfe)
-install(TARGETS pkmfe_core pkmfe_io pkmfe EXPORT pkmfeTargets
+
+# Two export sets, so that a consumer of pkmfe::core never needs io's dependencies: the config
+# loads core always and io (with pkmfe::pkmfe) when yaml-cpp and libpng are found or asked for.
+set(PKMFE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+install(TARGETS pkmfe_core EXPORT pkmfeCoreTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(EXPORT pkmfeTargets NAMESPACE pkmfe:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+install(TARGETS pkmfe_io pkmfe EXPORT pkmfeIoTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT pkmfeCoreTargets NAMESPACE pkmfe:: DESTINATION ${PKMFE_CMAKE_DIR})
+install(EXPORT pkmfeIoTargets NAMESPACE pkmfe:: DESTINATION ${PKMFE_CMAKE_DIR})
 include(CMakePackageConfigHelpers)
+get_target_property(PKMFE_CORE_TYPE pkmfe_core TYPE)
+get_target_property(PKMFE_IO_TYPE pkmfe_io TYPE)
 configure_package_config_file(cmake/pkmfeConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+  ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfig.cmake INSTALL_DESTINATION ${PKMFE_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/pkmfeConfigVersion.cmake
               cmake/FindCHOLMOD.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pkmfe)
+        DESTINATION ${PKMFE_CMAKE_DIR})
 
 # ---- example programs (numbered steps; each run as a test) -------------------------------------
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/cpp/CMakeLists.txt)

@@ -1,0 +1,22 @@
+# A consumer of pkmfe::core alone. The install test configures it with yaml-cpp, libpng and
+# nlohmann_json hidden (CMAKE_DISABLE_FIND_PACKAGE_<name>=ON): the package must still be found,
+# with pkmfe::core and without pkmfe::io.
+cmake_minimum_required(VERSION 3.20)
+project(pkmfe_consumer_core LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(PKMFE_COMPONENTS "" CACHE STRING "components to ask find_package(pkmfe) for, e.g. core,io")
+if(PKMFE_COMPONENTS)
+  string(REPLACE "," ";" components "${PKMFE_COMPONENTS}")
+  find_package(pkmfe CONFIG REQUIRED COMPONENTS ${components})
+else()
+  find_package(pkmfe CONFIG REQUIRED)
+endif()
+if(NOT TARGET pkmfe::core)
+  message(FATAL_ERROR "pkmfe::core not defined")
+endif()
+if(EXPECT_NO_IO AND (TARGET pkmfe::io OR TARGET pkmfe::pkmfe))
+  message(FATAL_ERROR "pkmfe::io defined although its dependencies are hidden")
+endif()
+add_executable(consumer_core main.cpp)
+target_link_libraries(consumer_core PRIVATE pkmfe::core)
