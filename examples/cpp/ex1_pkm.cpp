@@ -21,7 +21,7 @@
 //               Each result is checked against what the physics says:
 //               - the support reactions balance the applied load (forces and moments);
 //               - a vertical load at the platform's centre shortens both legs equally:
-//                 uz = F L / (2 E A), exactly (the joints and the actuator carry no moment);
+//                 uz = F L / (2 E A), exactly (the legs carry an axial force only);
 //               - a lateral load moves the platform in pure translation, resisted by leg 2
 //                 (clamped-pinned: 3 E I / L^3) and leg 1 (its clamp replaced by the actuator's
 //                 spring k_a: 1 / (L^3 / (3 E I) + L^2 / k_a)) in parallel;
@@ -92,8 +92,8 @@ int main() {
     body.mass = kMass;
     body.com = Vec3(0, 0, L);
     const double w = 2 * a, d = 0.2;  // platform width along x and depth along y, m
-    body.inertia = Vec3(kMass * d * d / 12, kMass * w * w / 12, kMass * (w * w + d * d) / 12)
-                       .asDiagonal();
+    body.inertia =
+        Vec3(kMass * d * d / 12, kMass * w * w / 12, kMass * (w * w + d * d) / 12).asDiagonal();
     body.nodes = {pin1, pin2};
     const int platform = model.add_rigid_body(body);
 
@@ -133,8 +133,8 @@ int main() {
     //    The mobility must be 0 (no zero-stiffness mode: the actuator holds leg 1).
     System system(model);
     const MobilityResult mobility = analyse_mobility(system);
-    std::printf("%s: %d independent dofs, mobility %d\n", model.name.c_str(),
-                system.reduced_dofs(), mobility.mobility);
+    std::printf("%s: %d independent dofs, mobility %d\n", model.name.c_str(), system.reduced_dofs(),
+                mobility.mobility);
     bool good = mobility.mobility == 0;
 
     // 7. Statics, one solve per load case. Check the status, then the physics: the reactions
@@ -160,9 +160,10 @@ int main() {
         moment += r.tail<3>() + at.cross(r.head<3>());
       }
       const Vec6 u = st.displacement(system, DofOwner::body(platform));
-      std::printf("load case '%s': platform u = [%.4e %.4e %.4e] m, |sum of forces| %.1e N, "
-                  "|sum of moments| %.1e N m\n",
-                  lc.name.c_str(), u(0), u(1), u(2), force.norm(), moment.norm());
+      std::printf(
+          "load case '%s': platform u = [%.4e %.4e %.4e] m, |sum of forces| %.1e N, "
+          "|sum of moments| %.1e N m\n",
+          lc.name.c_str(), u(0), u(1), u(2), force.norm(), moment.norm());
       good = good && force.norm() <= 1e-6 * 1000 && moment.norm() <= 1e-6 * 1000;
       if (c == vertical)
         good = check("uz = F L / (2 E A)", u(2), Fz / k_z, 1e-6) && good;
@@ -182,8 +183,9 @@ int main() {
     std::printf("\n");
     const double pi = std::acos(-1.0);
     const double f_massless_legs = std::sqrt(k_x / kMass) / (2 * pi);
-    good = check("f1 (platform on massless legs)", modal.frequencies_hz(0), f_massless_legs, 0.05) &&
-           modal.frequencies_hz(0) <= f_massless_legs && good;
+    good =
+        check("f1 (platform on massless legs)", modal.frequencies_hz(0), f_massless_legs, 0.05) &&
+        modal.frequencies_hz(0) <= f_massless_legs && good;
 
     // 9. The Cartesian stiffness of the platform (6 x 6, at its centre of mass, global axes):
     //    its x and z diagonal terms are the leg stiffnesses found by hand.

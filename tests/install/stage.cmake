@@ -3,11 +3,12 @@ cmake_minimum_required(VERSION 3.20)
 # package config, the command, the public headers and none of the private ones; no installed
 # header names a private dependency or a detail/ header.
 #   -DBUILD_DIR=<pkmfe build tree> -DSTAGE=<prefix> "-DPRIVATE_HEADERS=<list>"
+#   -DWITH_APP=ON|OFF (the command was built)
 include(${CMAKE_CURRENT_LIST_DIR}/common.cmake)
 file(REMOVE_RECURSE "${STAGE}")
 run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${STAGE}")
 foreach(f include/pkmfe/pkmfe.hpp include/pkmfe/version.hpp include/pkmfe/solver/status.hpp
-          include/pkmfe/io/input/model_reader.hpp bin/pkmfe)
+          include/pkmfe/io/input/model_reader.hpp)
   if(NOT EXISTS "${STAGE}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
@@ -36,4 +37,6 @@ foreach(h ${headers})
   endif()
 endforeach()
 # The installed command runs.
-run("${STAGE}/bin/pkmfe" --version)
+if(WITH_APP)
+  run("${STAGE}/bin/pkmfe" --version)
+endif()

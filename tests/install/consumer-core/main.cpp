@@ -43,7 +43,7 @@ int main() {
   const double f1 = md.frequencies_hz(0);
   std::printf("pkmfe %s core: tip deflection %.6e m (beam theory %.6e m), f1 %.4f Hz (%.4f Hz)\n",
               version_string, w, w_ref, f1, f_ref);
-  const bool good = std::abs(w - w_ref) <= 1e-6 * std::abs(w_ref) &&
-                    std::abs(f1 - f_ref) <= 1e-3 * f_ref;
+  const bool good =
+      std::abs(w - w_ref) <= 1e-6 * std::abs(w_ref) && std::abs(f1 - f_ref) <= 1e-3 * f_ref;
   return good ? 0 : 1;
 }

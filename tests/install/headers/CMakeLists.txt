@@ -27,4 +27,5 @@ add_library(pkmfe_headers OBJECT ${sources})
 target_link_libraries(pkmfe_headers PRIVATE pkmfe::pkmfe)
 # The prefix is not a system directory here: its own warnings count.
 target_include_directories(pkmfe_headers PRIVATE ${PKMFE_INCLUDE})
-target_compile_options(pkmfe_headers PRIVATE -Wall -Wextra -Wpedantic -Werror)
+# Only parsing matters: no optimisation, no debug information.
+target_compile_options(pkmfe_headers PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic -Werror)
