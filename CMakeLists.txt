@@ -83,6 +83,26 @@ add_library(pkmfe::pkmfe ALIAS pkmfe)
 target_link_libraries(pkmfe INTERFACE pkmfe_core pkmfe_io)
 set_target_properties(pkmfe PROPERTIES EXPORT_NAME pkmfe)
 
+# Installed headers: every .hpp of the library rooms except `detail/` folders and the
+# implementation-only headers below (helpers of the io code and of the command: they use types
+# of private dependencies or make no promise of stability). tests/install checks that each
+# installed header compiles on its own against the installed prefix, so a public header that
+# includes one of these fails there.
+set(PKMFE_PRIVATE_HEADERS
+  io/input/sha256.hpp             # the input hash of results.json
+  io/input/trajectory_yaml.hpp    # the reader's trajectory part (YAML::Node in its interface)
+  io/output/output.hpp            # atomic writes, CSV/XML quoting of the writers
+  io/output/png.hpp               # the raster and libpng writer of the heat maps and plots
+  io/output/sweep_output.hpp      # the command's sweep files (its interface uses the raster)
+  io/output/transient_output.hpp  # the command's transient files (includes output.hpp)
+  io/pipelines/sweep_partial.hpp  # the resume file of `pkmfe sweep`
+)
+foreach(h ${PKMFE_PRIVATE_HEADERS})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${h})
+    message(AUTHOR_WARNING "PKMFE_PRIVATE_HEADERS: ${h} does not exist (moved or renamed?)")
+  endif()
+endforeach()
+
 # ---- the command ------------------------------------------------------------------------------
 if(PKMFE_BUILD_APPS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/CMakeLists.txt)
   add_subdirectory(apps)
@@ -101,25 +121,7 @@ if(PKMFE_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt
 endif()
 
 # ---- install and package config ---------------------------------------------------------------
-# Headers: every .hpp of the library rooms except `detail/` folders and the implementation-only
-# headers below (helpers of the io code and of the command; they may use types of private
-# dependencies or make no promise of stability). tests/install checks that each installed header
-# compiles on its own against the installed prefix, so a public header including one of these
-# fails there.
-set(PKMFE_PRIVATE_HEADERS
-  io/input/sha256.hpp             # the input hash of results.json
-  io/input/trajectory_yaml.hpp    # the reader's trajectory part (YAML::Node in its interface)
-  io/output/output.hpp            # atomic writes, CSV/XML quoting of the writers
-  io/output/png.hpp               # the raster and libpng writer of the heat maps and plots
-  io/output/sweep_output.hpp      # the command's sweep files (its interface uses the raster)
-  io/output/transient_output.hpp  # the command's transient files (includes output.hpp)
-  io/pipelines/sweep_partial.hpp  # the resume file of `pkmfe sweep`
-)
-foreach(h ${PKMFE_PRIVATE_HEADERS})
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${h})
-    message(AUTHOR_WARNING "PKMFE_PRIVATE_HEADERS: ${h} does not exist (moved or renamed?)")
-  endif()
-endforeach()
+# Headers (PKMFE_PRIVATE_HEADERS above are left out).
 foreach(dir elements solver models studies io)
   set(_excl)
   foreach(h ${PKMFE_PRIVATE_HEADERS})

@@ -9,13 +9,15 @@ set(stage ${CMAKE_CURRENT_BINARY_DIR}/stage)
 set(script_dir ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME install.stage
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSTAGE=${stage}
-                 "-DPRIVATE_HEADERS=${PKMFE_PRIVATE_HEADERS}" -DWITH_APP=$<TARGET_EXISTS:pkmfe_cli> -P ${script_dir}/stage.cmake)
+                 "-DPRIVATE_HEADERS=${PKMFE_PRIVATE_HEADERS}" -DWITH_APP=$<TARGET_EXISTS:pkmfe_cli>
+                 -P ${script_dir}/stage.cmake)
 set_tests_properties(install.stage PROPERTIES LABELS install FIXTURES_SETUP pkmfe_stage)
 
 # pkmfe_consumer_test(NAME <name> SOURCE <dir> [RUN <program> <args>...] [EXPECT <regex>]
 #                     [CONFIGURE_ARGS <args>...] [MUST_FAIL_ARGS <args>... FAIL_EXPECT <regex>])
 function(pkmfe_consumer_test)
-  cmake_parse_arguments(T "" "NAME;SOURCE;EXPECT;FAIL_EXPECT" "RUN;CONFIGURE_ARGS;MUST_FAIL_ARGS" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;SOURCE;EXPECT;FAIL_EXPECT" "RUN;CONFIGURE_ARGS;MUST_FAIL_ARGS"
+                        ${ARGN})
   # Lists travel to the script with '|' between their items (';' does not survive add_test).
   string(REPLACE ";" "|" run "${T_RUN}")
   string(REPLACE ";" "|" configure_args "${T_CONFIGURE_ARGS}")
