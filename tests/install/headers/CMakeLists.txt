@@ -1,0 +1,31 @@
+# Every installed header compiles on its own (and twice in a row) against the installed prefix:
+# one translation unit per header, nothing else included first. A public header that includes
+# an uninstalled one, or needs an include it does not make, fails here.
+cmake_minimum_required(VERSION 3.20)
+project(pkmfe_headers LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+find_package(pkmfe CONFIG REQUIRED COMPONENTS core io)
+get_target_property(_inc pkmfe::core INTERFACE_INCLUDE_DIRECTORIES)
+list(GET _inc 0 PKMFE_INCLUDE)
+file(GLOB_RECURSE headers RELATIVE ${PKMFE_INCLUDE} ${PKMFE_INCLUDE}/pkmfe/*.hpp)
+list(LENGTH headers count)
+if(count LESS 10)
+  message(FATAL_ERROR "only ${count} headers under ${PKMFE_INCLUDE}/pkmfe")
+endif()
+set(sources)
+foreach(h ${headers})
+  string(MAKE_C_IDENTIFIER "${h}" id)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/tu/${id}.cpp)
+  file(WRITE ${src}.new "#include <${h}>\n#include <${h}>\n")
+  configure_file(${src}.new ${src} COPYONLY)
+  list(APPEND sources ${src})
+endforeach()
+message(STATUS "checking ${count} installed headers")
+add_library(pkmfe_headers OBJECT ${sources})
+target_link_libraries(pkmfe_headers PRIVATE pkmfe::pkmfe)
+# The prefix is not a system directory here: its own warnings count.
+target_include_directories(pkmfe_headers PRIVATE ${PKMFE_INCLUDE})
+# Only parsing matters: no optimisation, no debug information.
+target_compile_options(pkmfe_headers PRIVATE -O0 -g0 -Wall -Wextra -Wpedantic -Werror)
