@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
     const double wall = timed(repeat, [&] {
       r = solve_transient(sys, {step}, options(c.m, c.rtol > 0 ? c.rtol : 1e-8, c.modes));
     });
-    if (!r.ok) {
+    if (!r.ok()) {
       std::printf("| %s | failed: %s |\n", to_string(c.m), r.message.c_str());
       continue;
     }
@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
   };
   const auto kref =
       solve_trajectory_response(*family, *traj, {}, kopt(TransientMethod::ida, 1e-10));
-  if (!kref.ok) {
+  if (!kref.ok()) {
     std::fprintf(stderr, "trajectory reference failed: %s\n", kref.message.c_str());
     return 1;
   }
@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
     TrajectoryResponseResult r;
     const double wall = timed(
         repeat, [&] { r = solve_trajectory_response(*family, *traj, {}, kopt(c.m, c.rtol)); });
-    if (!r.ok) {
+    if (!r.ok()) {
       std::printf("| %s | failed: %s |\n", to_string(c.m), r.message.c_str());
       continue;
     }

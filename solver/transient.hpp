@@ -1,7 +1,7 @@
 #pragma once
 /// \file transient.hpp
-/// Linear elastodynamics at a frozen configuration (DESIGN.md "Transient"; Ch.5 eq 50 with
-/// damping):  M z'' + C z' + K z = f(t),  over the independent unknowns z of a System (x = T z).
+/// Linear elastodynamics at a frozen configuration (Ch.5 eq 50 with damping):
+///   M z'' + C z' + K z = f(t),  over the independent unknowns z of a System (x = T z).
 ///
 /// Methods:
 /// - ida:   SUNDIALS IDA (variable-order BDF) on the residual form with y = [z; v]:
@@ -17,61 +17,24 @@
 /// low-rank C = M Phi diag(2 zeta_i w_i) Phi' M over the first `modes` modes, solved with the
 /// Woodbury identity on the sparse factor: the higher modes are undamped).
 ///
-/// Load histories are scalar factors g(t) multiplying spatial load patterns (load cases). The
-/// integrators stop exactly at every time where a history jumps or kinks (step start, ramp end,
-/// impulse ends, table rows) and restart there, so discontinuities are resolved, not smeared.
+/// Load histories (models/load_history.hpp) are scalar factors g(t) multiplying spatial load
+/// patterns (load cases). The integrators stop exactly at every time where a history jumps or
+/// kinks (step start, ramp end, impulse ends, table rows) and restart there, so discontinuities
+/// are resolved, not smeared.
+///
+/// This header is the public entry; the parts (the SUNDIALS driver with its callbacks and linear
+/// solver, the modal superposition, the frozen-configuration matrices, the segment-wise load and
+/// the output recorder) are private, in solver/detail/.
 #include <functional>
 #include <pkmfe/elements/types.hpp>
+#include <pkmfe/models/load_history.hpp>
+#include <pkmfe/solver/status.hpp>
 #include <string>
 #include <vector>
 
 namespace pkmfe {
 
 class System;
-
-/// Scalar time factor of a load pattern.
-struct LoadHistory {
-  enum class Kind {
-    constant,  ///< 1 for all t (the load acts before t = 0 too)
-    step,      ///< 0 for t < t0, 1 for t >= t0
-    ramp,      ///< 0 before t0, linear to 1 at t0 + duration, then held at 1
-    harmonic,  ///< sin(2 pi f (t - t0) + phase) for t >= t0, 0 before
-    impulse,   ///< rectangular pulse: 1 for t0 <= t < t0 + duration, 0 otherwise
-    table      ///< linear between rows (t_i, g_i); g_0 before the first row, g_last after
-  };
-  Kind kind = Kind::step;
-  double t0 = 0.0;
-  double duration = 0.0;                 ///< ramp rise time, impulse length (s, > 0)
-  double frequency_hz = 0.0;             ///< harmonic
-  double phase = 0.0;                    ///< harmonic, rad
-  std::vector<double> table_t, table_g;  ///< table rows, t strictly increasing
-  std::string source;                    ///< where it came from (a table's file), for messages
-
-  static LoadHistory make_constant();
-  static LoadHistory make_step(double t0 = 0.0);
-  static LoadHistory make_ramp(double duration, double t0 = 0.0);
-  static LoadHistory make_harmonic(double frequency_hz, double phase = 0.0, double t0 = 0.0);
-  static LoadHistory make_impulse(double duration, double t0 = 0.0);
-  static LoadHistory make_table(std::vector<double> t, std::vector<double> g,
-                                std::string source = {});
-
-  double value(double t) const;
-  /// Throws InputError naming `where` if the parameters are invalid.
-  void validate(const std::string& where) const;
-  /// Times in (t_begin, t_end) where the factor or its slope is discontinuous.
-  std::vector<double> breakpoints(double t_begin, double t_end) const;
-  /// True if the factor is linear between consecutive breakpoints (all kinds but harmonic).
-  bool piecewise_linear() const { return kind != Kind::harmonic; }
-  std::string describe() const;
-};
-
-/// One load pattern over the full unknowns (System::load_vector of a load case, or any vector)
-/// times its history.
-struct TransientLoad {
-  std::string name;
-  VecX f_full;
-  LoadHistory history;
-};
 
 enum class TransientMethod { ida, cvode, modal };
 
@@ -127,8 +90,12 @@ struct TransientStats {
 };
 
 struct TransientResult {
-  bool ok = false;
-  std::string message;
+  /// ok; not_converged (the integrator gave up), not_positive_definite (M, or K for the modal
+  /// static correction), mechanism (modal: a zero-frequency mode), non_finite (the initial state
+  /// or the response), failed (anything else, see the message).
+  Status status = Status::not_run;
+  std::string message;  ///< empty when ok, else why not
+  bool ok() const { return status == Status::ok; }
   VecX time;      ///< output times
   MatX recorded;  ///< options.record.size() x time.size(): x[record[i]] at each time
   MatX recorded_velocity;
@@ -148,8 +115,8 @@ struct TransientInitial {
 };
 
 /// Integrates the response of the system (at its current configuration, with its formulation's
-/// K, M and T) to the loads. Never throws for numerical failures (ok = false and a message);
-/// throws InputError for invalid options or loads (naming the option).
+/// K, M and T) to the loads. Never throws for numerical failures (a status that is not ok and
+/// a message); throws InputError for invalid options or loads (naming the option).
 TransientResult solve_transient(System& system, const std::vector<TransientLoad>& loads,
                                 const TransientOptions& options,
                                 const TransientInitial& initial = {});

@@ -1,5 +1,7 @@
 /// \file trajectory_response.cpp
-/// Elastic response of a PKM moving along a trajectory (see trajectory_response.hpp).
+/// Elastic response of a PKM moving along a trajectory (see trajectory_response.hpp): the
+/// set-up of the poses and the integrator, per update interval the new K, M and rigid-motion
+/// load and the SUNDIALS run over it, then the platform's deviation and its settling.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -7,8 +9,12 @@
 #include <memory>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/detail/linear_dynamics.hpp>
+#include <pkmfe/solver/detail/modal_superposition.hpp>
+#include <pkmfe/solver/detail/recorder.hpp>
+#include <pkmfe/solver/detail/segment_load.hpp>
+#include <pkmfe/solver/detail/sundials_driver.hpp>
 #include <pkmfe/solver/detail/system_impl.hpp>
-#include <pkmfe/solver/detail/transient_detail.hpp>
 #include <pkmfe/studies/trajectory_response.hpp>
 #include <sstream>
 
@@ -57,12 +63,23 @@ std::vector<Vec3> body_points(const Model& m, int b) {
   return p;
 }
 
+/// g on the translations of every node and free body (full unknowns), m/s^2.
+VecX gravity_field(const Model& model, const System& system, const Vec3& g) {
+  VecX grav = VecX::Zero(system.full_dofs());
+  for (int i = 0; i < static_cast<int>(model.nodes().size()); ++i)
+    for (int d = 0; d < 3; ++d) grav(system.dof(DofOwner::node(i), d)) = g(d);
+  for (int b = 0; b < static_cast<int>(model.bodies().size()); ++b)
+    if (!model.bodies()[b].fixed)
+      for (int d = 0; d < 3; ++d) grav(system.dof(DofOwner::body(b), d)) = g(d);
+  return grav;
+}
+
 }  // namespace
 
 VecX rigid_motion_load(const Family& family, const Trajectory& trajectory, const Model& model,
                        const System& system, double t, const TrajectoryResponseOptions& o) {
   const int nfull = system.full_dofs();
-  VecX acc = VecX::Zero(nfull), grav = VecX::Zero(nfull);
+  VecX acc = VecX::Zero(nfull);
   const double T = trajectory.duration();
   const double h = o.fd_step;
   const int nn = static_cast<int>(model.nodes().size());
@@ -95,11 +112,7 @@ VecX rigid_motion_load(const Family& family, const Trajectory& trajectory, const
       }
     }
   }
-  for (int i = 0; i < nn; ++i)
-    for (int d = 0; d < 3; ++d) grav(system.dof(DofOwner::node(i), d)) = o.gravity(d);
-  for (int b = 0; b < nb; ++b)
-    if (!model.bodies()[b].fixed)
-      for (int d = 0; d < 3; ++d) grav(system.dof(DofOwner::body(b), d)) = o.gravity(d);
+  const VecX grav = gravity_field(model, system, o.gravity);
   VecX f = system.M_full() * (grav - acc);
   if (o.gyroscopic)
     for (int b = 0; b < nb; ++b) {
@@ -110,11 +123,10 @@ VecX rigid_motion_load(const Family& family, const Trajectory& trajectory, const
   return f;
 }
 
-TrajectoryResponseResult solve_trajectory_response(const Family& family,
-                                                   const Trajectory& trajectory,
-                                                   const SystemOptions& so,
-                                                   const TrajectoryResponseOptions& o) {
-  const auto t_start = Clock::now();
+namespace {
+
+/// Checks the options (InputError naming the option); returns the end time, s.
+double checked_end_time(const Trajectory& trajectory, const TrajectoryResponseOptions& o) {
   auto bad = [](const std::string& w) { throw InputError("trajectory response: " + w); };
   if (o.method == TransientMethod::modal)
     bad("method modal is not available along a trajectory (K and M change): use ida or cvode");
@@ -128,14 +140,27 @@ TrajectoryResponseResult solve_trajectory_response(const Family& family,
   const double t_end = T + o.settle_window;
   if (!(t_end > 0.0)) bad("the trajectory has zero duration and settle_window is 0");
   if (t_end / o.dt_out > 1e7) bad("more than 10 million output times: raise dt_out");
-  const double ui = o.update_interval > 0.0 ? o.update_interval : o.dt_out;
+  return t_end;
+}
 
-  TrajectoryResponseResult res;
-  res.move_end = T;
-  const Pose start = trajectory.at(0.0).pose;
-  Model model = family.build(start);
-  System sys(model, so);
-  const int pb = family.platform_body(model);
+/// Update times: the grid of interval ui over [0, t_end), the stop T and the end.
+std::vector<double> update_times(double T, double t_end, double ui) {
+  std::vector<double> up;
+  for (long k = 0; k * ui < t_end - 1e-12 * t_end; ++k) up.push_back(k * ui);
+  up.push_back(T);
+  up.push_back(t_end);
+  std::sort(up.begin(), up.end());
+  up.erase(std::unique(up.begin(), up.end(),
+                       [&](double a, double b) { return std::abs(a - b) <= 1e-12 * t_end; }),
+           up.end());
+  if (up.size() > 1 && up[0] > 0.0) up.insert(up.begin(), 0.0);
+  return up;
+}
+
+/// The options of the interval runs: the platform body's 6 unknowns recorded.
+TransientOptions interval_options(const TrajectoryResponseOptions& o, const System& sys, int pb,
+                                  double t_end) {
+  auto bad = [](const std::string& w) { throw InputError("trajectory response: " + w); };
   TransientOptions to;
   to.method = o.method;
   to.t_end = t_end;
@@ -150,190 +175,280 @@ TrajectoryResponseResult solve_trajectory_response(const Family& family,
   to.progress = o.progress;
   if (o.snapshot_every < 0) bad("snapshot_every must be >= 0");
   to.snapshot_every = o.snapshot_every;
-  const Vec3 com0_minus_p0 = model.bodies()[pb].com - start.position;
-  const Mat3 R0 = start.rotation;
+  return to;
+}
 
-  // Update times: the grid, the stop and the end.
-  std::vector<double> up;
-  for (long k = 0; k * ui < t_end - 1e-12 * t_end; ++k) up.push_back(k * ui);
-  up.push_back(T);
-  up.push_back(t_end);
-  std::sort(up.begin(), up.end());
-  up.erase(std::unique(up.begin(), up.end(),
-                       [&](double a, double b) { return std::abs(a - b) <= 1e-12 * t_end; }),
-           up.end());
-  if (up.size() > 1 && up[0] > 0.0) up.insert(up.begin(), 0.0);
-  const auto outs = detail::output_times(t_end, o.dt_out);
+/// One run along the trajectory: the moving model and its System, the integrator state and
+/// the transient record of the platform body. Methods that return false have set the result's
+/// status and message.
+struct TrajectoryRun {
+  const Family& family;
+  const Trajectory& trajectory;
+  const SystemOptions& so;
+  const TrajectoryResponseOptions& o;
+  TrajectoryResponseResult& res;
+  const double T, t_end;
+  const Pose start;
+  Model model;
+  System sys;
+  const int pb;  ///< the platform body
+  const TransientOptions to;
+  const Vec3 com0_minus_p0;
+  const Mat3 R0;
+  const std::vector<double> up;    ///< update times
+  const std::vector<double> outs;  ///< output times
   TransientResult tr;
-  detail::Recorder rec(to, tr, static_cast<int>(outs.size()));
-  const int n = sys.reduced_dofs();
-  VecX z = VecX::Zero(n), v = VecX::Zero(n);
-  if (o.initial_static && o.gravity.norm() > 0.0) {
-    // At rest in the static deflection under gravity (the load of the integration at rest).
-    VecX grav = VecX::Zero(sys.full_dofs());
-    for (int i = 0; i < static_cast<int>(model.nodes().size()); ++i)
-      for (int d = 0; d < 3; ++d) grav(sys.dof(DofOwner::node(i), d)) = o.gravity(d);
-    for (int b = 0; b < static_cast<int>(model.bodies().size()); ++b)
-      if (!model.bodies()[b].fixed)
-        for (int d = 0; d < 3; ++d) grav(sys.dof(DofOwner::body(b), d)) = o.gravity(d);
-    CholmodFactor& K = sys.stiffness_factor();
-    if (!K.ok()) {
-      res.message =
-          "trajectory response: static deflection at the start pose: the stiffness matrix is not "
-          "positive definite";
-      return res;
-    }
-    z = K.solve(sys.reduce(sys.M_full() * grav));
-  }
-  int rebuilds0 = sys.rebuilds();
+  detail::Recorder rec;
+  VecX z, v;  ///< reduced elastic state
+  int rebuilds0 = 0;
   std::size_t next_out = 0;
   std::unique_ptr<detail::SundialsDriver> driver;
   bool carry_on = false;  // continue with the integrator's history across updates
-  for (std::size_t k = 0; k + 1 < up.size(); ++k) {
-    const double a = up[k], b = up[k + 1];
-    if (k > 0) {
-      const VecX x = sys.expand(z), xv = sys.expand(v);
-      try {
-        family.update(model, trajectory.at(a).pose);
-      } catch (const InputError& e) {
-        std::ostringstream s;
-        s << "trajectory response: at t = " << a << " s: " << e.what();
-        throw InputError(s.str());
-      }
-      sys.refill(model);
-      if (sys.rebuilds() != rebuilds0) {
-        // The independent unknowns changed: carry the state over through x.
-        rebuilds0 = sys.rebuilds();
-        if (so.formulation != Formulation::exact) {
-          res.message =
-              "trajectory response: the elimination pivots changed along the path; use the "
-              "exact formulation";
-          return res;
-        }
-        z.resize(sys.reduced_dofs());
-        v.resize(sys.reduced_dofs());
-        for (int j = 0; j < sys.reduced_dofs(); ++j) {
-          z(j) = x(sys.internals().x_of_z(j));
-          v(j) = xv(sys.internals().x_of_z(j));
-        }
-        ++res.rebuilds;
-        carry_on = false;  // other unknowns: restart the integrator
-      }
+
+  TrajectoryRun(const Family& family_, const Trajectory& trajectory_, const SystemOptions& so_,
+                const TrajectoryResponseOptions& o_, double t_end_, TrajectoryResponseResult& res_)
+      : family(family_),
+        trajectory(trajectory_),
+        so(so_),
+        o(o_),
+        res(res_),
+        T(trajectory_.duration()),
+        t_end(t_end_),
+        start(trajectory_.at(0.0).pose),
+        model(family_.build(start)),
+        sys(model, so_),
+        pb(family_.platform_body(model)),
+        to(interval_options(o_, sys, pb, t_end_)),
+        com0_minus_p0(model.bodies()[pb].com - start.position),
+        R0(start.rotation),
+        up(update_times(T, t_end_, o_.update_interval > 0.0 ? o_.update_interval : o_.dt_out)),
+        outs(detail::output_times(t_end_, o_.dt_out)),
+        rec(to, tr, static_cast<int>(outs.size())),
+        z(VecX::Zero(sys.reduced_dofs())),
+        v(VecX::Zero(sys.reduced_dofs())) {}
+
+  bool fail(Status status, const std::string& message) {
+    res.status = status;
+    res.message = message;
+    return false;
+  }
+
+  /// At rest in the static deflection under gravity (the load of the integration at rest).
+  bool initial_state() {
+    if (!(o.initial_static && o.gravity.norm() > 0.0)) return true;
+    const VecX grav = gravity_field(model, sys, o.gravity);
+    CholmodFactor& K = sys.stiffness_factor();
+    if (!K.ok())
+      return fail(Status::not_positive_definite,
+                  "trajectory response: static deflection at the start pose: the stiffness "
+                  "matrix is not positive definite");
+    z = K.solve(sys.reduce(sys.M_full() * grav));
+    return true;
+  }
+
+  /// Moves the model to the pose at time a and refills the System; if the independent unknowns
+  /// changed, carries the state over through x and restarts the integrator.
+  bool move_to(double a) {
+    const VecX x = sys.expand(z), xv = sys.expand(v);
+    try {
+      family.update(model, trajectory.at(a).pose);
+    } catch (const InputError& e) {
+      std::ostringstream s;
+      s << "trajectory response: at t = " << a << " s: " << e.what();
+      throw InputError(s.str());
     }
-    ++res.updates;
+    sys.refill(model);
+    if (sys.rebuilds() != rebuilds0) {
+      // The independent unknowns changed: carry the state over through x.
+      rebuilds0 = sys.rebuilds();
+      if (so.formulation != Formulation::exact)
+        return fail(Status::invalid_input,
+                    "trajectory response: the elimination pivots changed along the path; use "
+                    "the exact formulation");
+      z.resize(sys.reduced_dofs());
+      v.resize(sys.reduced_dofs());
+      for (int j = 0; j < sys.reduced_dofs(); ++j) {
+        z(j) = x(sys.internals().x_of_z(j));
+        v(j) = xv(sys.internals().x_of_z(j));
+      }
+      ++res.rebuilds;
+      carry_on = false;  // other unknowns: restart the integrator
+    }
+    return true;
+  }
+
+  /// The rigid-motion load over [a, b], linear between its values at a and b (reduced).
+  detail::SegmentLoad interval_load(double a, double b) const {
     const VecX fa = sys.reduce(rigid_motion_load(family, trajectory, model, sys, a, o));
     const VecX fb = sys.reduce(rigid_motion_load(family, trajectory, model, sys, b, o));
     MatX F(sys.reduced_dofs(), 2);
     F.col(0) = fa;
     F.col(1) = fb;
-    detail::SegmentLoad load(F, {LoadHistory::make_table({a, b}, {1.0, 0.0}),
-                                 LoadHistory::make_table({a, b}, {0.0, 1.0})});
+    return detail::SegmentLoad(F, {LoadHistory::make_table({a, b}, {1.0, 0.0}),
+                                   LoadHistory::make_table({a, b}, {0.0, 1.0})});
+  }
+
+  /// Runs the integrator over [a, b] (update k) through the output times `local`, with its
+  /// history carried on where allowed; an interval where that fails is redone from a restart.
+  bool drive(detail::LinearDynamics& ld, detail::SegmentLoad& load, std::size_t k, double a,
+             double b, const std::vector<double>& local) {
+    if (!driver || !carry_on)
+      driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
+    const bool carry = carry_on && o.keep_history && o.method == TransientMethod::ida;
+    const VecX z0 = z, v0 = v;
+    const int count0 = rec.count;
+    const std::size_t snaps0 = tr.snapshots.size();
+    bool ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, carry);
+    if (!ok && carry) {
+      // The history did not survive the change of the matrices (seen with CVODE at tight
+      // tolerances): redo the interval from a restart.
+      z = z0;
+      v = v0;
+      rec.count = count0;
+      tr.snapshots.resize(snaps0);
+      tr.snapshot_time.conservativeResize(static_cast<Eigen::Index>(snaps0));
+      tr.status = Status::not_run;
+      tr.message.clear();
+      driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
+      ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, false);
+    }
+    return ok;
+  }
+
+  /// Integrates update interval k, [a, b], with K, M and the load of the current pose.
+  bool integrate_interval(std::size_t k, double a, double b) {
+    detail::SegmentLoad load = interval_load(a, b);
     MatX Phi;
     VecX omega;
-    if (o.damping.kind == Damping::Kind::modal &&
-        !detail::reduced_modes(sys, sys.K(), sys.M(), std::min(o.modes, sys.reduced_dofs()), Phi,
-                               omega, res.message))
-      return res;
+    if (o.damping.kind == Damping::Kind::modal) {
+      const Status modes = detail::reduced_modes(
+          sys, sys.K(), sys.M(), std::min(o.modes, sys.reduced_dofs()), Phi, omega, res.message);
+      if (modes != Status::ok) return fail(modes, res.message);
+    }
     detail::LinearDynamics ld(sys.K(), sys.M(), o.damping, Phi, omega);
-    if (!ld.factor_mass(res.message, sys)) return res;
+    if (!ld.factor_mass(res.message, sys)) return fail(Status::not_positive_definite, res.message);
     rec.set_matrices(sys.T(), sys.K(), sys.M());
     std::vector<double> local;
     while (next_out < outs.size() && outs[next_out] <= b + 1e-12 * t_end)
       local.push_back(outs[next_out++]);
     bool ok = false;
     try {
-      if (!driver || !carry_on)
-        driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
-      const bool carry = carry_on && o.keep_history && o.method == TransientMethod::ida;
-      const VecX z0 = z, v0 = v;
-      const int count0 = rec.count;
-      const std::size_t snaps0 = tr.snapshots.size();
-      ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, carry);
-      if (!ok && carry) {
-        // The history did not survive the change of the matrices (seen with CVODE at tight
-        // tolerances): redo the interval from a restart.
-        z = z0;
-        v = v0;
-        rec.count = count0;
-        tr.snapshots.resize(snaps0);
-        tr.snapshot_time.conservativeResize(static_cast<Eigen::Index>(snaps0));
-        driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
-        ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, false);
-      }
+      ok = drive(ld, load, k, a, b, local);
       carry_on = true;
     } catch (const NumericalError& e) {
+      tr.status = Status::failed;
       tr.message = std::string("transient: ") + e.what();
     }
     tr.stats.setups += ld.setups();
     tr.stats.solves += ld.solves();
-    if (!ok) {
-      res.message = tr.message;
-      return res;
-    }
-  }
-  if (rec.count != static_cast<int>(outs.size())) {
-    res.message = "trajectory response: internal error: missing output times";
-    return res;
+    if (!ok) return fail(tr.status, tr.message);
+    return true;
   }
 
-  // The platform reference point: u_P = u_G + theta x (P - G).
-  const int nt = static_cast<int>(tr.time.size());
-  res.time = tr.time;
-  res.kinetic = tr.kinetic;
-  res.strain = tr.strain;
-  res.snapshots = std::move(tr.snapshots);
-  res.snapshot_time = tr.snapshot_time;
-  res.deviation.resize(6, nt);
-  res.path.resize(3, nt);
-  for (int k = 0; k < nt; ++k) {
-    const Pose p = trajectory.at(tr.time(k)).pose;
-    const Vec3 g_minus_p = p.rotation * R0.transpose() * com0_minus_p0;
-    const Vec3 uG = tr.recorded.col(k).head<3>(), th = tr.recorded.col(k).tail<3>();
-    res.deviation.col(k).head<3>() = uG + th.cross(-g_minus_p);
-    res.deviation.col(k).tail<3>() = th;
-    res.path.col(k) = p.position;
+  /// Every update interval: the new pose, its matrices and load, the integration over it.
+  bool run_intervals() {
+    rebuilds0 = sys.rebuilds();
+    for (std::size_t k = 0; k + 1 < up.size(); ++k) {
+      const double a = up[k], b = up[k + 1];
+      if (k > 0 && !move_to(a)) return false;
+      ++res.updates;
+      if (!integrate_interval(k, a, b)) return false;
+    }
+    if (rec.count != static_cast<int>(outs.size()))
+      return fail(Status::failed, "trajectory response: internal error: missing output times");
+    const int bad = rec.first_non_finite();
+    if (bad >= 0) {
+      std::ostringstream s;
+      s << "trajectory response: the response is not finite from t = " << tr.time(bad) << " s";
+      return fail(Status::non_finite, s.str());
+    }
+    return true;
   }
-  // The static deflection at the end pose (gravity), centre of the residual vibration.
-  if (o.gravity.norm() > 0.0) {
+
+  /// The platform reference point: u_P = u_G + theta x (P - G), and the rigid path.
+  void platform_deviation() {
+    const int nt = static_cast<int>(tr.time.size());
+    res.time = tr.time;
+    res.kinetic = tr.kinetic;
+    res.strain = tr.strain;
+    res.snapshots = std::move(tr.snapshots);
+    res.snapshot_time = tr.snapshot_time;
+    res.deviation.resize(6, nt);
+    res.path.resize(3, nt);
+    for (int k = 0; k < nt; ++k) {
+      const Pose p = trajectory.at(tr.time(k)).pose;
+      const Vec3 g_minus_p = p.rotation * R0.transpose() * com0_minus_p0;
+      const Vec3 uG = tr.recorded.col(k).head<3>(), th = tr.recorded.col(k).tail<3>();
+      res.deviation.col(k).head<3>() = uG + th.cross(-g_minus_p);
+      res.deviation.col(k).tail<3>() = th;
+      res.path.col(k) = p.position;
+    }
+  }
+
+  /// The static deflection at the end pose (gravity), centre of the residual vibration.
+  bool end_static() {
+    if (!(o.gravity.norm() > 0.0)) return true;
     family.update(model, trajectory.at(T).pose);
     sys.refill(model);
     LoadCase lc;
     lc.name = "gravity";
     lc.gravity = o.gravity;
     const StaticResult st = solve_static(sys, lc);
-    if (!st.ok) {
-      res.message = "trajectory response: static deflection at the end pose: " + st.message;
-      return res;
-    }
+    if (!st.ok)
+      return fail(Status::failed,
+                  "trajectory response: static deflection at the end pose: " + st.message);
     const Vec6 ub = st.displacement(sys, DofOwner::body(pb));
     const Pose p = trajectory.at(T).pose;
     const Vec3 g_minus_p = p.rotation * R0.transpose() * com0_minus_p0;
     res.end_static = ub.head<3>() + ub.tail<3>().cross(-g_minus_p);
+    return true;
   }
-  int last_out = -1;
-  for (int k = 0; k < nt; ++k) {
-    const double t = res.time(k);
-    const Vec3 u = res.deviation.col(k).head<3>();
-    if (t <= T + 1e-12 * t_end) {
-      if (u.norm() > res.peak_deviation) {
-        res.peak_deviation = u.norm();
-        res.peak_time = t;
+
+  /// Peak deviation during the move, residual amplitude and settling time after it.
+  void settling() {
+    const int nt = static_cast<int>(res.time.size());
+    int last_out = -1;
+    for (int k = 0; k < nt; ++k) {
+      const double t = res.time(k);
+      const Vec3 u = res.deviation.col(k).head<3>();
+      if (t <= T + 1e-12 * t_end) {
+        if (u.norm() > res.peak_deviation) {
+          res.peak_deviation = u.norm();
+          res.peak_time = t;
+        }
+      } else {
+        const double r = (u - res.end_static).norm();
+        res.residual_amplitude = std::max(res.residual_amplitude, r);
+        if (r > o.settle_tolerance) last_out = k;
       }
-    } else {
-      const double r = (u - res.end_static).norm();
-      res.residual_amplitude = std::max(res.residual_amplitude, r);
-      if (r > o.settle_tolerance) last_out = k;
     }
+    if (last_out < 0)
+      res.settling_time = 0.0;
+    else if (last_out + 1 < nt)
+      res.settling_time = res.time(last_out + 1) - T;
+    else
+      res.settling_time = -1.0;
   }
-  if (last_out < 0)
-    res.settling_time = 0.0;
-  else if (last_out + 1 < nt)
-    res.settling_time = res.time(last_out + 1) - T;
-  else
-    res.settling_time = -1.0;
-  res.stats = tr.stats;
+};
+
+}  // namespace
+
+TrajectoryResponseResult solve_trajectory_response(const Family& family,
+                                                   const Trajectory& trajectory,
+                                                   const SystemOptions& so,
+                                                   const TrajectoryResponseOptions& o) {
+  const auto t_start = Clock::now();
+  const double t_end = checked_end_time(trajectory, o);
+  TrajectoryResponseResult res;
+  res.move_end = trajectory.duration();
+  TrajectoryRun run(family, trajectory, so, o, t_end, res);
+  if (!run.initial_state() || !run.run_intervals()) return res;
+  run.platform_deviation();
+  if (!run.end_static()) return res;
+  run.settling();
+  res.stats = run.tr.stats;
   res.stats.wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
-  res.ok = true;
+  res.status = Status::ok;
   return res;
 }
 

@@ -18,6 +18,7 @@
 #include <functional>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/trajectory.hpp>
+#include <pkmfe/solver/status.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/solver/transient.hpp>
 #include <string>
@@ -57,8 +58,13 @@ struct TrajectoryResponseOptions {
 };
 
 struct TrajectoryResponseResult {
-  bool ok = false;
-  std::string message;
+  /// ok; not_converged (the integrator gave up), not_positive_definite (M, or K at the start
+  /// pose for the initial static deflection), invalid_input (the elimination pivots changed
+  /// along the path outside the exact formulation), non_finite (the response), failed (anything
+  /// else, see the message).
+  Status status = Status::not_run;
+  std::string message;  ///< empty when ok, else why not
+  bool ok() const { return status == Status::ok; }
   VecX time;              ///< output times, s
   MatX deviation;         ///< 6 x time: elastic [u; r] of the platform reference point (m, rad)
   MatX path;              ///< 3 x time: rigid position of the platform reference point
@@ -82,8 +88,8 @@ struct TrajectoryResponseResult {
 
 /// Integrates the elastic response along the trajectory, starting at rest at the trajectory's
 /// start pose (in the static deflection under gravity, see initial_static). Throws InputError for
-/// invalid options or an unreachable pose on the way (naming the time); numerical failures give ok
-/// = false and a message.
+/// invalid options or an unreachable pose on the way (naming the time); numerical failures give a
+/// status that is not ok and a message.
 TrajectoryResponseResult solve_trajectory_response(const Family& family,
                                                    const Trajectory& trajectory,
                                                    const SystemOptions& system_options,

@@ -13,6 +13,7 @@
 #include <optional>
 #include <pkmfe/elements/beam.hpp>
 #include <pkmfe/models/family.hpp>
+#include <pkmfe/models/load_history.hpp>
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/models/trajectory.hpp>
 #include <pkmfe/solver/system.hpp>

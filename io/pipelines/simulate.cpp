@@ -194,7 +194,7 @@ void run_trajectory(const ModelFile& file, const TransientSettings& ts,
     throw InputError(spec.trajectory_where + ": " + e.what());
   }
   rep.timings_s.emplace_back("trajectory", seconds_since(t));
-  if (!res.ok) throw NumericalError(file.source + ": trajectory response: " + res.message);
+  if (!res.ok()) throw NumericalError(file.source + ": trajectory response: " + res.message);
 
   TrajectoryReport r;
   r.description = spec.trajectory->describe();
@@ -322,7 +322,7 @@ SolveReport run_simulation(const ModelFile& file, const SimulateOptions& options
   t = Clock::now();
   const TransientResult res = solve_transient(sys, loads, to, initial);
   rep.timings_s.emplace_back("transient", seconds_since(t));
-  if (!res.ok) throw NumericalError(file.source + ": transient analysis: " + res.message);
+  if (!res.ok()) throw NumericalError(file.source + ": transient analysis: " + res.message);
 
   TransientReport tr;
   tr.method = transient_method_name(ts.method);

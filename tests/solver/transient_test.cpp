@@ -94,7 +94,7 @@ TEST(TransientSdof, FreeVibrationAllDampingRegimes) {
       init.z = VecX::Constant(1, x0);
       init.v = VecX::Constant(1, v0);
       const TransientResult r = solve_transient(s.sys, {}, o, init);
-      ASSERT_TRUE(r.ok) << r.message;
+      ASSERT_TRUE(r.ok()) << r.message;
       double err = 0.0;
       for (int k = 0; k < r.time.size(); ++k)
         err = std::max(err, std::abs(r.recorded(0, k) - free_response(zeta, x0, v0, r.time(k))));
@@ -111,7 +111,7 @@ TEST(TransientSdof, StepResponseUndampedAndDamped) {
       auto o = s.options(m, 0.1, 5e-4);
       o.damping = rayleigh_for(zeta);
       const auto r = solve_transient(s.sys, {s.load(LoadHistory::make_step())}, o);
-      ASSERT_TRUE(r.ok) << r.message;
+      ASSERT_TRUE(r.ok()) << r.message;
       double err = 0.0;
       for (int k = 0; k < r.time.size(); ++k) {
         // step response = static + free response from (-xs, 0)
@@ -130,7 +130,7 @@ TEST(TransientSdof, DelayedStepAndPulseOffTheOutputGrid) {
     Sdof s;
     auto o = s.options(m, 0.06, 1e-3);
     const auto r = solve_transient(s.sys, {s.load(LoadHistory::make_impulse(d, t0))}, o);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     double err = 0.0;
     for (int k = 0; k < r.time.size(); ++k) {
       const double t = r.time(k);
@@ -151,7 +151,7 @@ TEST(TransientSdof, RampEqualsItsTable) {
     const auto ramp = solve_transient(s.sys, {s.load(LoadHistory::make_ramp(tr))}, o);
     const auto table = solve_transient(
         s.sys, {s.load(LoadHistory::make_table({0.0, tr, 1.0}, {0.0, 1.0, 1.0}))}, o);
-    ASSERT_TRUE(ramp.ok && table.ok) << ramp.message << table.message;
+    ASSERT_TRUE(ramp.ok() && table.ok()) << ramp.message << table.message;
     double err = 0.0, diff = 0.0;
     for (int k = 0; k < ramp.time.size(); ++k) {
       const double t = ramp.time(k);
@@ -180,7 +180,7 @@ TEST(TransientSdof, HarmonicSteadyStateAmplitudeAndPhase) {
     o.damping = rayleigh_for(zeta);
     const auto res =
         solve_transient(s.sys, {s.load(LoadHistory::make_harmonic(Omega / (2 * kPi)))}, o);
-    ASSERT_TRUE(res.ok) << res.message;
+    ASSERT_TRUE(res.ok()) << res.message;
     double err = 0.0;
     for (int k = 0; k < res.time.size(); ++k) {
       const double t = res.time(k);
@@ -227,7 +227,7 @@ TEST(TransientCantilever, StepLoadMatchesModalClosedForm) {
   const VecX Tt = MatX(b.sys.T()).row(b.tip_uz).transpose();
   for (const TransientMethod m : kMethods) {
     const auto r = solve_transient(b.sys, {b.load(LoadHistory::make_step())}, b.options(m));
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     double err = 0.0, peak = 0.0;
     for (int k = 0; k < r.time.size(); ++k) {
       const double t = r.time(k);
@@ -258,7 +258,7 @@ TEST(TransientCantilever, DampedStepReachesTheStaticDeflection) {
     o.damping.alpha = 60.0;  // every mode decays like exp(-30 t) at least
     o.damping.beta = 1e-5;   // and the stiff ones much faster
     const auto r = solve_transient(b.sys, {b.load(LoadHistory::make_step())}, o);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     const double last = r.recorded(0, r.time.size() - 1);
     EXPECT_NEAR(last, st.x(b.tip_uz), 1e-6 * std::abs(st.x(b.tip_uz))) << to_string(m);
   }
@@ -271,7 +271,7 @@ TEST(TransientCantilever, UndampedEnergyIsConserved) {
     auto o = b.options(m);
     o.control_velocities = true;  // every mode followed: the energy of the stiff ones too
     const auto r = solve_transient(b.sys, {l}, o);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     // Under a constant load for t > 0: E = T + U - f'x is constant (0 at rest).
     double drift = 0.0, scale = 0.0;
     for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
@@ -296,7 +296,7 @@ TEST(TransientCantilever, MethodsAgreeWithRayleighAndModalDamping) {
       o.damping.beta = 2e-5;
       o.damping.ratio = 0.03;
       r.push_back(solve_transient(b.sys, loads, o));
-      ASSERT_TRUE(r.back().ok) << r.back().message;
+      ASSERT_TRUE(r.back().ok()) << r.back().message;
     }
     const double peak = r[2].recorded.cwiseAbs().maxCoeff();
     // modal samples the harmonic load linearly at 32 points per period
@@ -309,7 +309,7 @@ TEST(TransientCantilever, ErrorShrinksAsToleranceTightens) {
   Beam b;
   auto ref = b.options(TransientMethod::modal);
   const auto exact = solve_transient(b.sys, {b.load(LoadHistory::make_step())}, ref);
-  ASSERT_TRUE(exact.ok);
+  ASSERT_TRUE(exact.ok());
   for (const TransientMethod m : {TransientMethod::ida, TransientMethod::cvode}) {
     std::vector<double> err;
     for (const double rtol : {1e-5, 1e-7, 1e-9}) {
@@ -317,7 +317,7 @@ TEST(TransientCantilever, ErrorShrinksAsToleranceTightens) {
       o.rtol = rtol;
       o.atol = rtol * 1e-5;
       const auto r = solve_transient(b.sys, {b.load(LoadHistory::make_step())}, o);
-      ASSERT_TRUE(r.ok) << r.message;
+      ASSERT_TRUE(r.ok()) << r.message;
       err.push_back((r.recorded - exact.recorded).cwiseAbs().maxCoeff());
     }
     EXPECT_LT(err[1], 0.3 * err[0]) << to_string(m);
@@ -346,7 +346,7 @@ TEST(TransientErrors, InvalidOptionsAndMasslessUnknowns) {
   to.t_end = 0.01;
   to.dt_out = 1e-3;
   const auto r = solve_transient(sys, {}, to);
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
   EXPECT_NE(r.message.find("not positive definite"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("node"), std::string::npos) << r.message;
 }

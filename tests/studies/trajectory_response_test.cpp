@@ -79,7 +79,7 @@ TEST(TrajectoryResponse, QuasiStaticDuringAConstantAcceleration) {
   o.settle_window = 0.0;
   o.damping.alpha = 400.0;  // zeta ~ 1.5 at f1 ~ 21 Hz
   const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
-  ASSERT_TRUE(res.ok) << res.message;
+  ASSERT_TRUE(res.ok()) << res.message;
   const double t = 0.2;
   const int k = static_cast<int>(std::lround(t / o.dt_out));
   Model m = r.family->build(traj->at(t).pose);
@@ -111,7 +111,7 @@ TEST(TrajectoryResponse, DeviationVanishesAsTheLinksStiffen) {
     o.update_interval = 0.01;
     o.damping.beta = 2e-5 / std::sqrt(scale);  // same damping ratios
     const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
-    ASSERT_TRUE(res.ok) << res.message;
+    ASSERT_TRUE(res.ok()) << res.message;
     peak.push_back(res.peak_deviation);
   }
   ASSERT_GT(peak[0], 1e-6);
@@ -128,7 +128,7 @@ TEST(TrajectoryResponse, ResidualVibrationDecaysAndGravityCentresIt) {
   o.damping.alpha = 5.0;  // light: zeta ~ 0.02 at f1
   o.settle_tolerance = 1e-6;
   const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
-  ASSERT_TRUE(res.ok) << res.message;
+  ASSERT_TRUE(res.ok()) << res.message;
   EXPECT_GT(res.residual_amplitude, 1e-6);
   EXPECT_GT(res.end_static.norm(), 0.0);
   // the amplitude about the static deflection falls from the first to the last 0.1 s
@@ -152,14 +152,14 @@ TEST(TrajectoryResponse, AtRestUnderGravityStartsAndStaysInTheStaticDeflection) 
   o.settle_window = 0.05;
   o.gravity = Vec3(0, 0, -9.81);
   const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
-  ASSERT_TRUE(res.ok) << res.message;
+  ASSERT_TRUE(res.ok()) << res.message;
   ASSERT_GT(res.end_static.norm(), 1e-6);
   EXPECT_LT(res.residual_amplitude, 1e-6 * res.end_static.norm());
   EXPECT_EQ(res.settling_time, 0.0);
   EXPECT_LT((res.deviation.col(0).head<3>() - res.end_static).norm(), 1e-9 * res.end_static.norm());
   o.initial_static = false;
   const auto cold = solve_trajectory_response(*r.family, *traj, {}, o);
-  ASSERT_TRUE(cold.ok) << cold.message;
+  ASSERT_TRUE(cold.ok()) << cold.message;
   EXPECT_GT(cold.residual_amplitude, 0.5 * cold.end_static.norm());
 }
 
@@ -174,7 +174,7 @@ TEST(TrajectoryResponse, KeepingTheIntegratorHistoryAcrossUpdatesChangesNothing)
   const auto restart = solve_trajectory_response(*r.family, *traj, {}, o);
   o.keep_history = true;
   const auto carry = solve_trajectory_response(*r.family, *traj, {}, o);
-  ASSERT_TRUE(restart.ok && carry.ok) << restart.message << carry.message;
+  ASSERT_TRUE(restart.ok() && carry.ok()) << restart.message << carry.message;
   const double peak = restart.deviation.topRows(3).cwiseAbs().maxCoeff();
   EXPECT_LT((carry.deviation - restart.deviation).topRows(3).cwiseAbs().maxCoeff(), 1e-5 * peak);
   EXPECT_LT(carry.stats.setups, restart.stats.setups);
