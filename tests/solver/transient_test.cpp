@@ -351,5 +351,38 @@ TEST(TransientErrors, InvalidOptionsAndMasslessUnknowns) {
   EXPECT_NE(r.message.find("node"), std::string::npos) << r.message;
 }
 
+TEST(TransientErrors, TypedOutcomes) {
+  EXPECT_EQ(TransientResult().status, Status::not_run);
+  EXPECT_FALSE(TransientResult().ok());
+  Sdof s;
+  for (const TransientMethod m : kMethods) {
+    const auto r =
+        solve_transient(s.sys, {s.load(LoadHistory::make_step())}, s.options(m, 0.01, 1e-3));
+    EXPECT_EQ(r.status, Status::ok) << to_string(m) << ": " << r.message;
+    // A non-finite initial state is reported, not integrated.
+    TransientInitial bad;
+    bad.z = VecX::Constant(s.sys.reduced_dofs(), std::nan(""));
+    const auto nf = solve_transient(s.sys, {}, s.options(m, 0.01, 1e-3), bad);
+    EXPECT_EQ(nf.status, Status::non_finite) << to_string(m);
+    EXPECT_FALSE(nf.message.empty());
+  }
+  // An integrator that runs out of steps has not converged.
+  auto o = s.options(TransientMethod::ida, 0.1, 0.1);
+  o.max_steps = 1;
+  const auto r = solve_transient(s.sys, {s.load(LoadHistory::make_harmonic(50.0))}, o);
+  EXPECT_EQ(r.status, Status::not_converged) << r.message;
+  EXPECT_NE(r.message.find("max_steps"), std::string::npos) << r.message;
+
+  // Massless rotations: M is not positive definite.
+  Model beam = testing::cantilever(0.5, 4);
+  SystemOptions so;
+  so.mass = MassModel::lumped_translational;
+  System sys(beam, so);
+  TransientOptions to;
+  to.t_end = 0.01;
+  to.dt_out = 1e-3;
+  EXPECT_EQ(solve_transient(sys, {}, to).status, Status::not_positive_definite);
+}
+
 }  // namespace
 }  // namespace pkmfe
