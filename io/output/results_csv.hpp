@@ -6,7 +6,7 @@
 ///   displacements.csv  load_case, kind (node|body), name, ux, uy, uz, rx, ry, rz
 ///   reactions.csv      load_case, name, Fx, Fy, Fz, Mx, My, Mz
 ///   joints.csv         load_case, joint, coordinate (1-based), value
-#include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/io/pipelines/report.hpp>
 #include <string>
 #include <utility>
 #include <vector>

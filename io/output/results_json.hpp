@@ -3,7 +3,7 @@
 /// results.json (docs/model-format.md "Results"): model summary and mobility, static
 /// displacements, reactions and joint coordinates per load case, frequencies and optional mode
 /// shapes, the Cartesian stiffness, and meta (version, formulation, input hash, timings).
-#include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/io/pipelines/report.hpp>
 #include <string>
 
 namespace pkmfe {

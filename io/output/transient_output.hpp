@@ -12,7 +12,7 @@
 ///                        kinetic, strain
 ///   trajectory.svg/.png  ux, uy, uz of the deviation against time, the stop marked
 #include <pkmfe/io/output/output.hpp>  // file_safe_name
-#include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/io/pipelines/report.hpp>
 #include <pkmfe/models/model.hpp>
 #include <string>
 #include <vector>

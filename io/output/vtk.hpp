@@ -8,7 +8,7 @@
 /// reference; a VTK_LINE from each body reference to each of its attached nodes. PointData:
 /// "displacement" and "rotation" (3 components each: [ux uy uz], [rx ry rz]). CellData "part":
 /// 0 beam element, 1 body reference, 2 body-to-node link. Mode shapes are mass-normalised.
-#include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/io/pipelines/report.hpp>
 #include <pkmfe/models/model.hpp>
 #include <string>
 #include <vector>

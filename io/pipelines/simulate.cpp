@@ -2,7 +2,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <ostream>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/results_json.hpp>
+#include <pkmfe/io/output/transient_output.hpp>
 #include <pkmfe/io/pipelines/simulate.hpp>
 #include <pkmfe/solver/analysis.hpp>
 #include <pkmfe/solver/system.hpp>
@@ -14,10 +19,6 @@ namespace pkmfe {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::string num(double v) {
   char buf[32];
@@ -373,6 +374,112 @@ SolveReport run_simulation(const ModelFile& file, const SimulateOptions& options
   rep.transient = std::move(tr);
   rep.timings_s.emplace_back("total", seconds_since(t_all));
   return rep;
+}
+
+namespace {
+
+/// The command-line overrides of analysis.transient.
+SimulateOptions simulate_options(const SimulateCommand& a) {
+  SimulateOptions so;
+  if (a.method == "ida") so.method = TransientMethod::ida;
+  if (a.method == "cvode") so.method = TransientMethod::cvode;
+  if (a.method == "modal") so.method = TransientMethod::modal;
+  so.t_end = a.t_end;
+  so.dt_out = a.dt_out;
+  so.modes = a.modes;
+  so.snapshots = a.vtk;
+  return so;
+}
+
+/// The --verbose line saying what will be simulated.
+std::string simulating_note(const TransientSettings& ts) {
+  if (ts.trajectory)
+    return std::string("simulating ") + transient_method_name(ts.method) +
+           " along the trajectory: the move (" + std::to_string(ts.move_duration) + " s) and " +
+           std::to_string(ts.settle_window) + " s after the stop";
+  return std::string("simulating ") + transient_method_name(ts.method) +
+         " to t = " + std::to_string(ts.t_end) + " s, " + std::to_string(ts.loads.size()) +
+         " loads, " + std::to_string(ts.outputs.size()) + " outputs";
+}
+
+/// The progress bar of `pkmfe simulate` on a stream: "\rpkmfe simulate [###...] t = T / END s",
+/// at most ten updates a second; the line is ended when t reaches t_end or by finish().
+class SimulateProgressBar {
+ public:
+  explicit SimulateProgressBar(std::ostream& err) : err_(err) {}
+  void update(double t, double t_end) {
+    const bool done = t >= t_end * (1.0 - 1e-12);
+    if (!done && seconds_since(last_) < 0.1) return;
+    last_ = Clock::now();
+    const int width = 40;
+    const int filled =
+        t_end > 0.0 ? std::min(width, std::max(0, static_cast<int>(width * t / t_end))) : width;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "] t = %-10.4g/ %.4g s", t, t_end);
+    err_ << "\rpkmfe simulate [" << std::string(filled, '#') << std::string(width - filled, '.')
+         << buf << (done ? "\n" : "") << std::flush;
+    open_ = !done;
+  }
+  /// Ends a line left open (the run stopped before t_end).
+  void finish() {
+    if (open_) err_ << "\n";
+    open_ = false;
+  }
+
+ private:
+  std::ostream& err_;
+  Clock::time_point last_ = Clock::now();
+  bool open_ = false;  ///< a progress line without its '\n'
+};
+
+/// The result files of a simulation asked for by the command, their paths in writing order.
+std::vector<std::string> write_simulate_files(const SimulateCommand& a, const ModelFile& file,
+                                              const SolveReport& report) {
+  std::vector<std::string> formats = a.formats;
+  if (formats.empty()) formats = {"json", "csv", "svg"};
+  auto has = [&](const char* f) {
+    return std::find(formats.begin(), formats.end(), f) != formats.end();
+  };
+  std::vector<std::string> written;
+  if (has("json")) written.push_back(write_results_json(report, a.out));
+  for (const auto& p : write_transient(file.model, report, a.out, has("csv"), has("svg"), a.vtk))
+    written.push_back(p);
+  return written;
+}
+
+}  // namespace
+
+CommandOutcome simulate_command(const SimulateCommand& a, const Console& c) {
+  const auto t0 = Clock::now();
+  c.note("reading " + a.model);
+  const ModelFile file = read_model_file(a.model);
+  const double read_s = seconds_since(t0);
+  c.warn(file.warnings);
+  if (!a.out.empty()) prepare_output_dir(a.out);
+
+  SimulateOptions so = simulate_options(a);
+  // Fails early (before building anything) for a missing t_end or a bad --dt-out.
+  c.note(simulating_note(effective_transient(file, so)));
+  SimulateProgressBar bar(c.err);
+  if (!c.quiet) so.progress = [&bar](double t, double t_end) { bar.update(t, t_end); };
+  SolveReport report;
+  try {
+    report = run_simulation(file, so);
+  } catch (...) {
+    bar.finish();
+    throw;
+  }
+  bar.finish();
+  report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
+  print_solver_notes(c, file, report);
+
+  if (!a.out.empty()) {
+    const auto t1 = Clock::now();
+    for (const auto& p : write_simulate_files(a, file, report)) c.note("wrote " + p);
+    c.note("writing: " + std::to_string(seconds_since(t1)) + " s");
+  }
+  c.print(format_summary(report));
+  return CommandOutcome::done;
 }
 
 }  // namespace pkmfe

@@ -4,12 +4,15 @@
 /// command-line overrides), its load patterns and histories, the initial state, the record list,
 /// solve_transient (solver/transient.hpp), and the histories collected by the user's names.
 ///
-/// Nothing here prints; progress goes through a callback.
+/// Nothing here prints but simulate_command(), to the Console it is given; progress goes
+/// through a callback.
 #include <functional>
 #include <optional>
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/pipelines/solve.hpp>
 #include <pkmfe/solver/transient.hpp>
+#include <string>
+#include <vector>
 
 namespace pkmfe {
 
@@ -38,5 +41,22 @@ TransientSettings effective_transient(const ModelFile& file, const SimulateOptio
 /// InputError for bad settings (above, and modes not below the dof count), NumericalError for a
 /// mechanism, a singular stiffness (initial static) or an integrator failure.
 SolveReport run_simulation(const ModelFile& file, const SimulateOptions& options = {});
+
+/// The arguments of `pkmfe simulate MODEL`.
+struct SimulateCommand {
+  std::string model;                 ///< model file path
+  std::string out;                   ///< result directory (created); empty: no files
+  std::vector<std::string> formats;  ///< "json", "csv", "svg"; empty: all three
+  std::string method;                ///< "ida", "cvode", "modal"; empty: the file's
+  double t_end = 0.0;                ///< s; > 0: overrides analysis.transient.t_end
+  double dt_out = 0.0;               ///< s; > 0: overrides analysis.transient.dt_out
+  int modes = 0;                     ///< > 0: overrides analysis.transient.modes
+  bool vtk = false;                  ///< also the deformed shape over time (transient.pvd)
+};
+
+/// `pkmfe simulate`: reads the model file, runs run_simulation() with a progress bar on
+/// console.err (unless quiet), writes the result files into command.out when given, and
+/// prints the summary. Throws as read_model_file() and run_simulation() do.
+CommandOutcome simulate_command(const SimulateCommand& command, const Console& console);
 
 }  // namespace pkmfe

@@ -3,6 +3,10 @@
 #include <cstdio>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/elements/joint.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/results_csv.hpp>
+#include <pkmfe/io/output/results_json.hpp>
+#include <pkmfe/io/output/vtk.hpp>
 #include <pkmfe/io/pipelines/solve.hpp>
 #include <pkmfe/solver/analysis.hpp>
 #include <pkmfe/solver/system.hpp>
@@ -14,10 +18,6 @@ namespace pkmfe {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 std::string fmt(double v, const char* f = "%.4g") {
   char buf[64];
@@ -375,6 +375,60 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
   }
   s += "\n";
   return s;
+}
+
+namespace {
+
+/// The result files of a solve asked for by the command, their paths in writing order.
+std::vector<std::string> write_solve_files(const SolveCommand& a, const ModelFile& file,
+                                           const SolveReport& report) {
+  std::vector<std::string> formats = a.formats;
+  if (formats.empty()) formats = {"json", "csv"};
+  std::vector<std::string> written;
+  for (const auto& f : formats) {
+    if (f == "json") {
+      written.push_back(write_results_json(report, a.out, a.mode_shapes));
+    } else if (f == "csv") {
+      for (const auto& p : write_csv(report, a.out)) written.push_back(p);
+    }
+  }
+  if (a.vtk)
+    for (const auto& p : write_vtk(file.model, report, a.out)) written.push_back(p);
+  return written;
+}
+
+}  // namespace
+
+CommandOutcome solve_command(const SolveCommand& a, const Console& c) {
+  const auto t0 = Clock::now();
+  c.note("reading " + a.model);
+  const ModelFile file = read_model_file(a.model);
+  const double read_s = seconds_since(t0);
+  c.warn(file.warnings);
+  c.note("read " + std::to_string(file.model.nodes().size()) + " nodes, " +
+         std::to_string(file.model.beams().size()) + " beam elements in " + std::to_string(read_s) +
+         " s");
+  if (!a.out.empty()) prepare_output_dir(a.out);
+
+  RunOptions ro;
+  ro.modes = a.modes;
+  ro.threads = a.threads;
+  ro.mode_shapes = a.vtk || a.mode_shapes;
+  if (a.threads > 1)
+    c.note("--threads " + std::to_string(a.threads) +
+           " recorded; the solve is single-threaded for now");
+  c.note("solving");
+  SolveReport report = run_analyses(file, ro);
+  report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
+  print_solver_notes(c, file, report);
+
+  if (!a.out.empty()) {
+    const auto t1 = Clock::now();
+    for (const auto& p : write_solve_files(a, file, report)) c.note("wrote " + p);
+    c.note("writing: " + std::to_string(seconds_since(t1)) + " s");
+  }
+  c.print(format_summary(report));
+  return CommandOutcome::done;
 }
 
 }  // namespace pkmfe

@@ -1,0 +1,15 @@
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/io/pipelines/info.hpp>
+#include <pkmfe/io/pipelines/solve.hpp>
+
+namespace pkmfe {
+
+CommandOutcome info_command(const std::string& model, const Console& console) {
+  const ModelFile file = read_model_file(model);
+  console.warn(file.warnings);
+  const ModelSummary summary = inspect_model(file);
+  console.print(format_info(summary, file.analysis));
+  return CommandOutcome::done;
+}
+
+}  // namespace pkmfe

@@ -1,0 +1,215 @@
+#include <csignal>
+#include <filesystem>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/sweep_output.hpp>
+#include <pkmfe/io/pipelines/sweep.hpp>
+#include <pkmfe/io/pipelines/sweep_partial.hpp>
+#include <pkmfe/studies/sweep.hpp>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace pkmfe {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Reads the model file and checks that it is a family file with a sweep grid.
+ModelFile read_family_file(const SweepCommand& a, const Console& c) {
+  ModelFile file = read_model_file(a.model);
+  c.warn(file.warnings);
+  if (!file.family)
+    throw InputError(a.model +
+                     ": pkmfe sweep needs a family file ('family:' with a 'sweep:' grid, "
+                     "docs/model-format.md); this is an explicit model: use pkmfe solve");
+  if (!file.family->has_sweep)
+    throw InputError(a.model + ": sweep: the family file has no 'sweep:' grid");
+  return file;
+}
+
+/// The sweep options of the command and the file's analysis settings (no callbacks yet).
+SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
+  SweepOptions so;
+  so.threads = a.threads;
+  so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modes : 3);
+  so.max_poses = a.max_poses;
+  so.system.formulation = file.analysis.formulation;
+  so.system.mass = file.analysis.mass;
+  so.system.beam = file.analysis.beam;
+  return so;
+}
+
+SweepImages sweep_images(const std::string& images) {
+  return images == "svg"   ? SweepImages::svg
+         : images == "png" ? SweepImages::png
+                           : SweepImages::both;
+}
+
+/// What this run computes, as recorded in (and checked against) the partial file.
+SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, int modes) {
+  SweepPartialHeader header;
+  header.input = a.model;
+  header.input_sha256 = file.sha256;
+  header.grid = sweep_grid_signature(file.family->sweep);
+  header.modes = modes;
+  header.formulation = formulation_name(file.analysis.formulation);
+  header.mass = mass_model_name(file.analysis.mass);
+  header.beam = beam_theory_name(file.analysis.beam);
+  return header;
+}
+
+/// The points of an earlier run kept in the partial file (none without one). Throws
+/// InputError for a partial file without --resume, or one made for another input or grid.
+std::vector<SweepPoint> earlier_points(const SweepCommand& a, const Console& c,
+                                       const std::string& partial_path, const SweepGrid& grid,
+                                       const SweepPartialHeader& header) {
+  std::error_code ec;
+  const bool have_partial = std::filesystem::exists(partial_path, ec);
+  if (have_partial && !a.resume)
+    throw InputError(partial_path +
+                     ": an interrupted sweep is kept here: add --resume to continue it, "
+                     "or delete the file to start again");
+  if (a.resume && have_partial) {
+    SweepPartial partial = read_sweep_partial(partial_path, grid);
+    check_sweep_partial_header(partial_path, partial.header, header);
+    if (partial.truncated_tail)
+      c.note(partial_path + ": ignored an incomplete last row (the run was killed while writing)");
+    if (!c.quiet)
+      c.err << "pkmfe: resuming " << partial_path << ": " << partial.points.size() << " of "
+            << grid.size() << " poses already computed\n";
+    return std::move(partial.points);
+  }
+  if (a.resume && !c.quiet)
+    c.err << "pkmfe: " << partial_path << " not found: nothing to resume, starting the sweep\n";
+  return {};
+}
+
+/// The progress bar of `pkmfe sweep` on a stream: "\rpkmfe sweep [###...] D/N poses, R
+/// poses/s", at most ten updates a second; the line is ended when D reaches N or by finish().
+class SweepProgressBar {
+ public:
+  explicit SweepProgressBar(std::ostream& err) : err_(err) {}
+  void update(int done, int n, double rate) {
+    if (done != n && seconds_since(last_) < 0.1) return;
+    last_ = Clock::now();
+    const int width = 40, filled = n > 0 ? width * done / n : width;
+    err_ << "\rpkmfe sweep [" << std::string(filled, '#') << std::string(width - filled, '.')
+         << "] " << done << "/" << n << " poses, " << static_cast<int>(rate) << " poses/s"
+         << (done == n ? "\n" : "") << std::flush;
+    open_ = done != n;
+  }
+  /// Ends a line left open (the sweep stopped early).
+  void finish() {
+    if (open_) err_ << "\n";
+    open_ = false;
+  }
+
+ private:
+  std::ostream& err_;
+  Clock::time_point last_ = Clock::now();
+  bool open_ = false;  ///< a progress line without its '\n'
+};
+
+/// A word for a POSIX shell: unchanged if it has only safe characters, else single-quoted.
+std::string shell_word(const std::string& s) {
+  const bool safe = !s.empty() && s.find_first_not_of(
+                                      "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRS"
+                                      "TUVWXYZ0123456789_-+./=:,@%") == std::string::npos;
+  if (safe) return s;
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+/// The command line that continues a stopped sweep with the same options.
+std::string resume_command(const SweepCommand& a) {
+  std::string cmd = shell_word(a.program) + " sweep " + shell_word(a.model) + " --out " +
+                    shell_word(a.out) + " --resume";
+  if (a.modes > 0) cmd += " --modes " + std::to_string(a.modes);
+  if (a.threads > 0) cmd += " --threads " + std::to_string(a.threads);
+  if (a.images != "both") cmd += " --images " + a.images;
+  return cmd;
+}
+
+/// Why the sweep stopped: the signal, or --max-poses.
+std::string stop_reason(int sig, int max_poses) {
+  if (sig == SIGINT) return "interrupted by SIGINT";
+  if (sig == SIGTERM) return "terminated by SIGTERM";
+  return "--max-poses " + std::to_string(max_poses) + " reached";
+}
+
+/// The two stderr lines of a stopped sweep: what is done, and how to resume.
+void report_stopped(const SweepCommand& a, const Console& c, const SweepResult& result, int earlier,
+                    int total, const std::string& partial_path) {
+  const int sig = a.stop_signal ? a.stop_signal() : 0;
+  const int done = earlier + result.computed;
+  c.err << "pkmfe: sweep stopped (" << stop_reason(sig, a.max_poses) << "): " << done << " of "
+        << total << " poses done (" << result.computed << " in this run), " << result.pending
+        << " left, kept in " << partial_path << "\n"
+        << "pkmfe: resume with: " << resume_command(a) << "\n";
+}
+
+/// The summary of a complete sweep on console.out.
+void print_sweep_summary(const SweepCommand& a, const Console& c, const SweepResult& result,
+                         int earlier, std::size_t files) {
+  if (c.quiet) return;
+  c.out << result.summary() << "\n";
+  if (earlier > 0)
+    c.out << "resumed: " << earlier << " poses from the partial file, " << result.computed - earlier
+          << " computed now\n";
+  c.out << "Omega_1 (mean f1 over reachable cells, Ch.5 eq 51): " << global_index_f1(result)
+        << " Hz\n";
+  c.out << "results in " << a.out << "/ (" << files << " files)\n";
+}
+
+}  // namespace
+
+CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
+  const ModelFile file = read_family_file(a, c);
+  const FamilySpec& spec = *file.family;
+  SweepOptions so = sweep_options(a, file);
+  const int total = spec.sweep.size();
+  const std::string stem = file.model.name;
+
+  // The partial file: what this run computes, and the rows of an earlier run to resume.
+  prepare_output_dir(a.out);
+  const std::string partial_path = a.out + "/" + stem + ".partial.csv";
+  const SweepPartialHeader header = partial_header(a, file, so.modes);
+  const std::vector<SweepPoint> earlier = earlier_points(a, c, partial_path, spec.sweep, header);
+  const int n_earlier = static_cast<int>(earlier.size());
+  for (const SweepPoint& p : earlier) so.skip.insert(p.index);
+  SweepPartialWriter writer(partial_path, header, earlier);
+  so.on_point = [&writer](const SweepPoint& p) { writer.append(p); };
+  if (a.stop_signal) so.cancel = [&a] { return a.stop_signal() != 0; };
+
+  SweepProgressBar bar(c.err);
+  if (!c.quiet) so.progress = [&bar](int done, int n, double rate) { bar.update(done, n, rate); };
+  c.note("sweeping " + std::to_string(total - n_earlier) + " of " + std::to_string(total) +
+         " poses of " + spec.family->name());
+  SweepResult result;
+  const auto compute = [&] { result = run_sweep(*spec.family, spec.sweep, so); };
+  if (a.guard)
+    a.guard(compute);
+  else
+    compute();
+  writer.close();
+  bar.finish();
+
+  if (result.stopped) {
+    report_stopped(a, c, result, n_earlier, total, partial_path);
+    return CommandOutcome::stopped;
+  }
+  merge_sweep_points(result, earlier, so.singular_ratio);
+  const std::vector<std::string> written =
+      write_sweep(a.out, stem, *spec.family, result, sweep_images(a.images));
+  std::error_code ec;
+  std::filesystem::remove(partial_path, ec);  // every result is in the final files now
+  for (const auto& p : written) c.note("wrote " + p);
+  print_sweep_summary(a, c, result, n_earlier, written.size());
+  return CommandOutcome::done;
+}
+
+}  // namespace pkmfe
