@@ -50,7 +50,7 @@ struct Worker {
     pt.reachable = ik.reachable;
     if (!ik.reachable) {
       pt.reason = ik.reason.empty() ? "unreachable" : ik.reason;
-      pt.ok = true;
+      pt.status = Status::ok;
       pt.kmin = std::numeric_limits<double>::quiet_NaN();
       return;
     }
@@ -66,7 +66,7 @@ struct Worker {
       }
     } catch (const std::exception& e) {
       discard();  // the model may be half-updated: start afresh at the next pose
-      pt.ok = false;
+      pt.status = Status::failed;
       pt.message = e.what();
       pt.kmin = std::numeric_limits<double>::quiet_NaN();
       return;
@@ -75,7 +75,7 @@ struct Worker {
     try {
       analyse(pt);
     } catch (const std::exception& e) {  // a solver threw instead of reporting a status
-      pt.ok = false;
+      pt.status = Status::failed;
       pt.message = e.what();
     }
   }
@@ -98,12 +98,12 @@ struct Worker {
     const ModalResult mr = solve_modal(*system, eo);
     if (mr.ok) {
       pt.frequencies_hz = mr.frequencies_hz;
-      pt.ok = true;
+      pt.status = Status::ok;
     } else if (pt.singular) {
-      pt.ok = true;  // a mechanism: f1 = 0 by definition, not an error
+      pt.status = Status::ok;  // a mechanism: f1 = 0 by definition, not an error
       pt.frequencies_hz = VecX::Zero(1);
     } else {
-      pt.ok = false;
+      pt.status = Status::failed;
       pt.message = "modal: " + mr.message;
     }
   }
@@ -282,7 +282,7 @@ void finish_sweep(SweepResult& res, double singular_ratio) {
     if (pt.skipped) continue;
     ++res.computed;
     if (pt.reachable) ++res.reachable;
-    if (pt.reachable && !pt.ok) ++res.failed;
+    if (pt.reachable && !pt.ok()) ++res.failed;
     if (!pt.valid()) continue;
     if (!pt.singular && singular_ratio > 0.0) {
       if (pt.f1() < singular_ratio * res.max_f1) {

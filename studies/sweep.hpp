@@ -7,6 +7,7 @@
 /// Ch.5 eq 51.
 #include <functional>
 #include <pkmfe/models/family.hpp>
+#include <pkmfe/solver/status.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <set>
 #include <string>
@@ -108,9 +109,10 @@ struct SweepPoint {
   bool skipped = false;
   bool reachable = false;
   std::string reason;  ///< why not reachable (inverse kinematics)
-  /// Computation succeeded (false: build/refill threw or the eigensolver failed; see
-  /// message). A singular stiffness is not a failure.
-  bool ok = false;
+  /// Status::ok: computed (an unreachable pose is ok: nothing to compute there). failed: the
+  /// build or refill threw, or the eigensolver failed (see message). not_run: skipped. A
+  /// singular stiffness is not a failure.
+  Status status = Status::not_run;
   std::string message;
   /// Singular: the Cartesian stiffness could not be computed (mechanism, K not positive
   /// definite), or f1 / kmin below singular_ratio of their maxima (see SweepOptions).
@@ -121,8 +123,10 @@ struct SweepPoint {
   /// stiffness is singular, NaN when not computed.
   double kmin = 0.0;
 
+  /// The computation succeeded (status == Status::ok).
+  bool ok() const { return status == Status::ok; }
   /// Computed and usable for indices: reachable, ok and not skipped.
-  bool valid() const { return !skipped && reachable && ok; }
+  bool valid() const { return !skipped && reachable && ok(); }
   /// f1 in Hz (0 if no frequency could be computed).
   double f1() const { return frequencies_hz.size() > 0 ? frequencies_hz(0) : 0.0; }
 };
@@ -138,7 +142,7 @@ struct SweepResult {
   bool stopped = false;
   int pending = 0;
   int reachable = 0;         ///< computed poses that were reachable
-  int failed = 0;            ///< reachable poses with ok == false
+  int failed = 0;            ///< reachable poses that are not ok()
   int singular = 0;          ///< poses flagged singular (both criteria)
   int threads = 0;           ///< worker threads used
   int systems_built = 0;     ///< System constructions over all threads

@@ -174,7 +174,7 @@ std::string sweep_json(const Family& family, const SweepResult& result) {
                            {"skipped", p.skipped},
                            {"reachable", p.reachable},
                            {"reason", p.reason},
-                           {"ok", p.ok},
+                           {"ok", p.ok()},
                            {"message", p.message},
                            {"singular", p.singular},
                            {"frequencies_hz", f},
@@ -229,7 +229,7 @@ std::string sweep_svg(const SweepResult& result, int iz, int ir) {
       const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
       const double px = left + ix * cell, py = top + (ny - 1 - iy) * cell;
       std::string fill = "#bdbdbd";  // unreachable
-      if (p.skipped || (p.reachable && !p.ok))
+      if (p.skipped || (p.reachable && !p.ok()))
         fill = "#ffffff";
       else if (p.valid())
         fill = ramp(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
@@ -388,7 +388,7 @@ Canvas sweep_png(const SweepResult& result, int iz, int ir) {
       const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
       const int x = L.cell_x(ix), y = L.cell_y(iy);
       Rgb fill = sweep_unreachable_colour;
-      if (p.skipped || (p.reachable && !p.ok))
+      if (p.skipped || (p.reachable && !p.ok()))
         fill = sweep_missing_colour;
       else if (p.valid())
         fill = sweep_colour(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);

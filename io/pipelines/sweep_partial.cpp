@@ -112,8 +112,8 @@ void check_sweep_partial_header(const std::string& path, const SweepPartialHeade
 std::string sweep_partial_row(const SweepPoint& p, int modes) {
   std::string row = std::to_string(p.index) + ',' + num(p.pose.position.x()) + ',' +
                     num(p.pose.position.y()) + ',' + num(p.pose.position.z()) + ',' +
-                    num(p.rotation_z) + ',' + (p.reachable ? '1' : '0') + ',' + (p.ok ? '1' : '0') +
-                    ',' + (p.singular ? '1' : '0');
+                    num(p.rotation_z) + ',' + (p.reachable ? '1' : '0') + ',' +
+                    (p.ok() ? '1' : '0') + ',' + (p.singular ? '1' : '0');
   for (int k = 0; k < modes; ++k)
     row += ',' + (k < p.frequencies_hz.size() ? num(p.frequencies_hz(k)) : std::string());
   row += ',' + num(p.kmin) + ',' + csv_quote(p.reason) + ',' + csv_quote(p.message) + '\n';
@@ -228,7 +228,7 @@ SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) 
       if (std::abs(x[k] - g[k]) > 1e-9)
         throw InputError(where() + "pose of index " + f[0] + " is not the grid's (another grid?)");
     p.reachable = flag(f[5], "reachable");
-    p.ok = flag(f[6], "ok");
+    p.status = flag(f[6], "ok") ? Status::ok : Status::failed;
     p.singular = flag(f[7], "singular");
     int nf = 0;
     while (nf < h.modes && !f[8 + nf].empty()) ++nf;

@@ -109,7 +109,7 @@ TEST(SweepRun, OneAndTwoThreadsGiveTheSameResults) {
     EXPECT_EQ(p.index, q.index);
     EXPECT_EQ(p.reachable, q.reachable);
     EXPECT_EQ(p.singular, q.singular);
-    EXPECT_EQ(p.ok, q.ok);
+    EXPECT_EQ(p.ok(), q.ok());
     ASSERT_EQ(p.frequencies_hz.size(), q.frequencies_hz.size());
     for (int k = 0; k < p.frequencies_hz.size(); ++k)
       EXPECT_LT(rel(q.frequencies_hz(k), p.frequencies_hz(k)), 1e-9);
@@ -194,7 +194,7 @@ TEST(SweepRun, AMechanismIsFlaggedSingularNotFailed) {
   ASSERT_EQ(r.points.size(), 1u);
   const SweepPoint& p = r.points[0];
   EXPECT_TRUE(p.reachable);
-  EXPECT_TRUE(p.ok) << p.message;
+  EXPECT_TRUE(p.ok()) << p.message;
   EXPECT_TRUE(p.singular);
   EXPECT_EQ(p.kmin, 0.0);
   EXPECT_NEAR(p.f1(), 0.0, 1e-3);
@@ -224,7 +224,7 @@ void expect_same_points(const SweepResult& a, const SweepResult& b) {
     EXPECT_EQ(p.index, q.index);
     EXPECT_EQ(p.skipped, q.skipped) << i;
     EXPECT_EQ(p.reachable, q.reachable) << i;
-    EXPECT_EQ(p.ok, q.ok) << i;
+    EXPECT_EQ(p.ok(), q.ok()) << i;
     EXPECT_EQ(p.singular, q.singular) << i;
     EXPECT_EQ(p.message, q.message) << i;
     ASSERT_EQ(p.frequencies_hz.size(), q.frequencies_hz.size()) << i;
@@ -338,7 +338,8 @@ TEST(SweepResume, NearSingularFlagsOfAMergedMapUseTheMaximaOfAllRuns) {
     SweepPoint p;
     p.index = i;
     p.pose = r.grid.pose(i);
-    p.reachable = p.ok = true;
+    p.reachable = true;
+    p.status = Status::ok;
     p.frequencies_hz = VecX::Constant(1, f1[i]);
     p.kmin = 1e6;
     r.points.push_back(p);

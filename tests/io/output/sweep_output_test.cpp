@@ -34,7 +34,7 @@ SweepResult synthetic() {
     p.index = i;
     p.pose = r.grid.pose(i);
     p.reachable = true;
-    p.ok = true;
+    p.status = Status::ok;
     p.frequencies_hz = Eigen::Vector2d(10.0 + i, 20.0 + i);
     p.kmin = 1e6 * (1 + i);
   }
@@ -46,7 +46,7 @@ SweepResult synthetic() {
   r.points[4].message = "singular stiffness: mechanism";
   r.points[7].skipped = true;
   r.points[7].frequencies_hz.resize(0);
-  r.points[9].ok = false;
+  r.points[9].status = Status::failed;
   r.points[9].message = "modal: not converged";
   r.points[9].frequencies_hz.resize(0);
   r.computed = n - 1;

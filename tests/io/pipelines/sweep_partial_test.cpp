@@ -48,7 +48,8 @@ SweepPoint point(int index) {
   p.index = index;
   p.pose = g.pose(index);
   p.rotation_z = g.rotation_z(index);
-  p.reachable = p.ok = true;
+  p.reachable = true;
+  p.status = Status::ok;
   p.frequencies_hz = Eigen::Vector3d(10.0 / 3.0 + index, M_PI * 7 + index, 1e-300 + index);
   p.kmin = 123456.789e3 / 7.0;
   return p;
@@ -65,10 +66,10 @@ std::vector<SweepPoint> points() {
   v[2].frequencies_hz = VecX::Zero(1);
   v[2].kmin = 0.0;
   v[2].message = "singular stiffness: mechanism, free: platform rz";
-  v[3].ok = false;
+  v[3].status = Status::failed;
   v[3].frequencies_hz.resize(0);
   v[3].message = "modal: not converged";
-  v[4].ok = false;
+  v[4].status = Status::failed;
   v[4].frequencies_hz.resize(0);
   v[4].kmin = std::nan("");
   v[4].message = "build: a, b\nsecond line";
@@ -80,7 +81,7 @@ void expect_equal(const SweepPoint& a, const SweepPoint& b) {
   EXPECT_EQ(a.pose.position, b.pose.position);
   EXPECT_EQ(a.rotation_z, b.rotation_z);
   EXPECT_EQ(a.reachable, b.reachable);
-  EXPECT_EQ(a.ok, b.ok);
+  EXPECT_EQ(a.ok(), b.ok());
   EXPECT_EQ(a.singular, b.singular);
   EXPECT_FALSE(b.skipped);
   ASSERT_EQ(a.frequencies_hz.size(), b.frequencies_hz.size()) << a.index;
