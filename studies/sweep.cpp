@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -178,13 +179,11 @@ std::string SweepResult::summary() const {
   return os.str();
 }
 
-SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOptions& options) {
-  grid.validate();
-  options.validate();
+namespace {
 
-  SweepResult res;
-  res.grid = grid;
-  res.modes = options.modes;
+/// Fills res.points with the grid's poses (kmin NaN; skipped when in options.skip); returns
+/// the indices to compute, ascending.
+std::vector<int> init_points(SweepResult& res, const SweepGrid& grid, const SweepOptions& options) {
   const int n = grid.size();
   res.points.resize(n);
   std::vector<int> todo;
@@ -200,13 +199,43 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
     else
       todo.push_back(i);
   }
+  return todo;
+}
+
+/// The worker threads: as requested (0: the hardware's), at least 1, at most one per pose.
+int thread_count(int requested, int limit) {
+  int threads = requested;
+  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(threads, std::max(limit, 1)));
+}
+
+/// Runs `work` on `threads` threads (on this one when 1) and joins them.
+template <class Work>
+void run_on_threads(int threads, Work& work) {
+  if (threads == 1) {
+    work();
+    return;
+  }
+  std::vector<std::thread> pool;
+  pool.reserve(threads);
+  for (int t = 0; t < threads; ++t) pool.emplace_back(std::ref(work));
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace
+
+SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOptions& options) {
+  grid.validate();
+  options.validate();
+
+  SweepResult res;
+  res.grid = grid;
+  res.modes = options.modes;
+  const std::vector<int> todo = init_points(res, grid, options);
   const int total = static_cast<int>(todo.size());
   // Poses this run may start: a prefix of todo (indices are handed out in order).
   const int limit = options.max_poses > 0 ? std::min(total, options.max_poses) : total;
-
-  int threads = options.threads;
-  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, std::max(limit, 1)));
+  const int threads = thread_count(options.threads, limit);
   res.threads = threads;
 
   std::atomic<int> next{0};       // next position in todo to hand out
@@ -247,14 +276,7 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
     res.rebuilds += w.rebuilds();
   };
 
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    pool.reserve(threads);
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (auto& th : pool) th.join();
-  }
+  run_on_threads(threads, work);
   if (error) std::rethrow_exception(error);
 
   res.seconds = elapsed();

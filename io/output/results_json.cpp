@@ -48,11 +48,8 @@ ojson named(const std::vector<NamedVec6>& items) {
   return o;
 }
 
-}  // namespace
-
-std::string results_json(const SolveReport& r, bool include_modes) {
-  const ModelSummary& m = r.model;
-  ojson root;
+/// "model": the counts and mobility.
+ojson model_json(const ModelSummary& m) {
   ojson model;
   model["name"] = m.name;
   model["nodes"] = m.nodes;
@@ -67,160 +64,179 @@ std::string results_json(const SolveReport& r, bool include_modes) {
   model["constraint_rows"] = m.constraint_rows;
   model["redundant_constraints"] = m.redundant_constraints;
   model["free_directions"] = m.free_directions;
-  root["model"] = model;
+  return model;
+}
 
-  if (!r.statics.empty()) {
-    ojson st = ojson::object();
-    for (const auto& c : r.statics) {
-      ojson lc;
-      lc["displacements"] = named(c.displacements);
-      lc["bodies"] = named(c.bodies);
-      lc["reactions"] = named(c.reactions);
-      ojson joints = ojson::object();
-      for (const auto& [name, theta] : c.joints) joints[name] = theta;
-      lc["joints"] = joints;
-      lc["joint_wrenches"] = named(c.joint_wrenches);
-      lc["strain_energy_J"] = c.strain_energy;
-      st[c.name] = lc;
-    }
-    root["static"] = st;
+/// "static": per load case, displacements, reactions, joint coordinates and wrenches.
+ojson statics_json(const std::vector<StaticCaseReport>& statics) {
+  ojson st = ojson::object();
+  for (const auto& c : statics) {
+    ojson lc;
+    lc["displacements"] = named(c.displacements);
+    lc["bodies"] = named(c.bodies);
+    lc["reactions"] = named(c.reactions);
+    ojson joints = ojson::object();
+    for (const auto& [name, theta] : c.joints) joints[name] = theta;
+    lc["joints"] = joints;
+    lc["joint_wrenches"] = named(c.joint_wrenches);
+    lc["strain_energy_J"] = c.strain_energy;
+    st[c.name] = lc;
   }
+  return st;
+}
 
-  if (r.modal) {
-    ojson mo;
-    mo["frequencies_hz"] = r.modal->frequencies_hz;
-    mo["eigenvalues_rad2_s2"] = r.modal->eigenvalues;
-    mo["residuals"] = r.modal->residuals;
-    mo["dense"] = r.modal->dense;
-    if (include_modes && !r.modal->shapes.empty()) {
-      ojson modes = ojson::array();
-      for (std::size_t k = 0; k < r.modal->shapes.size(); ++k) {
-        const ModeShape& s = r.modal->shapes[k];
-        ojson md;
-        md["frequency_hz"] = k < r.modal->frequencies_hz.size() ? r.modal->frequencies_hz[k] : 0.0;
-        ojson nodes = ojson::object(), bodies = ojson::object();
-        const std::size_t nn = std::min(s.nodes.size(), r.node_names.size());
-        for (std::size_t i = 0; i < nn; ++i) nodes[r.node_names[i]] = vec(s.nodes[i]);
-        const std::size_t nb = std::min(s.bodies.size(), r.body_names.size());
-        for (std::size_t b = 0; b < nb; ++b) bodies[r.body_names[b]] = vec(s.bodies[b]);
-        md["displacements"] = nodes;
-        md["bodies"] = bodies;
-        modes.push_back(md);
-      }
-      mo["modes"] = modes;
+/// "modal": frequencies, eigenvalues, residuals, and the mode shapes when asked for.
+ojson modal_json(const SolveReport& r, bool include_modes) {
+  ojson mo;
+  mo["frequencies_hz"] = r.modal->frequencies_hz;
+  mo["eigenvalues_rad2_s2"] = r.modal->eigenvalues;
+  mo["residuals"] = r.modal->residuals;
+  mo["dense"] = r.modal->dense;
+  if (include_modes && !r.modal->shapes.empty()) {
+    ojson modes = ojson::array();
+    for (std::size_t k = 0; k < r.modal->shapes.size(); ++k) {
+      const ModeShape& s = r.modal->shapes[k];
+      ojson md;
+      md["frequency_hz"] = k < r.modal->frequencies_hz.size() ? r.modal->frequencies_hz[k] : 0.0;
+      ojson nodes = ojson::object(), bodies = ojson::object();
+      const std::size_t nn = std::min(s.nodes.size(), r.node_names.size());
+      for (std::size_t i = 0; i < nn; ++i) nodes[r.node_names[i]] = vec(s.nodes[i]);
+      const std::size_t nb = std::min(s.bodies.size(), r.body_names.size());
+      for (std::size_t b = 0; b < nb; ++b) bodies[r.body_names[b]] = vec(s.bodies[b]);
+      md["displacements"] = nodes;
+      md["bodies"] = bodies;
+      modes.push_back(md);
     }
-    root["modal"] = mo;
+    mo["modes"] = modes;
   }
+  return mo;
+}
 
-  if (r.cartesian) {
-    ojson cs;
-    cs[r.cartesian->body ? "body" : "node"] = r.cartesian->target;
-    cs["K"] = mat(r.cartesian->K);
-    cs["C"] = mat(r.cartesian->C);
-    root["cartesian_stiffness"] = cs;
+/// "cartesian_stiffness": the target, K and C.
+ojson cartesian_json(const CartesianReport& c) {
+  ojson cs;
+  cs[c.body ? "body" : "node"] = c.target;
+  cs["K"] = mat(c.K);
+  cs["C"] = mat(c.C);
+  return cs;
+}
+
+/// "transient": the histories by output name, the energies, the settings and the counters.
+ojson transient_json(const TransientReport& t) {
+  ojson tr;
+  tr["time_s"] = t.time_s;
+  ojson disp = ojson::object(), vel = ojson::object();
+  for (const auto& o : t.outputs) {
+    ojson d = ojson::array(), v = ojson::array();
+    for (const Vec6& u : o.displacement) d.push_back(vec(u));
+    for (const Vec6& u : o.velocity) v.push_back(vec(u));
+    disp[o.name] = std::move(d);
+    vel[o.name] = std::move(v);
   }
-
-  if (r.transient) {
-    const TransientReport& t = *r.transient;
-    ojson tr;
-    tr["time_s"] = t.time_s;
-    ojson disp = ojson::object(), vel = ojson::object();
-    for (const auto& o : t.outputs) {
-      ojson d = ojson::array(), v = ojson::array();
-      for (const Vec6& u : o.displacement) d.push_back(vec(u));
-      for (const Vec6& u : o.velocity) v.push_back(vec(u));
-      disp[o.name] = std::move(d);
-      vel[o.name] = std::move(v);
-    }
-    tr["displacements"] = std::move(disp);
-    tr["velocities"] = std::move(vel);
-    ojson energy;
-    energy["kinetic"] = t.kinetic;
-    energy["strain"] = t.strain;
-    energy["load_power"] = t.load_power;
-    tr["energy"] = std::move(energy);
-    tr["method"] = t.method;
-    tr["damping"] = t.damping;
-    tr["initial"] = t.initial;
-    tr["t_end"] = t.t_end;
-    tr["dt_out"] = t.dt_out;
-    tr["rtol"] = t.rtol;
-    tr["atol"] = t.atol;
-    tr["max_step"] = t.max_step;
-    tr["control_velocities"] = t.control_velocities;
-    ojson loads = ojson::array();
-    for (const auto& [name, history] : t.loads) {
-      ojson l;
-      l["load"] = name;
-      l["history"] = history;
-      loads.push_back(l);
-    }
-    tr["loads"] = std::move(loads);
-    ojson outputs = ojson::array();
-    for (const auto& o : t.outputs) {
-      ojson e;
-      e[o.body ? "body" : "node"] = o.name;
-      outputs.push_back(e);
-    }
-    tr["outputs"] = std::move(outputs);
-    tr["stats"] = stats_json(t.stats);
-    root["transient"] = std::move(tr);
+  tr["displacements"] = std::move(disp);
+  tr["velocities"] = std::move(vel);
+  ojson energy;
+  energy["kinetic"] = t.kinetic;
+  energy["strain"] = t.strain;
+  energy["load_power"] = t.load_power;
+  tr["energy"] = std::move(energy);
+  tr["method"] = t.method;
+  tr["damping"] = t.damping;
+  tr["initial"] = t.initial;
+  tr["t_end"] = t.t_end;
+  tr["dt_out"] = t.dt_out;
+  tr["rtol"] = t.rtol;
+  tr["atol"] = t.atol;
+  tr["max_step"] = t.max_step;
+  tr["control_velocities"] = t.control_velocities;
+  ojson loads = ojson::array();
+  for (const auto& [name, history] : t.loads) {
+    ojson l;
+    l["load"] = name;
+    l["history"] = history;
+    loads.push_back(l);
   }
-
-  if (r.trajectory) {
-    const TrajectoryReport& t = *r.trajectory;
-    ojson tr;
-    tr["description"] = t.description;
-    tr["time_s"] = t.time_s;
-    ojson path = ojson::array(), dev = ojson::array();
-    for (const Vec3& p : t.path) path.push_back(ojson::array({p.x(), p.y(), p.z()}));
-    for (const Vec6& u : t.deviation) dev.push_back(vec(u));
-    tr["path"] = std::move(path);
-    tr["deviation"] = std::move(dev);
-    ojson energy;
-    energy["kinetic"] = t.kinetic;
-    energy["strain"] = t.strain;
-    tr["energy"] = std::move(energy);
-    ojson sum;
-    sum["move_end_s"] = t.move_end;
-    sum["peak_deviation_m"] = t.peak_deviation;
-    sum["peak_time_s"] = t.peak_time;
-    sum["residual_amplitude_m"] = t.residual_amplitude;
-    sum["settling_time_s"] = t.settling_time ? ojson(*t.settling_time) : ojson(nullptr);
-    sum["end_static_m"] = ojson::array({t.end_static.x(), t.end_static.y(), t.end_static.z()});
-    sum["updates"] = t.updates;
-    sum["rebuilds"] = t.rebuilds;
-    tr["summary"] = std::move(sum);
-    ojson set;
-    set["method"] = t.method;
-    set["damping"] = t.damping;
-    set["settle_window"] = t.settle_window;
-    set["t_end"] = t.t_end;
-    set["dt_out"] = t.dt_out;
-    set["update_interval"] = t.update_interval;
-    set["rtol"] = t.rtol;
-    set["atol"] = t.atol;
-    set["max_step"] = t.max_step;
-    set["gravity"] = ojson::array({t.gravity.x(), t.gravity.y(), t.gravity.z()});
-    set["settle_tolerance"] = t.settle_tolerance;
-    tr["settings"] = std::move(set);
-    tr["stats"] = stats_json(t.stats);
-    root["trajectory"] = std::move(tr);
+  tr["loads"] = std::move(loads);
+  ojson outputs = ojson::array();
+  for (const auto& o : t.outputs) {
+    ojson e;
+    e[o.body ? "body" : "node"] = o.name;
+    outputs.push_back(e);
   }
+  tr["outputs"] = std::move(outputs);
+  tr["stats"] = stats_json(t.stats);
+  return tr;
+}
 
+/// "trajectory": the path, the deviation, the energies, the summary, settings and counters.
+ojson trajectory_json(const TrajectoryReport& t) {
+  ojson tr;
+  tr["description"] = t.description;
+  tr["time_s"] = t.time_s;
+  ojson path = ojson::array(), dev = ojson::array();
+  for (const Vec3& p : t.path) path.push_back(ojson::array({p.x(), p.y(), p.z()}));
+  for (const Vec6& u : t.deviation) dev.push_back(vec(u));
+  tr["path"] = std::move(path);
+  tr["deviation"] = std::move(dev);
+  ojson energy;
+  energy["kinetic"] = t.kinetic;
+  energy["strain"] = t.strain;
+  tr["energy"] = std::move(energy);
+  ojson sum;
+  sum["move_end_s"] = t.move_end;
+  sum["peak_deviation_m"] = t.peak_deviation;
+  sum["peak_time_s"] = t.peak_time;
+  sum["residual_amplitude_m"] = t.residual_amplitude;
+  sum["settling_time_s"] = t.settling_time ? ojson(*t.settling_time) : ojson(nullptr);
+  sum["end_static_m"] = ojson::array({t.end_static.x(), t.end_static.y(), t.end_static.z()});
+  sum["updates"] = t.updates;
+  sum["rebuilds"] = t.rebuilds;
+  tr["summary"] = std::move(sum);
+  ojson set;
+  set["method"] = t.method;
+  set["damping"] = t.damping;
+  set["settle_window"] = t.settle_window;
+  set["t_end"] = t.t_end;
+  set["dt_out"] = t.dt_out;
+  set["update_interval"] = t.update_interval;
+  set["rtol"] = t.rtol;
+  set["atol"] = t.atol;
+  set["max_step"] = t.max_step;
+  set["gravity"] = ojson::array({t.gravity.x(), t.gravity.y(), t.gravity.z()});
+  set["settle_tolerance"] = t.settle_tolerance;
+  tr["settings"] = std::move(set);
+  tr["stats"] = stats_json(t.stats);
+  return tr;
+}
+
+/// "meta": version, models, input and its hash, threads, timings, warnings.
+ojson meta_json(const SolveReport& r) {
   ojson meta;
   meta["version"] = r.version;
   meta["formulation"] = r.formulation;
   meta["mass"] = r.mass;
   meta["beam"] = r.beam;
-  meta["input"] = m.source;
+  meta["input"] = r.model.source;
   meta["input_sha256"] = r.sha256;
   meta["threads"] = r.threads;
   ojson timings = ojson::object();
   for (const auto& [name, sec] : r.timings_s) timings[name] = sec;
   meta["timings_s"] = timings;
   meta["warnings"] = r.warnings;
-  root["meta"] = meta;
+  return meta;
+}
+
+}  // namespace
+
+std::string results_json(const SolveReport& r, bool include_modes) {
+  ojson root;
+  root["model"] = model_json(r.model);
+  if (!r.statics.empty()) root["static"] = statics_json(r.statics);
+  if (r.modal) root["modal"] = modal_json(r, include_modes);
+  if (r.cartesian) root["cartesian_stiffness"] = cartesian_json(*r.cartesian);
+  if (r.transient) root["transient"] = transient_json(*r.transient);
+  if (r.trajectory) root["trajectory"] = trajectory_json(*r.trajectory);
+  root["meta"] = meta_json(r);
   return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }
 

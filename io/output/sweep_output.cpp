@@ -197,19 +197,30 @@ void write_sweep_json(const std::string& path, const Family& family, const Sweep
   write_file_atomic(path, sweep_json(family, result));
 }
 
-std::string sweep_svg(const SweepResult& result, int iz, int ir) {
+namespace {
+
+/// The geometry of an SVG map: square cells, the colour bar right of the map (px).
+struct SvgMapLayout {
+  double cell = 0.0;
+  double left = 70, top = 50, bar_gap = 30, bar_w = 20;
+  double plot_w = 0.0, plot_h = 0.0, width = 0.0, height = 0.0;
+};
+
+SvgMapLayout svg_map_layout(int nx, int ny) {
+  SvgMapLayout l;
+  l.cell = std::max(8.0, std::min(40.0, 480.0 / std::max(nx, ny)));
+  l.plot_w = nx * l.cell;
+  l.plot_h = ny * l.cell;
+  l.width = l.left + l.plot_w + l.bar_gap + l.bar_w + 80;
+  l.height = l.top + l.plot_h + 60;
+  return l;
+}
+
+/// The XML prolog, the <svg> element, the hatch pattern and the title line.
+void svg_map_header(std::ostream& os, const SweepResult& result, int iz, int ir,
+                    const SvgMapLayout& l) {
   const SweepGrid& g = result.grid;
-  check_slice(result, iz, ir, "sweep_svg");
-  const int nx = g.nx(), ny = g.ny();
-  const double cell = std::max(8.0, std::min(40.0, 480.0 / std::max(nx, ny)));
-  const double left = 70, top = 50, bar_gap = 30, bar_w = 20;
-  const double plot_w = nx * cell, plot_h = ny * cell;
-  const double width = left + plot_w + bar_gap + bar_w + 80, height = top + plot_h + 60;
-
-  double lo, hi;
-  const bool any = slice_range(result, iz, ir, lo, hi);
-
-  std::ostringstream os;
+  const double width = l.width, height = l.height, left = l.left;
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width, 6) << "\" height=\""
      << fmt(height, 6) << "\" viewBox=\"0 0 " << fmt(width, 6) << ' ' << fmt(height, 6)
@@ -222,38 +233,39 @@ std::string sweep_svg(const SweepResult& result, int iz, int ir) {
                    (g.nr() > 1 ? ", rot_z = " + fmt(g.rotations_z[ir], 6) + " rad" : "") +
                    ", Omega_1 = " + (std::isfinite(omega) ? fmt(omega, 6) + " Hz" : "n/a"))
      << "</text>\n";
+}
 
-  // Cells: y grows upwards.
-  for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix) {
-      const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
-      const double px = left + ix * cell, py = top + (ny - 1 - iy) * cell;
-      std::string fill = "#bdbdbd";  // unreachable
-      if (p.skipped || (p.reachable && !p.ok()))
-        fill = "#ffffff";
-      else if (p.valid())
-        fill = ramp(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
-      os << "<rect x=\"" << fmt(px, 8) << "\" y=\"" << fmt(py, 8) << "\" width=\"" << fmt(cell, 8)
-         << "\" height=\"" << fmt(cell, 8) << "\" fill=\"" << fill << "\"";
-      if (p.valid() && p.singular)
-        os << " stroke=\"black\" stroke-width=\"2\"";
-      else
-        os << " stroke=\"#ffffff\" stroke-width=\"0.5\"";
-      os << "><title>"
-         << xml_escape("x = " + fmt(p.pose.position.x(), 6) +
-                       " m, y = " + fmt(p.pose.position.y(), 6) + " m: " +
-                       (p.valid()
-                            ? "f1 = " + fmt(p.f1(), 6) + " Hz" + (p.singular ? " (singular)" : "")
-                        : p.skipped   ? std::string("skipped")
-                        : p.reachable ? "failed: " + p.message
-                                      : "unreachable: " + p.reason))
-         << "</title></rect>\n";
-      if (p.valid() && p.singular)
-        os << "<path d=\"M" << fmt(px, 8) << ',' << fmt(py, 8) << " h" << fmt(cell, 8) << " v"
-           << fmt(cell, 8) << " h" << fmt(-cell, 8) << " z\" fill=\"url(#hatch)\"/>\n";
-    }
+/// One cell (a pose) of the map, at (px, py), with its tooltip; singular cells hatched.
+void svg_map_cell(std::ostream& os, const SweepPoint& p, double px, double py, double cell,
+                  double lo, double hi) {
+  std::string fill = "#bdbdbd";  // unreachable
+  if (p.skipped || (p.reachable && !p.ok()))
+    fill = "#ffffff";
+  else if (p.valid())
+    fill = ramp(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
+  os << "<rect x=\"" << fmt(px, 8) << "\" y=\"" << fmt(py, 8) << "\" width=\"" << fmt(cell, 8)
+     << "\" height=\"" << fmt(cell, 8) << "\" fill=\"" << fill << "\"";
+  if (p.valid() && p.singular)
+    os << " stroke=\"black\" stroke-width=\"2\"";
+  else
+    os << " stroke=\"#ffffff\" stroke-width=\"0.5\"";
+  os << "><title>"
+     << xml_escape("x = " + fmt(p.pose.position.x(), 6) + " m, y = " + fmt(p.pose.position.y(), 6) +
+                   " m: " +
+                   (p.valid() ? "f1 = " + fmt(p.f1(), 6) + " Hz" + (p.singular ? " (singular)" : "")
+                    : p.skipped   ? std::string("skipped")
+                    : p.reachable ? "failed: " + p.message
+                                  : "unreachable: " + p.reason))
+     << "</title></rect>\n";
+  if (p.valid() && p.singular)
+    os << "<path d=\"M" << fmt(px, 8) << ',' << fmt(py, 8) << " h" << fmt(cell, 8) << " v"
+       << fmt(cell, 8) << " h" << fmt(-cell, 8) << " z\" fill=\"url(#hatch)\"/>\n";
+}
 
-  // Axes: labels and tick values (at most about 8 per axis).
+/// Axis labels and tick values (at most about 8 per axis).
+void svg_map_axes(std::ostream& os, const SweepGrid& g, const SvgMapLayout& l) {
+  const int nx = g.nx(), ny = g.ny();
+  const double cell = l.cell, left = l.left, top = l.top, plot_w = l.plot_w, plot_h = l.plot_h;
   const int sx = std::max(1, nx / 8), sy = std::max(1, ny / 8);
   for (int ix = 0; ix < nx; ix += sx)
     os << "<text x=\"" << fmt(left + (ix + 0.5) * cell, 8) << "\" y=\"" << fmt(top + plot_h + 14, 8)
@@ -266,8 +278,12 @@ std::string sweep_svg(const SweepResult& result, int iz, int ir) {
      << "\" text-anchor=\"middle\">x (m)</text>\n";
   os << "<text x=\"16\" y=\"" << fmt(top + plot_h / 2, 8) << "\" text-anchor=\"middle\" "
      << "transform=\"rotate(-90 16 " << fmt(top + plot_h / 2, 8) << ")\">y (m)</text>\n";
+}
 
-  // Colour bar, min at the bottom.
+/// The colour bar, min at the bottom, with the range's values (n/a when nothing is valid).
+void svg_colour_bar(std::ostream& os, const SvgMapLayout& l, bool any, double lo, double hi) {
+  const double left = l.left, top = l.top, plot_w = l.plot_w, plot_h = l.plot_h;
+  const double bar_gap = l.bar_gap, bar_w = l.bar_w;
   const double bx = left + plot_w + bar_gap;
   const double bh = plot_h / sweep_svg_colour_bar_cells;
   for (int k = 0; k < sweep_svg_colour_bar_cells; ++k) {
@@ -280,6 +296,27 @@ std::string sweep_svg(const SweepResult& result, int iz, int ir) {
      << (any ? fmt(hi, 5) + " Hz" : std::string("n/a")) << "</text>\n";
   os << "<text x=\"" << fmt(bx + bar_w + 4, 8) << "\" y=\"" << fmt(top + plot_h, 8) << "\">"
      << (any ? fmt(lo, 5) + " Hz" : std::string("n/a")) << "</text>\n";
+}
+
+}  // namespace
+
+std::string sweep_svg(const SweepResult& result, int iz, int ir) {
+  const SweepGrid& g = result.grid;
+  check_slice(result, iz, ir, "sweep_svg");
+  const int nx = g.nx(), ny = g.ny();
+  const SvgMapLayout l = svg_map_layout(nx, ny);
+  double lo, hi;
+  const bool any = slice_range(result, iz, ir, lo, hi);
+
+  std::ostringstream os;
+  svg_map_header(os, result, iz, ir, l);
+  // Cells: y grows upwards.
+  for (int iy = 0; iy < ny; ++iy)
+    for (int ix = 0; ix < nx; ++ix)
+      svg_map_cell(os, result.points[g.index(ix, iy, iz, ir)], l.left + ix * l.cell,
+                   l.top + (ny - 1 - iy) * l.cell, l.cell, lo, hi);
+  svg_map_axes(os, g, l);
+  svg_colour_bar(os, l, any, lo, hi);
   os << "</svg>\n";
   return os.str();
 }
@@ -370,41 +407,31 @@ SweepPngLayout sweep_png_layout(const SweepResult& result, int iz, int ir) {
   return L;
 }
 
-Canvas sweep_png(const SweepResult& result, int iz, int ir) {
-  const SweepPngLayout L = sweep_png_layout(result, iz, ir);
-  const SweepGrid& g = result.grid;
+namespace {
+
+/// One cell (a pose) of the map at (x, y), px; singular cells hatched and outlined.
+void png_map_cell(Canvas& c, const SweepPoint& p, int x, int y, const SweepPngLayout& L, double lo,
+                  double hi) {
+  Rgb fill = sweep_unreachable_colour;
+  if (p.skipped || (p.reachable && !p.ok()))
+    fill = sweep_missing_colour;
+  else if (p.valid())
+    fill = sweep_colour(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
+  c.fill_rect(x, y, L.cell, L.cell, fill);
+  if (p.valid() && p.singular) {
+    for (int d = 6; d < 2 * L.cell; d += 6)  // hatching "/" every 6 px, inside the cell
+      for (int k = 0; k < L.cell; ++k) {
+        const int j = d - k;
+        if (j >= 0 && j < L.cell) c.set(x + k, y + j, kBlack);
+      }
+    c.outline_rect(x, y, L.cell, L.cell, kBlack, 2);
+  }
+}
+
+/// Ticks and values: x below the cells, y on their left; the axis labels.
+void png_map_axes(Canvas& c, const SweepGrid& g, const SweepPngLayout& L) {
   constexpr int S = sweep_png_text_scale;
   const int th = Canvas::text_height(S);
-  Canvas c(L.width, L.height);
-  double lo, hi;
-  slice_range(result, iz, ir, lo, hi);
-
-  c.text(10, 10, png_title(result, iz, ir), kBlack, S);
-  c.text(10, 10 + th + 6, png_omega(result), kBlack, S);
-
-  // Cells, y upwards.
-  for (int iy = 0; iy < g.ny(); ++iy)
-    for (int ix = 0; ix < g.nx(); ++ix) {
-      const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
-      const int x = L.cell_x(ix), y = L.cell_y(iy);
-      Rgb fill = sweep_unreachable_colour;
-      if (p.skipped || (p.reachable && !p.ok()))
-        fill = sweep_missing_colour;
-      else if (p.valid())
-        fill = sweep_colour(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
-      c.fill_rect(x, y, L.cell, L.cell, fill);
-      if (p.valid() && p.singular) {
-        for (int d = 6; d < 2 * L.cell; d += 6)  // hatching "/" every 6 px, inside the cell
-          for (int k = 0; k < L.cell; ++k) {
-            const int j = d - k;
-            if (j >= 0 && j < L.cell) c.set(x + k, y + j, kBlack);
-          }
-        c.outline_rect(x, y, L.cell, L.cell, kBlack, 2);
-      }
-    }
-  c.outline_rect(L.left - 1, L.top - 1, L.plot_w + 2, L.plot_h + 2, kBlack);
-
-  // Ticks and values: x below the cells, y on their left.
   int xlab = 0;
   for (int ix = 0; ix < g.nx(); ++ix)
     xlab = std::max(xlab, Canvas::text_width(fmt(tick_value(g.x, ix), 4), S));
@@ -424,8 +451,13 @@ Canvas sweep_png(const SweepResult& result, int iz, int ir) {
   const std::string xl = "x [m]", yl = "y [m]";
   c.text(L.left + L.plot_w / 2 - Canvas::text_width(xl, S) / 2, bottom + 6 + th + 8, xl, kBlack, S);
   c.text(std::max(2, L.left - Canvas::text_width(yl, S) / 2), L.top - 8 - th, yl, kBlack, S);
+}
 
-  // Colour bar: max at the top.
+/// The colour bar, max at the top, with its labels.
+void png_colour_bar(Canvas& c, const SweepResult& result, int iz, int ir, const SweepPngLayout& L) {
+  constexpr int S = sweep_png_text_scale;
+  const int th = Canvas::text_height(S);
+  const int bottom = L.top + L.plot_h;
   for (int j = 0; j < L.plot_h; ++j)
     c.fill_rect(L.bar_x, L.top + j, L.bar_w, 1, sweep_colour(1.0 - (j + 0.5) / L.plot_h));
   c.outline_rect(L.bar_x - 1, L.top - 1, L.bar_w + 2, L.plot_h + 2, kBlack);
@@ -433,6 +465,29 @@ Canvas sweep_png(const SweepResult& result, int iz, int ir) {
   png_bar_labels(result, iz, ir, top_label, bottom_label);
   c.text(L.bar_x + L.bar_w + 6, L.top, top_label, kBlack, S);
   c.text(L.bar_x + L.bar_w + 6, bottom - th, bottom_label, kBlack, S);
+}
+
+}  // namespace
+
+Canvas sweep_png(const SweepResult& result, int iz, int ir) {
+  const SweepPngLayout L = sweep_png_layout(result, iz, ir);
+  const SweepGrid& g = result.grid;
+  constexpr int S = sweep_png_text_scale;
+  const int th = Canvas::text_height(S);
+  Canvas c(L.width, L.height);
+  double lo, hi;
+  slice_range(result, iz, ir, lo, hi);
+
+  c.text(10, 10, png_title(result, iz, ir), kBlack, S);
+  c.text(10, 10 + th + 6, png_omega(result), kBlack, S);
+  // Cells, y upwards.
+  for (int iy = 0; iy < g.ny(); ++iy)
+    for (int ix = 0; ix < g.nx(); ++ix)
+      png_map_cell(c, result.points[g.index(ix, iy, iz, ir)], L.cell_x(ix), L.cell_y(iy), L, lo,
+                   hi);
+  c.outline_rect(L.left - 1, L.top - 1, L.plot_w + 2, L.plot_h + 2, kBlack);
+  png_map_axes(c, g, L);
+  png_colour_bar(c, result, iz, ir, L);
   return c;
 }
 

@@ -81,26 +81,21 @@ PlotRange plot_range(const TimePlot& p) {
 
 const char* const kSvgColour[3] = {"#d62728", "#2ca02c", "#1f77b4"};
 
-std::string plot_svg(const TimePlot& p) {
-  const double W = 760, H = 440, left = 90, right = 110, top = 44, bottom = 56;
-  const double pw = W - left - right, ph = H - top - bottom;
-  const std::size_t n = p.n;
-  const std::vector<double>& time = *p.time;
+/// The frame of an SVG time plot: the plot area (px) and the axis ranges and steps.
+struct SvgFrame {
+  double W = 760, H = 440, left = 90, right = 110, top = 44, bottom = 56;
+  double pw = W - left - right, ph = H - top - bottom;
+  double t0 = 0.0, t1 = 1.0, y0 = 0.0, y1 = 1.0, ystep = 1.0, tstep = 1.0;
+  double X(double t) const { return left + (t - t0) / (t1 - t0) * pw; }
+  double Y(double v) const { return top + (y1 - v) / (y1 - y0) * ph; }
+};
 
-  const PlotRange g = plot_range(p);
-  const double t0 = g.t0, t1 = g.t1, y0 = g.y0, y1 = g.y1, ystep = g.ystep, tstep = g.tstep;
-  auto X = [&](double t) { return left + (t - t0) / (t1 - t0) * pw; };
-  auto Y = [&](double v) { return top + (y1 - v) / (y1 - y0) * ph; };
-
-  std::string s;
-  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(W) + "\" height=\"" + fmt(H) +
-       "\" viewBox=\"0 0 " + fmt(W) + " " + fmt(H) + "\" font-family=\"sans-serif\">\n";
-  s +=
-      "<rect x=\"0\" y=\"0\" width=\"" + fmt(W) + "\" height=\"" + fmt(H) + "\" fill=\"white\"/>\n";
-  s += "<text x=\"" + fmt(left + pw / 2) + "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">" +
-       xml_escape(p.title) + "</text>\n";
-  // Grid and ticks.
+/// Grid lines, ticks and tick values of both axes.
+void svg_ticks(std::string& s, const SvgFrame& fr) {
+  const double left = fr.left, top = fr.top, pw = fr.pw, ph = fr.ph;
+  const double t0 = fr.t0, t1 = fr.t1, y0 = fr.y0, y1 = fr.y1, ystep = fr.ystep, tstep = fr.tstep;
+  auto X = [&](double t) { return fr.X(t); };
+  auto Y = [&](double v) { return fr.Y(v); };
   s += "<g class=\"ticks\" font-size=\"11\" stroke-width=\"1\">\n";
   for (double v = y0; v <= y1 + 0.5 * ystep; v += ystep) {
     const double y = Y(v);
@@ -121,7 +116,13 @@ std::string plot_svg(const TimePlot& p) {
          tick_label(t, tstep) + "</text>\n";
   }
   s += "</g>\n";
-  // Axes and their labels.
+}
+
+/// The plot's border, the zero line, and the axis labels.
+void svg_axes(std::string& s, const SvgFrame& fr, const std::string& y_label) {
+  const double left = fr.left, top = fr.top, pw = fr.pw, ph = fr.ph, H = fr.H;
+  const double y0 = fr.y0, y1 = fr.y1;
+  auto Y = [&](double v) { return fr.Y(v); };
   s += "<rect x=\"" + fmt(left) + "\" y=\"" + fmt(top) + "\" width=\"" + fmt(pw) + "\" height=\"" +
        fmt(ph) + "\" fill=\"none\" stroke=\"black\"/>\n";
   if (y0 < 0.0 && y1 > 0.0)
@@ -131,37 +132,46 @@ std::string plot_svg(const TimePlot& p) {
        "\" font-size=\"13\" text-anchor=\"middle\">t (s)</text>\n";
   s += "<text x=\"20\" y=\"" + fmt(top + ph / 2) +
        "\" font-size=\"13\" text-anchor=\"middle\" transform=\"rotate(-90 20 " + fmt(top + ph / 2) +
-       ")\">" + xml_escape(p.y_label) + "</text>\n";
-  // Curves: at most about two points per pixel column (min and max of each column, in order).
-  const std::size_t columns = static_cast<std::size_t>(pw);
-  const int curves = static_cast<int>(std::min<std::size_t>(p.labels.size(), 3));
-  for (int d = 0; d < curves; ++d) {
-    std::string pts;
-    auto add = [&](std::size_t i) {
-      const double v = p.value(d, i);
-      pts += fmt(X(time[i]), "%.2f") + "," + fmt(Y(std::isfinite(v) ? v : 0.0), "%.2f") + " ";
-    };
-    if (n <= 2 * columns) {
-      for (std::size_t i = 0; i < n; ++i) add(i);
-    } else {
-      std::size_t i = 0;
-      for (std::size_t c = 0; c < columns && i < n; ++c) {
-        const std::size_t end = std::min(n, (c + 1) * n / columns);
-        std::size_t lo = i, hi = i;
-        for (std::size_t k = i; k < end; ++k) {
-          if (p.value(d, k) < p.value(d, lo)) lo = k;
-          if (p.value(d, k) > p.value(d, hi)) hi = k;
-        }
-        add(std::min(lo, hi));
-        if (lo != hi) add(std::max(lo, hi));
-        i = end;
+       ")\">" + xml_escape(y_label) + "</text>\n";
+}
+
+/// The "x,y x,y ..." points of curve d: at most about two points per pixel column (min and
+/// max of each column, in order).
+std::string svg_curve_points(const TimePlot& p, int d, const SvgFrame& fr) {
+  const std::size_t n = p.n;
+  const std::vector<double>& time = *p.time;
+  const std::size_t columns = static_cast<std::size_t>(fr.pw);
+  auto X = [&](double t) { return fr.X(t); };
+  auto Y = [&](double v) { return fr.Y(v); };
+  std::string pts;
+  auto add = [&](std::size_t i) {
+    const double v = p.value(d, i);
+    pts += fmt(X(time[i]), "%.2f") + "," + fmt(Y(std::isfinite(v) ? v : 0.0), "%.2f") + " ";
+  };
+  if (n <= 2 * columns) {
+    for (std::size_t i = 0; i < n; ++i) add(i);
+  } else {
+    std::size_t i = 0;
+    for (std::size_t c = 0; c < columns && i < n; ++c) {
+      const std::size_t end = std::min(n, (c + 1) * n / columns);
+      std::size_t lo = i, hi = i;
+      for (std::size_t k = i; k < end; ++k) {
+        if (p.value(d, k) < p.value(d, lo)) lo = k;
+        if (p.value(d, k) > p.value(d, hi)) hi = k;
       }
+      add(std::min(lo, hi));
+      if (lo != hi) add(std::max(lo, hi));
+      i = end;
     }
-    if (!pts.empty()) pts.pop_back();
-    s += "<polyline class=\"" + xml_escape(p.labels[d]) + "\" fill=\"none\" stroke=\"" +
-         kSvgColour[d] + "\" stroke-width=\"1.5\" points=\"" + pts + "\"/>\n";
   }
-  // Markers: a dashed vertical line with its label at the top.
+  if (!pts.empty()) pts.pop_back();
+  return pts;
+}
+
+/// Markers: a dashed vertical line with its label at the top.
+void svg_markers(std::string& s, const TimePlot& p, const SvgFrame& fr) {
+  const double top = fr.top, ph = fr.ph, t0 = fr.t0, t1 = fr.t1;
+  auto X = [&](double t) { return fr.X(t); };
   for (const auto& [tm, label] : p.markers) {
     if (!(tm >= t0 && tm <= t1)) continue;
     const double x = X(tm);
@@ -171,7 +181,11 @@ std::string plot_svg(const TimePlot& p) {
     s += "<text class=\"marker\" x=\"" + fmt(x + 4) + "\" y=\"" + fmt(top + 14) +
          "\" font-size=\"12\" fill=\"#404040\">" + xml_escape(label) + "</text>\n";
   }
-  // Legend.
+}
+
+/// The legend right of the plot: a line of each curve's colour and its label.
+void svg_legend(std::string& s, const TimePlot& p, int curves, const SvgFrame& fr) {
+  const double left = fr.left, top = fr.top, pw = fr.pw;
   const double lx = left + pw + 16, ly = top + 10;
   s += "<g class=\"legend\" font-size=\"13\">\n";
   for (int d = 0; d < curves; ++d) {
@@ -182,6 +196,36 @@ std::string plot_svg(const TimePlot& p) {
          "</text>\n";
   }
   s += "</g>\n";
+}
+
+std::string plot_svg(const TimePlot& p) {
+  SvgFrame fr;
+  const PlotRange g = plot_range(p);
+  fr.t0 = g.t0;
+  fr.t1 = g.t1;
+  fr.y0 = g.y0;
+  fr.y1 = g.y1;
+  fr.ystep = g.ystep;
+  fr.tstep = g.tstep;
+  const double W = fr.W, H = fr.H, left = fr.left, pw = fr.pw;
+
+  std::string s;
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt(W) + "\" height=\"" + fmt(H) +
+       "\" viewBox=\"0 0 " + fmt(W) + " " + fmt(H) + "\" font-family=\"sans-serif\">\n";
+  s +=
+      "<rect x=\"0\" y=\"0\" width=\"" + fmt(W) + "\" height=\"" + fmt(H) + "\" fill=\"white\"/>\n";
+  s += "<text x=\"" + fmt(left + pw / 2) + "\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">" +
+       xml_escape(p.title) + "</text>\n";
+  svg_ticks(s, fr);
+  svg_axes(s, fr, p.y_label);
+  const int curves = static_cast<int>(std::min<std::size_t>(p.labels.size(), 3));
+  for (int d = 0; d < curves; ++d)
+    s += "<polyline class=\"" + xml_escape(p.labels[d]) + "\" fill=\"none\" stroke=\"" +
+         kSvgColour[d] + "\" stroke-width=\"1.5\" points=\"" + svg_curve_points(p, d, fr) +
+         "\"/>\n";
+  svg_markers(s, p, fr);
+  svg_legend(s, p, curves, fr);
   s += "</svg>\n";
   return s;
 }

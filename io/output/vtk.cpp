@@ -16,45 +16,49 @@ std::string num(double v) {
   return buf;
 }
 
-}  // namespace
-
-std::string vtu_string(const Model& model, const std::vector<Vec6>& nodes,
-                       const std::vector<Vec6>& bodies) {
-  const std::size_t nn = model.nodes().size(), nb = model.bodies().size();
+/// The VTK cells of a model: beams as lines, body references as vertices, and a line from
+/// each body reference to each of its nodes; per cell a part (0 beam, 1 body, 2 body link).
+struct VtkCells {
   std::vector<int> conn, offsets, types, parts;
+};
+
+VtkCells vtk_cells(const Model& model) {
+  const std::size_t nn = model.nodes().size(), nb = model.bodies().size();
+  VtkCells c;
   for (const auto& e : model.beams()) {
-    conn.push_back(e.node_a);
-    conn.push_back(e.node_b);
-    offsets.push_back(static_cast<int>(conn.size()));
-    types.push_back(3);  // VTK_LINE
-    parts.push_back(0);
+    c.conn.push_back(e.node_a);
+    c.conn.push_back(e.node_b);
+    c.offsets.push_back(static_cast<int>(c.conn.size()));
+    c.types.push_back(3);  // VTK_LINE
+    c.parts.push_back(0);
   }
   for (std::size_t b = 0; b < nb; ++b) {
-    conn.push_back(static_cast<int>(nn + b));
-    offsets.push_back(static_cast<int>(conn.size()));
-    types.push_back(1);  // VTK_VERTEX
-    parts.push_back(1);
+    c.conn.push_back(static_cast<int>(nn + b));
+    c.offsets.push_back(static_cast<int>(c.conn.size()));
+    c.types.push_back(1);  // VTK_VERTEX
+    c.parts.push_back(1);
   }
   for (std::size_t b = 0; b < nb; ++b) {
     for (int n : model.bodies()[b].nodes) {
-      conn.push_back(static_cast<int>(nn + b));
-      conn.push_back(n);
-      offsets.push_back(static_cast<int>(conn.size()));
-      types.push_back(3);
-      parts.push_back(2);
+      c.conn.push_back(static_cast<int>(nn + b));
+      c.conn.push_back(n);
+      c.offsets.push_back(static_cast<int>(c.conn.size()));
+      c.types.push_back(3);
+      c.parts.push_back(2);
     }
   }
+  return c;
+}
+
+/// The displacement and rotation arrays of the points (nodes, then body references).
+void vtu_point_data(std::string& s, const Model& model, const std::vector<Vec6>& nodes,
+                    const std::vector<Vec6>& bodies) {
+  const std::size_t nn = model.nodes().size(), nb = model.bodies().size();
   auto value = [&](std::size_t p, int k) {
     if (p < nn) return p < nodes.size() ? nodes[p](k) : 0.0;
     const std::size_t b = p - nn;
     return b < bodies.size() ? bodies[b](k) : 0.0;
   };
-  std::string s;
-  s += "<?xml version=\"1.0\"?>\n";
-  s += "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
-  s += "  <UnstructuredGrid>\n";
-  s += "    <Piece NumberOfPoints=\"" + std::to_string(nn + nb) + "\" NumberOfCells=\"" +
-       std::to_string(types.size()) + "\">\n";
   s += "      <PointData Vectors=\"displacement\">\n";
   for (int block = 0; block < 2; ++block) {
     s += std::string("        <DataArray type=\"Float64\" Name=\"") +
@@ -66,11 +70,10 @@ std::string vtu_string(const Model& model, const std::vector<Vec6>& nodes,
     s += "        </DataArray>\n";
   }
   s += "      </PointData>\n";
-  s += "      <CellData Scalars=\"part\">\n";
-  s += "        <DataArray type=\"Int32\" Name=\"part\" format=\"ascii\">\n";
-  for (int p : parts) s += "          " + std::to_string(p) + "\n";
-  s += "        </DataArray>\n";
-  s += "      </CellData>\n";
+}
+
+/// The point coordinates (undeformed): nodes, then body references (centres of mass).
+void vtu_points(std::string& s, const Model& model) {
   s += "      <Points>\n";
   s += "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const auto& n : model.nodes())
@@ -79,22 +82,53 @@ std::string vtu_string(const Model& model, const std::vector<Vec6>& nodes,
     s += "          " + num(b.com.x()) + " " + num(b.com.y()) + " " + num(b.com.z()) + "\n";
   s += "        </DataArray>\n";
   s += "      </Points>\n";
+}
+
+/// The part of each cell (CellData).
+void vtu_cell_data(std::string& s, const VtkCells& c) {
+  s += "      <CellData Scalars=\"part\">\n";
+  s += "        <DataArray type=\"Int32\" Name=\"part\" format=\"ascii\">\n";
+  for (int p : c.parts) s += "          " + std::to_string(p) + "\n";
+  s += "        </DataArray>\n";
+  s += "      </CellData>\n";
+}
+
+/// The connectivity, offsets and types of the cells.
+void vtu_cell_arrays(std::string& s, const VtkCells& c) {
   s += "      <Cells>\n";
   s += "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < offsets.size(); ++i) {
-    const int begin = i == 0 ? 0 : offsets[i - 1];
+  for (std::size_t i = 0; i < c.offsets.size(); ++i) {
+    const int begin = i == 0 ? 0 : c.offsets[i - 1];
     s += "         ";
-    for (int k = begin; k < offsets[i]; ++k) s += " " + std::to_string(conn[k]);
+    for (int k = begin; k < c.offsets[i]; ++k) s += " " + std::to_string(c.conn[k]);
     s += "\n";
   }
   s += "        </DataArray>\n";
   s += "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n";
-  for (int o : offsets) s += "          " + std::to_string(o) + "\n";
+  for (int o : c.offsets) s += "          " + std::to_string(o) + "\n";
   s += "        </DataArray>\n";
   s += "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (int t : types) s += "          " + std::to_string(t) + "\n";
+  for (int t : c.types) s += "          " + std::to_string(t) + "\n";
   s += "        </DataArray>\n";
   s += "      </Cells>\n";
+}
+
+}  // namespace
+
+std::string vtu_string(const Model& model, const std::vector<Vec6>& nodes,
+                       const std::vector<Vec6>& bodies) {
+  const std::size_t nn = model.nodes().size(), nb = model.bodies().size();
+  const VtkCells c = vtk_cells(model);
+  std::string s;
+  s += "<?xml version=\"1.0\"?>\n";
+  s += "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+  s += "  <UnstructuredGrid>\n";
+  s += "    <Piece NumberOfPoints=\"" + std::to_string(nn + nb) + "\" NumberOfCells=\"" +
+       std::to_string(c.types.size()) + "\">\n";
+  vtu_point_data(s, model, nodes, bodies);
+  vtu_cell_data(s, c);
+  vtu_points(s, model);
+  vtu_cell_arrays(s, c);
   s += "    </Piece>\n";
   s += "  </UnstructuredGrid>\n";
   s += "</VTKFile>\n";

@@ -32,9 +32,48 @@ long output_times(double t_end, double dt_out) {
 
 }  // namespace
 
-TransientSettings effective_transient(const ModelFile& file, const SimulateOptions& o) {
-  const AnalysisSettings& a = file.analysis;
+namespace {
+
+/// Without analysis.transient (and with --t-end): every load case as a step at t = 0, the
+/// loaded nodes and bodies as outputs (all named nodes and bodies when nothing is loaded).
+TransientSettings every_load_case_as_step(const ModelFile& file, const SimulateOptions& o) {
   const Model& model = file.model;
+  TransientSettings s;
+  if (!(o.t_end > 0.0))
+    throw InputError(file.source +
+                     ": analysis.transient: the model has no transient analysis (add "
+                     "'analysis: {transient: ...}' or give --t-end)");
+  s.where = file.source + ": --t-end";
+  s.modes_where = s.where;
+  for (const auto& lc : model.load_cases()) s.loads.push_back({lc.name, LoadHistory{}});
+  if (s.loads.empty())
+    throw InputError(file.source + ": loads: the model has no load case to apply");
+  for (const auto& lc : model.load_cases())
+    for (const PointLoad& pl : lc.loads) {
+      const std::string n = model.owner_name(pl.target);
+      if (std::find(s.outputs.begin(), s.outputs.end(), n) == s.outputs.end()) {
+        s.outputs.push_back(n);
+        s.output_owners.push_back(pl.target);
+      }
+    }
+  if (s.outputs.empty()) {
+    for (const auto& n : file.user_nodes) {
+      s.outputs.push_back(n);
+      s.output_owners.push_back(DofOwner::node(*model.find_node(n)));
+    }
+    for (std::size_t b = 0; b < model.bodies().size(); ++b) {
+      s.outputs.push_back(model.bodies()[b].name);
+      s.output_owners.push_back(DofOwner::body(static_cast<int>(b)));
+    }
+  }
+  return s;
+}
+
+/// The transient settings of the file before the command-line overrides: its
+/// analysis.transient (a trajectory refuses --method modal and --t-end), or
+/// every_load_case_as_step().
+TransientSettings file_transient(const ModelFile& file, const SimulateOptions& o) {
+  const AnalysisSettings& a = file.analysis;
   TransientSettings s;
   if (a.transient.trajectory) {
     // Along a trajectory: the time span is the move plus settle_window, no --t-end.
@@ -52,34 +91,15 @@ TransientSettings effective_transient(const ModelFile& file, const SimulateOptio
   } else if (a.has_transient) {
     s = a.transient;
   } else {
-    if (!(o.t_end > 0.0))
-      throw InputError(file.source +
-                       ": analysis.transient: the model has no transient analysis (add "
-                       "'analysis: {transient: ...}' or give --t-end)");
-    s.where = file.source + ": --t-end";
-    s.modes_where = s.where;
-    for (const auto& lc : model.load_cases()) s.loads.push_back({lc.name, LoadHistory{}});
-    if (s.loads.empty())
-      throw InputError(file.source + ": loads: the model has no load case to apply");
-    for (const auto& lc : model.load_cases())
-      for (const PointLoad& pl : lc.loads) {
-        const std::string n = model.owner_name(pl.target);
-        if (std::find(s.outputs.begin(), s.outputs.end(), n) == s.outputs.end()) {
-          s.outputs.push_back(n);
-          s.output_owners.push_back(pl.target);
-        }
-      }
-    if (s.outputs.empty()) {
-      for (const auto& n : file.user_nodes) {
-        s.outputs.push_back(n);
-        s.output_owners.push_back(DofOwner::node(*model.find_node(n)));
-      }
-      for (std::size_t b = 0; b < model.bodies().size(); ++b) {
-        s.outputs.push_back(model.bodies()[b].name);
-        s.output_owners.push_back(DofOwner::body(static_cast<int>(b)));
-      }
-    }
+    s = every_load_case_as_step(file, o);
   }
+  return s;
+}
+
+}  // namespace
+
+TransientSettings effective_transient(const ModelFile& file, const SimulateOptions& o) {
+  TransientSettings s = file_transient(file, o);
   if (o.method) s.method = *o.method;
   std::string t_where = s.where + ".t_end", dt_where = s.where + ".dt_out";
   if (o.t_end > 0.0) {
@@ -157,15 +177,9 @@ int usable_modes(const TransientSettings& ts, const System& sys, bool needs_mode
   return std::max(1, sys.reduced_dofs() - 1);
 }
 
-/// `pkmfe simulate` of a family file's trajectory: solve_trajectory_response() with the
-/// settings of analysis.transient, the result by the report's names.
-void run_trajectory(const ModelFile& file, const TransientSettings& ts,
-                    const SimulateOptions& options, SolveReport& rep) {
-  const FamilySpec& spec = *file.family;
-  const AnalysisSettings& a = file.analysis;
-  System sys =
-      build_structure(file, rep, " at the start pose", "a trajectory response needs a structure");
-
+/// The options of solve_trajectory_response() from the settings (and the modes usable on sys).
+TrajectoryResponseOptions trajectory_options(const FamilySpec& spec, const TransientSettings& ts,
+                                             const System& sys, const SimulateOptions& options) {
   TrajectoryResponseOptions o;
   o.method = ts.method;
   o.dt_out = ts.dt_out;
@@ -185,18 +199,14 @@ void run_trajectory(const ModelFile& file, const TransientSettings& ts,
     o.snapshot_every =
         ts.snapshot_every > 0 ? ts.snapshot_every : static_cast<int>(std::max(1L, times / 100));
   }
+  return o;
+}
 
-  auto t = Clock::now();
-  TrajectoryResponseResult res;
-  try {
-    res = solve_trajectory_response(*spec.family, *spec.trajectory, system_options(a), o);
-  } catch (const InputError& e) {
-    // An unreachable pose on the way ("trajectory response: at t = ... s: ..."), bad options.
-    throw InputError(spec.trajectory_where + ": " + e.what());
-  }
-  rep.timings_s.emplace_back("trajectory", seconds_since(t));
-  if (!res.ok) throw NumericalError(file.source + ": trajectory response: " + res.message);
-
+/// The report of a trajectory response: settings, histories, summary, and the posed model
+/// and elastic deflection at each snapshot time.
+TrajectoryReport trajectory_report(const ModelFile& file, const TransientSettings& ts,
+                                   const System& sys, const TrajectoryResponseResult& res) {
+  const FamilySpec& spec = *file.family;
   TrajectoryReport r;
   r.description = spec.trajectory->describe();
   r.method = transient_method_name(ts.method);
@@ -231,17 +241,169 @@ void run_trajectory(const ModelFile& file, const TransientSettings& ts,
     const double tk = res.snapshot_time(static_cast<Eigen::Index>(k));
     Model posed = file.model;
     spec.family->update(posed, spec.trajectory->at(tk).pose);
-    const VecX& x = res.snapshots[k];
-    ModeShape shape;
-    for (std::size_t i = 0; i < posed.nodes().size(); ++i)
-      shape.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
-    for (std::size_t b = 0; b < posed.bodies().size(); ++b)
-      shape.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
+    r.snapshots.push_back(mode_shape(sys, posed, res.snapshots[k]));
     r.snapshot_time.push_back(tk);
     r.snapshot_models.push_back(std::move(posed));
-    r.snapshots.push_back(std::move(shape));
   }
-  rep.trajectory = std::move(r);
+  return r;
+}
+
+/// `pkmfe simulate` of a family file's trajectory: solve_trajectory_response() with the
+/// settings of analysis.transient, the result by the report's names.
+void run_trajectory(const ModelFile& file, const TransientSettings& ts,
+                    const SimulateOptions& options, SolveReport& rep) {
+  const FamilySpec& spec = *file.family;
+  System sys =
+      build_structure(file, rep, " at the start pose", "a trajectory response needs a structure");
+  const TrajectoryResponseOptions o = trajectory_options(spec, ts, sys, options);
+
+  auto t = Clock::now();
+  TrajectoryResponseResult res;
+  try {
+    res =
+        solve_trajectory_response(*spec.family, *spec.trajectory, system_options(file.analysis), o);
+  } catch (const InputError& e) {
+    // An unreachable pose on the way ("trajectory response: at t = ... s: ..."), bad options.
+    throw InputError(spec.trajectory_where + ": " + e.what());
+  }
+  rep.timings_s.emplace_back("trajectory", seconds_since(t));
+  if (!res.ok) throw NumericalError(file.source + ": trajectory response: " + res.message);
+  rep.trajectory = trajectory_report(file, ts, sys, res);
+}
+
+/// The integrator options of the settings (modes usable on sys; no record list yet).
+TransientOptions transient_options(const TransientSettings& ts, const System& sys,
+                                   const SimulateOptions& options) {
+  // Modes: the modal method and modal damping need fewer modes than independent dofs.
+  TransientOptions to;
+  to.method = ts.method;
+  to.t_end = ts.t_end;
+  to.dt_out = ts.dt_out;
+  to.rtol = ts.rtol;
+  to.atol = ts.atol;
+  to.max_step = ts.max_step;
+  to.control_velocities = ts.control_velocities;
+  to.damping = ts.damping;
+  to.modes = usable_modes(
+      ts, sys, ts.method == TransientMethod::modal || ts.damping.kind == Damping::Kind::modal);
+  to.progress = options.progress;
+  return to;
+}
+
+/// The load patterns of the settings' loads, with their histories.
+std::vector<TransientLoad> transient_loads(const TransientSettings& ts, const Model& model,
+                                           const System& sys) {
+  std::vector<TransientLoad> loads;
+  for (const TransientLoadSpec& l : ts.loads) {
+    const auto idx = model.find_load_case(l.load);
+    if (!idx) throw InputError(ts.where + ".loads: unknown load case '" + l.load + "'");
+    loads.push_back({l.load, sys.load_vector(model.load_cases()[*idx]), l.history});
+  }
+  return loads;
+}
+
+/// The initial state: rest, or the static deflection under analysis.transient.initial.static
+/// (with its timing in the report).
+TransientInitial initial_state(const ModelFile& file, const TransientSettings& ts, System& sys,
+                               SolveReport& rep) {
+  const Model& model = file.model;
+  TransientInitial initial;
+  if (ts.initial_static.empty()) return initial;
+  const auto t = Clock::now();
+  const auto idx = model.find_load_case(ts.initial_static);
+  if (!idx)
+    throw InputError(ts.where + ".initial.static: unknown load case '" + ts.initial_static + "'");
+  // The static deflection z0 = K^-1 T' f on the cached factorisation of K.
+  CholmodFactor& K = sys.stiffness_factor();
+  if (!K.ok())
+    throw NumericalError(file.source + ": initial static deflection under '" + ts.initial_static +
+                         "': the stiffness matrix is not positive definite");
+  initial.z = K.solve(sys.reduce(sys.load_vector(model.load_cases()[*idx])));
+  rep.timings_s.emplace_back("initial_static", seconds_since(t));
+  return initial;
+}
+
+/// Adds the six dofs of every output to the record list; the first record row of each output.
+std::vector<int> record_outputs(const TransientSettings& ts, const System& sys,
+                                TransientOptions& to) {
+  std::vector<int> owner_first;
+  for (const DofOwner& o : ts.output_owners) {
+    owner_first.push_back(static_cast<int>(to.record.size()));
+    for (int d = 0; d < 6; ++d) to.record.push_back(sys.dof(o, d));
+  }
+  return owner_first;
+}
+
+/// The snapshot interval for a VTK time series (about 100 frames unless snapshot_every says
+/// otherwise); throws InputError when the frames would be too many or too large.
+void choose_snapshots(const TransientSettings& ts, const System& sys,
+                      const SimulateOptions& options, TransientOptions& to) {
+  const long times = output_times(ts.t_end, ts.dt_out);
+  if (options.snapshots)
+    to.snapshot_every = ts.snapshot_every > 0
+                            ? ts.snapshot_every
+                            : static_cast<int>(std::max(1L, (times - 1 + 99) / 100));
+  if (to.snapshot_every > 0) {
+    const double frames = static_cast<double>((times - 1) / to.snapshot_every + 1);
+    const double values = frames * sys.full_dofs();
+    if (frames > 10000 || values > 5e7)
+      throw InputError(ts.where + ".snapshot_every: " + std::to_string(to.snapshot_every) +
+                       " keeps " + std::to_string(static_cast<long>(frames)) + " VTK frames of " +
+                       std::to_string(sys.full_dofs()) +
+                       " unknowns (at most 10000 frames and 5e7 values: a larger snapshot_every)");
+  }
+}
+
+/// The history of one output (rows r0 .. r0 + 5 of the recorded values).
+TransientReport::Output output_history(const std::string& name, bool body, int r0,
+                                       const TransientResult& res, int nt) {
+  TransientReport::Output out;
+  out.name = name;
+  out.body = body;
+  for (int i = 0; i < nt; ++i) {
+    Vec6 u = Vec6::Zero(), v = Vec6::Zero();
+    for (int d = 0; d < 6; ++d) {
+      if (r0 + d < res.recorded.rows() && i < res.recorded.cols()) u(d) = res.recorded(r0 + d, i);
+      if (r0 + d < res.recorded_velocity.rows() && i < res.recorded_velocity.cols())
+        v(d) = res.recorded_velocity(r0 + d, i);
+    }
+    out.displacement.push_back(u);
+    out.velocity.push_back(v);
+  }
+  return out;
+}
+
+/// The report of a transient analysis: settings, histories by output name, energies,
+/// snapshots, counters.
+TransientReport transient_report(const TransientSettings& ts, const Model& model, const System& sys,
+                                 const std::vector<int>& owner_first, const TransientResult& res) {
+  TransientReport tr;
+  tr.method = transient_method_name(ts.method);
+  tr.damping = ts.damping.describe();
+  tr.initial = ts.initial_static.empty() ? "rest" : "static " + ts.initial_static;
+  tr.t_end = ts.t_end;
+  tr.dt_out = ts.dt_out;
+  tr.rtol = ts.rtol;
+  tr.atol = ts.atol;
+  tr.max_step = ts.max_step;
+  tr.control_velocities = ts.control_velocities;
+  for (const auto& l : ts.loads) tr.loads.emplace_back(l.load, l.history.describe());
+  const int nt = static_cast<int>(res.time.size());
+  tr.time_s.assign(res.time.data(), res.time.data() + nt);
+  for (std::size_t k = 0; k < ts.outputs.size(); ++k)
+    tr.outputs.push_back(output_history(
+        ts.outputs[k], ts.output_owners[k].kind == DofOwner::Kind::body, owner_first[k], res, nt));
+  tr.kinetic.assign(res.kinetic.data(), res.kinetic.data() + res.kinetic.size());
+  tr.strain.assign(res.strain.data(), res.strain.data() + res.strain.size());
+  tr.load_power.assign(res.load_power.data(), res.load_power.data() + res.load_power.size());
+  for (std::size_t k = 0; k < res.snapshots.size(); ++k) {
+    tr.snapshots.push_back(mode_shape(sys, model, res.snapshots[k]));
+    tr.snapshot_time.push_back(static_cast<Eigen::Index>(k) < res.snapshot_time.size()
+                                   ? res.snapshot_time(static_cast<Eigen::Index>(k))
+                                   : 0.0);
+  }
+  tr.stats = res.stats;
+  return tr;
 }
 
 }  // namespace
@@ -263,115 +425,17 @@ SolveReport run_simulation(const ModelFile& file, const SimulateOptions& options
                                "a frozen pose needs a structure");
   if (sys.reduced_dofs() == 0)
     throw NumericalError(file.source + ": the model has no free unknowns (everything is fixed)");
+  TransientOptions to = transient_options(ts, sys, options);
+  const std::vector<TransientLoad> loads = transient_loads(ts, model, sys);
+  const TransientInitial initial = initial_state(file, ts, sys, rep);
+  const std::vector<int> owner_first = record_outputs(ts, sys, to);
+  choose_snapshots(ts, sys, options, to);
 
-  // Modes: the modal method and modal damping need fewer modes than independent dofs.
-  TransientOptions to;
-  to.method = ts.method;
-  to.t_end = ts.t_end;
-  to.dt_out = ts.dt_out;
-  to.rtol = ts.rtol;
-  to.atol = ts.atol;
-  to.max_step = ts.max_step;
-  to.control_velocities = ts.control_velocities;
-  to.damping = ts.damping;
-  to.modes = usable_modes(
-      ts, sys, ts.method == TransientMethod::modal || ts.damping.kind == Damping::Kind::modal);
-
-  std::vector<TransientLoad> loads;
-  for (const TransientLoadSpec& l : ts.loads) {
-    const auto idx = model.find_load_case(l.load);
-    if (!idx) throw InputError(ts.where + ".loads: unknown load case '" + l.load + "'");
-    loads.push_back({l.load, sys.load_vector(model.load_cases()[*idx]), l.history});
-  }
-
-  TransientInitial initial;
-  auto t = Clock::now();
-  if (!ts.initial_static.empty()) {
-    const auto idx = model.find_load_case(ts.initial_static);
-    if (!idx)
-      throw InputError(ts.where + ".initial.static: unknown load case '" + ts.initial_static + "'");
-    // The static deflection z0 = K^-1 T' f on the cached factorisation of K.
-    CholmodFactor& K = sys.stiffness_factor();
-    if (!K.ok())
-      throw NumericalError(file.source + ": initial static deflection under '" + ts.initial_static +
-                           "': the stiffness matrix is not positive definite");
-    initial.z = K.solve(sys.reduce(sys.load_vector(model.load_cases()[*idx])));
-    rep.timings_s.emplace_back("initial_static", seconds_since(t));
-  }
-
-  std::vector<int> owner_first;
-  for (const DofOwner& o : ts.output_owners) {
-    owner_first.push_back(static_cast<int>(to.record.size()));
-    for (int d = 0; d < 6; ++d) to.record.push_back(sys.dof(o, d));
-  }
-  const long times = output_times(ts.t_end, ts.dt_out);
-  if (options.snapshots)
-    to.snapshot_every = ts.snapshot_every > 0
-                            ? ts.snapshot_every
-                            : static_cast<int>(std::max(1L, (times - 1 + 99) / 100));
-  if (to.snapshot_every > 0) {
-    const double frames = static_cast<double>((times - 1) / to.snapshot_every + 1);
-    const double values = frames * sys.full_dofs();
-    if (frames > 10000 || values > 5e7)
-      throw InputError(ts.where + ".snapshot_every: " + std::to_string(to.snapshot_every) +
-                       " keeps " + std::to_string(static_cast<long>(frames)) + " VTK frames of " +
-                       std::to_string(sys.full_dofs()) +
-                       " unknowns (at most 10000 frames and 5e7 values: a larger snapshot_every)");
-  }
-  to.progress = options.progress;
-
-  t = Clock::now();
+  const auto t = Clock::now();
   const TransientResult res = solve_transient(sys, loads, to, initial);
   rep.timings_s.emplace_back("transient", seconds_since(t));
   if (!res.ok) throw NumericalError(file.source + ": transient analysis: " + res.message);
-
-  TransientReport tr;
-  tr.method = transient_method_name(ts.method);
-  tr.damping = ts.damping.describe();
-  tr.initial = ts.initial_static.empty() ? "rest" : "static " + ts.initial_static;
-  tr.t_end = ts.t_end;
-  tr.dt_out = ts.dt_out;
-  tr.rtol = ts.rtol;
-  tr.atol = ts.atol;
-  tr.max_step = ts.max_step;
-  tr.control_velocities = ts.control_velocities;
-  for (const auto& l : ts.loads) tr.loads.emplace_back(l.load, l.history.describe());
-  const int nt = static_cast<int>(res.time.size());
-  tr.time_s.assign(res.time.data(), res.time.data() + nt);
-  for (std::size_t k = 0; k < ts.outputs.size(); ++k) {
-    TransientReport::Output out;
-    out.name = ts.outputs[k];
-    out.body = ts.output_owners[k].kind == DofOwner::Kind::body;
-    const int r0 = owner_first[k];
-    for (int i = 0; i < nt; ++i) {
-      Vec6 u = Vec6::Zero(), v = Vec6::Zero();
-      for (int d = 0; d < 6; ++d) {
-        if (r0 + d < res.recorded.rows() && i < res.recorded.cols()) u(d) = res.recorded(r0 + d, i);
-        if (r0 + d < res.recorded_velocity.rows() && i < res.recorded_velocity.cols())
-          v(d) = res.recorded_velocity(r0 + d, i);
-      }
-      out.displacement.push_back(u);
-      out.velocity.push_back(v);
-    }
-    tr.outputs.push_back(std::move(out));
-  }
-  tr.kinetic.assign(res.kinetic.data(), res.kinetic.data() + res.kinetic.size());
-  tr.strain.assign(res.strain.data(), res.strain.data() + res.strain.size());
-  tr.load_power.assign(res.load_power.data(), res.load_power.data() + res.load_power.size());
-  for (std::size_t k = 0; k < res.snapshots.size(); ++k) {
-    const VecX& x = res.snapshots[k];
-    ModeShape shape;
-    for (std::size_t i = 0; i < model.nodes().size(); ++i)
-      shape.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
-    for (std::size_t b = 0; b < model.bodies().size(); ++b)
-      shape.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
-    tr.snapshots.push_back(std::move(shape));
-    tr.snapshot_time.push_back(static_cast<Eigen::Index>(k) < res.snapshot_time.size()
-                                   ? res.snapshot_time(static_cast<Eigen::Index>(k))
-                                   : 0.0);
-  }
-  tr.stats = res.stats;
-  rep.transient = std::move(tr);
+  rep.transient = transient_report(ts, model, sys, owner_first, res);
   rep.timings_s.emplace_back("total", seconds_since(t_all));
   return rep;
 }

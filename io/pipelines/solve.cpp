@@ -120,15 +120,114 @@ SolveReport report_of(const ModelFile& file) {
   return rep;
 }
 
+ModeShape mode_shape(const System& sys, const Model& model, const VecX& x) {
+  ModeShape s;
+  for (std::size_t i = 0; i < model.nodes().size(); ++i)
+    s.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
+  for (std::size_t b = 0; b < model.bodies().size(); ++b)
+    s.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
+  return s;
+}
+
+namespace {
+
+/// Throws InputError when a modal analysis asks for as many modes as independent dofs or more.
+void check_mode_count(const ModelFile& file, const RunOptions& options, int modes,
+                      const System& sys) {
+  const AnalysisSettings& a = file.analysis;
+  if (modes < sys.reduced_dofs()) return;
+  const std::string where = options.modes > 0 ? file.source + ": --modes" : a.modes_where;
+  throw InputError(where + ": " + std::to_string(modes) +
+                   " modes requested but the model has only " + std::to_string(sys.reduced_dofs()) +
+                   " independent dofs (modes must be less than that)");
+}
+
+/// The static load case `name`: displacements, reactions, joint coordinates and wrenches, and
+/// the loaded nodes' displacements. Throws InputError for an unknown case, NumericalError for
+/// a failed solve.
+StaticCaseReport static_case(const ModelFile& file, System& sys, const std::string& name) {
+  const Model& model = file.model;
+  const auto idx = model.find_load_case(name);
+  if (!idx)
+    throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
+  const LoadCase& lc = model.load_cases()[*idx];
+  const StaticResult r = solve_static(sys, lc);
+  if (!r.ok) throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
+  StaticCaseReport c;
+  c.name = name;
+  c.strain_energy = r.strain_energy;
+  for (std::size_t i = 0; i < model.nodes().size(); ++i)
+    c.displacements.push_back(
+        {model.nodes()[i].name, r.displacement(sys, DofOwner::node(static_cast<int>(i)))});
+  for (std::size_t b = 0; b < model.bodies().size(); ++b)
+    c.bodies.push_back(
+        {model.bodies()[b].name, r.displacement(sys, DofOwner::body(static_cast<int>(b)))});
+  for (std::size_t k = 0; k < model.supports().size() && k < r.support_reactions.size(); ++k)
+    c.reactions.push_back({model.nodes()[model.supports()[k].node].name, r.support_reactions[k]});
+  for (std::size_t b = 0; b < model.bodies().size() && b < r.body_reactions.size(); ++b)
+    if (model.bodies()[b].fixed)
+      c.reactions.push_back({model.bodies()[b].name, r.body_reactions[b]});
+  for (std::size_t j = 0; j < model.joints().size(); ++j) {
+    const VecX th = r.joint_coordinates(sys, static_cast<int>(j));
+    c.joints.emplace_back(model.joints()[j].name,
+                          std::vector<double>(th.data(), th.data() + th.size()));
+    if (j < r.joint_wrenches.size())
+      c.joint_wrenches.push_back({model.joints()[j].name, r.joint_wrenches[j]});
+  }
+  std::set<std::string> seen;
+  for (const PointLoad& pl : lc.loads) {
+    const std::string n = model.owner_name(pl.target);
+    if (seen.insert(n).second) c.loaded.push_back({n, r.displacement(sys, pl.target)});
+  }
+  return c;
+}
+
+/// The `modes` lowest modes (with their shapes when options.mode_shapes). Throws
+/// NumericalError when the eigensolver fails.
+ModalReport modal_analysis(const ModelFile& file, System& sys, int modes,
+                           const RunOptions& options) {
+  const AnalysisSettings& a = file.analysis;
+  EigenOptions eo;
+  eo.modes = modes;
+  if (a.has_shift) eo.shift = a.shift;
+  const ModalResult mr = solve_modal(sys, eo);
+  if (!mr.ok) throw NumericalError(file.source + ": modal analysis: " + mr.message);
+  ModalReport m;
+  m.dense = mr.dense;
+  for (int k = 0; k < mr.frequencies_hz.size(); ++k) {
+    m.frequencies_hz.push_back(mr.frequencies_hz(k));
+    m.eigenvalues.push_back(mr.eigenvalues(k));
+    m.residuals.push_back(k < mr.residuals.size() ? mr.residuals(k) : 0.0);
+  }
+  if (options.mode_shapes)
+    for (int k = 0; k < mr.modes.cols(); ++k)
+      m.shapes.push_back(mode_shape(sys, file.model, mr.modes.col(k)));
+  return m;
+}
+
+/// The Cartesian stiffness and compliance at analysis.cartesian's target. Throws
+/// NumericalError when it cannot be computed.
+CartesianReport cartesian_analysis(const AnalysisSettings& a, System& sys) {
+  const CartesianStiffnessResult cr = cartesian_stiffness(sys, a.cartesian_owner);
+  if (!cr.ok) throw NumericalError(a.cartesian_where + ": " + cr.message);
+  CartesianReport c;
+  c.target = a.cartesian_target;
+  c.body = a.cartesian_owner.kind == DofOwner::Kind::body;
+  c.K = cr.K;
+  c.C = cr.C;
+  return c;
+}
+
+}  // namespace
+
 SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   const auto t_all = Clock::now();
-  const Model& model = file.model;
   const AnalysisSettings& a = file.analysis;
   SolveReport rep = report_of(file);
   rep.threads = options.threads;
 
   auto t = Clock::now();
-  System sys(model, system_options(a));
+  System sys(file.model, system_options(a));
   rep.timings_s.emplace_back("build", seconds_since(t));
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
 
@@ -139,12 +238,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
 
   const bool run_modal = a.run_modal || options.modes > 0;
   const int modes = options.modes > 0 ? options.modes : a.modes;
-  if (run_modal && modes >= sys.reduced_dofs()) {
-    const std::string where = options.modes > 0 ? file.source + ": --modes" : a.modes_where;
-    throw InputError(
-        where + ": " + std::to_string(modes) + " modes requested but the model has only " +
-        std::to_string(sys.reduced_dofs()) + " independent dofs (modes must be less than that)");
-  }
+  if (run_modal) check_mode_count(file, options, modes, sys);
   if (mob.mobility > 0 && (a.run_static || a.run_cartesian))
     throw NumericalError(file.source + ": the model is a mechanism, " + mob.summary() +
                          " (lock, actuate or support these freedoms; static and Cartesian "
@@ -152,91 +246,100 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
 
   if (a.run_static) {
     t = Clock::now();
-    for (const std::string& name : a.static_loads) {
-      const auto idx = model.find_load_case(name);
-      if (!idx)
-        throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
-      const LoadCase& lc = model.load_cases()[*idx];
-      const StaticResult r = solve_static(sys, lc);
-      if (!r.ok)
-        throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
-      StaticCaseReport c;
-      c.name = name;
-      c.strain_energy = r.strain_energy;
-      for (std::size_t i = 0; i < model.nodes().size(); ++i)
-        c.displacements.push_back(
-            {model.nodes()[i].name, r.displacement(sys, DofOwner::node(static_cast<int>(i)))});
-      for (std::size_t b = 0; b < model.bodies().size(); ++b)
-        c.bodies.push_back(
-            {model.bodies()[b].name, r.displacement(sys, DofOwner::body(static_cast<int>(b)))});
-      for (std::size_t k = 0; k < model.supports().size() && k < r.support_reactions.size(); ++k)
-        c.reactions.push_back(
-            {model.nodes()[model.supports()[k].node].name, r.support_reactions[k]});
-      for (std::size_t b = 0; b < model.bodies().size() && b < r.body_reactions.size(); ++b)
-        if (model.bodies()[b].fixed)
-          c.reactions.push_back({model.bodies()[b].name, r.body_reactions[b]});
-      for (std::size_t j = 0; j < model.joints().size(); ++j) {
-        const VecX th = r.joint_coordinates(sys, static_cast<int>(j));
-        c.joints.emplace_back(model.joints()[j].name,
-                              std::vector<double>(th.data(), th.data() + th.size()));
-        if (j < r.joint_wrenches.size())
-          c.joint_wrenches.push_back({model.joints()[j].name, r.joint_wrenches[j]});
-      }
-      std::set<std::string> seen;
-      for (const PointLoad& pl : lc.loads) {
-        const std::string n = model.owner_name(pl.target);
-        if (seen.insert(n).second) c.loaded.push_back({n, r.displacement(sys, pl.target)});
-      }
-      rep.statics.push_back(std::move(c));
-    }
+    for (const std::string& name : a.static_loads)
+      rep.statics.push_back(static_case(file, sys, name));
     rep.timings_s.emplace_back("static", seconds_since(t));
   }
-
   if (run_modal) {
     t = Clock::now();
-    EigenOptions eo;
-    eo.modes = modes;
-    if (a.has_shift) eo.shift = a.shift;
-    const ModalResult mr = solve_modal(sys, eo);
-    if (!mr.ok) throw NumericalError(file.source + ": modal analysis: " + mr.message);
-    ModalReport m;
-    m.dense = mr.dense;
-    for (int k = 0; k < mr.frequencies_hz.size(); ++k) {
-      m.frequencies_hz.push_back(mr.frequencies_hz(k));
-      m.eigenvalues.push_back(mr.eigenvalues(k));
-      m.residuals.push_back(k < mr.residuals.size() ? mr.residuals(k) : 0.0);
-    }
-    if (options.mode_shapes) {
-      for (int k = 0; k < mr.modes.cols(); ++k) {
-        ModeShape s;
-        const VecX x = mr.modes.col(k);
-        for (std::size_t i = 0; i < model.nodes().size(); ++i)
-          s.nodes.push_back(x.segment<6>(sys.dof(DofOwner::node(static_cast<int>(i)), 0)));
-        for (std::size_t b = 0; b < model.bodies().size(); ++b)
-          s.bodies.push_back(x.segment<6>(sys.dof(DofOwner::body(static_cast<int>(b)), 0)));
-        m.shapes.push_back(std::move(s));
-      }
-    }
-    rep.modal = std::move(m);
+    rep.modal = modal_analysis(file, sys, modes, options);
     rep.timings_s.emplace_back("modal", seconds_since(t));
   }
-
   if (a.run_cartesian) {
     t = Clock::now();
-    const CartesianStiffnessResult cr = cartesian_stiffness(sys, a.cartesian_owner);
-    if (!cr.ok) throw NumericalError(a.cartesian_where + ": " + cr.message);
-    CartesianReport c;
-    c.target = a.cartesian_target;
-    c.body = a.cartesian_owner.kind == DofOwner::Kind::body;
-    c.K = cr.K;
-    c.C = cr.C;
-    rep.cartesian = c;
+    rep.cartesian = cartesian_analysis(a, sys);
     rep.timings_s.emplace_back("cartesian_stiffness", seconds_since(t));
   }
   rep.transient_skipped = a.has_transient || a.transient.trajectory;
   rep.timings_s.emplace_back("total", seconds_since(t_all));
   return rep;
 }
+
+namespace {
+
+/// The summary line of a static case: the first loaded displacements and the largest |u|.
+std::string static_line(const StaticCaseReport& c) {
+  std::string s;
+  s += "static '" + c.name + "':";
+  for (std::size_t k = 0; k < c.loaded.size() && k < 3; ++k) {
+    const Vec6& u = c.loaded[k].value;
+    s += (k ? ";" : "") + std::string(" ") + c.loaded[k].name + " u = " + fmt3(u.head<3>()) +
+         " m, r = " + fmt3(u.tail<3>()) + " rad";
+  }
+  if (c.loaded.size() > 3) s += "; ...";
+  double umax = 0.0;
+  std::string at;
+  for (const auto& d : c.displacements) {
+    if (d.value.head<3>().norm() > umax) {
+      umax = d.value.head<3>().norm();
+      at = d.name;
+    }
+  }
+  s += (c.loaded.empty() ? " " : "; ") + std::string("max |u| ") + fmt(umax) + " m" +
+       (at.empty() ? "" : " at " + at) + "\n";
+  return s;
+}
+
+/// The summary lines of a transient analysis: counts, the first outputs' peaks, energies.
+std::string transient_lines(const TransientReport& t) {
+  std::string s;
+  s += "transient (" + t.method + ", damping " + t.damping + ", from " + t.initial +
+       "): " + std::to_string(t.time_s.size()) + " output times over " + fmt(t.t_end) + " s; " +
+       std::to_string(t.stats.steps) + " steps, " + std::to_string(t.stats.setups) +
+       " factorisations" +
+       (t.stats.modes > 0 ? ", " + std::to_string(t.stats.modes) + " modes" : "") + "\n";
+  for (std::size_t k = 0; k < t.outputs.size() && k < 3; ++k) {
+    const auto& o = t.outputs[k];
+    double peak = 0.0, at = 0.0;
+    for (std::size_t i = 0; i < o.displacement.size(); ++i) {
+      const double u = o.displacement[i].head<3>().norm();
+      if (u > peak) {
+        peak = u;
+        at = i < t.time_s.size() ? t.time_s[i] : 0.0;
+      }
+    }
+    const Vec6 last = o.displacement.empty() ? Vec6::Zero() : o.displacement.back();
+    s += "  " + o.name + ": peak |u| " + fmt(peak) + " m at t = " + fmt(at) +
+         " s; at t_end u = " + fmt3(last.head<3>()) + " m\n";
+  }
+  if (t.outputs.size() > 3)
+    s += "  ... (" + std::to_string(t.outputs.size() - 3) + " more outputs)\n";
+  if (!t.kinetic.empty())
+    s += "  energy at t_end: kinetic " + fmt(t.kinetic.back()) + " J, strain " +
+         fmt(t.strain.back()) + " J\n";
+  return s;
+}
+
+/// The summary lines of a trajectory response: the move, the peak, the settling.
+std::string trajectory_lines(const TrajectoryReport& t) {
+  std::string s;
+  s += "trajectory (" + t.method + ", damping " + t.damping + "): " + t.description + "\n";
+  s += "  move " + fmt(t.move_end) + " s + settle window " + fmt(t.settle_window) +
+       " s: " + std::to_string(t.time_s.size()) + " output times, " + std::to_string(t.updates) +
+       " updates of K and M (" + std::to_string(t.rebuilds) + " rebuilds), " +
+       std::to_string(t.stats.steps) + " steps, " + std::to_string(t.stats.setups) +
+       " factorisations\n";
+  s += "  platform: peak deviation " + fmt(t.peak_deviation) + " m at t = " + fmt(t.peak_time) +
+       " s (during the move)\n";
+  s += "  after the stop: residual amplitude " + fmt(t.residual_amplitude) +
+       " m about the static deflection " + fmt3(t.end_static) + " m; settling time " +
+       (t.settling_time ? fmt(*t.settling_time) + " s"
+                        : std::string("not settled within ") + fmt(t.settle_window) + " s") +
+       " (tolerance " + fmt(t.settle_tolerance) + " m)\n";
+  return s;
+}
+
+}  // namespace
 
 std::string format_summary(const SolveReport& r) {
   const ModelSummary& m = r.model;
@@ -247,25 +350,7 @@ std::string format_summary(const SolveReport& r) {
   s += "dofs: " + std::to_string(m.dofs) + " independent (" + std::to_string(m.full_dofs) +
        " unknowns, " + std::to_string(m.constraint_rows) + " constraint rows, " +
        std::to_string(m.redundant_constraints) + " redundant); " + m.mobility_summary + "\n";
-  for (const auto& c : r.statics) {
-    s += "static '" + c.name + "':";
-    for (std::size_t k = 0; k < c.loaded.size() && k < 3; ++k) {
-      const Vec6& u = c.loaded[k].value;
-      s += (k ? ";" : "") + std::string(" ") + c.loaded[k].name + " u = " + fmt3(u.head<3>()) +
-           " m, r = " + fmt3(u.tail<3>()) + " rad";
-    }
-    if (c.loaded.size() > 3) s += "; ...";
-    double umax = 0.0;
-    std::string at;
-    for (const auto& d : c.displacements) {
-      if (d.value.head<3>().norm() > umax) {
-        umax = d.value.head<3>().norm();
-        at = d.name;
-      }
-    }
-    s += (c.loaded.empty() ? " " : "; ") + std::string("max |u| ") + fmt(umax) + " m" +
-         (at.empty() ? "" : " at " + at) + "\n";
-  }
+  for (const auto& c : r.statics) s += static_line(c);
   if (r.modal) {
     s += "modal: " + std::to_string(r.modal->frequencies_hz.size()) + " modes (Hz):";
     for (std::size_t k = 0; k < r.modal->frequencies_hz.size() && k < 10; ++k)
@@ -279,49 +364,8 @@ std::string format_summary(const SolveReport& r) {
     for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + fmt(r.cartesian->K(i, i));
     s += "] (N/m, N m/rad)\n";
   }
-  if (r.transient) {
-    const TransientReport& t = *r.transient;
-    s += "transient (" + t.method + ", damping " + t.damping + ", from " + t.initial +
-         "): " + std::to_string(t.time_s.size()) + " output times over " + fmt(t.t_end) + " s; " +
-         std::to_string(t.stats.steps) + " steps, " + std::to_string(t.stats.setups) +
-         " factorisations" +
-         (t.stats.modes > 0 ? ", " + std::to_string(t.stats.modes) + " modes" : "") + "\n";
-    for (std::size_t k = 0; k < t.outputs.size() && k < 3; ++k) {
-      const auto& o = t.outputs[k];
-      double peak = 0.0, at = 0.0;
-      for (std::size_t i = 0; i < o.displacement.size(); ++i) {
-        const double u = o.displacement[i].head<3>().norm();
-        if (u > peak) {
-          peak = u;
-          at = i < t.time_s.size() ? t.time_s[i] : 0.0;
-        }
-      }
-      const Vec6 last = o.displacement.empty() ? Vec6::Zero() : o.displacement.back();
-      s += "  " + o.name + ": peak |u| " + fmt(peak) + " m at t = " + fmt(at) +
-           " s; at t_end u = " + fmt3(last.head<3>()) + " m\n";
-    }
-    if (t.outputs.size() > 3)
-      s += "  ... (" + std::to_string(t.outputs.size() - 3) + " more outputs)\n";
-    if (!t.kinetic.empty())
-      s += "  energy at t_end: kinetic " + fmt(t.kinetic.back()) + " J, strain " +
-           fmt(t.strain.back()) + " J\n";
-  }
-  if (r.trajectory) {
-    const TrajectoryReport& t = *r.trajectory;
-    s += "trajectory (" + t.method + ", damping " + t.damping + "): " + t.description + "\n";
-    s += "  move " + fmt(t.move_end) + " s + settle window " + fmt(t.settle_window) +
-         " s: " + std::to_string(t.time_s.size()) + " output times, " + std::to_string(t.updates) +
-         " updates of K and M (" + std::to_string(t.rebuilds) + " rebuilds), " +
-         std::to_string(t.stats.steps) + " steps, " + std::to_string(t.stats.setups) +
-         " factorisations\n";
-    s += "  platform: peak deviation " + fmt(t.peak_deviation) + " m at t = " + fmt(t.peak_time) +
-         " s (during the move)\n";
-    s += "  after the stop: residual amplitude " + fmt(t.residual_amplitude) +
-         " m about the static deflection " + fmt3(t.end_static) + " m; settling time " +
-         (t.settling_time ? fmt(*t.settling_time) + " s"
-                          : std::string("not settled within ") + fmt(t.settle_window) + " s") +
-         " (tolerance " + fmt(t.settle_tolerance) + " m)\n";
-  }
+  if (r.transient) s += transient_lines(*r.transient);
+  if (r.trajectory) s += trajectory_lines(*r.trajectory);
   if (r.transient_skipped)
     s += "transient: not run by 'pkmfe solve'; run 'pkmfe simulate " + m.source + "'\n";
   s += "timings:";

@@ -49,6 +49,10 @@ ModelSummary inspect_model(const ModelFile& file);
 /// (transient_skipped).
 SolveReport run_analyses(const ModelFile& file, const RunOptions& options = {});
 
+/// The per-node (Model::nodes() order) and per-body 6-vectors of a full solution vector x
+/// (System::full_dofs() entries: a mode, a deflection).
+ModeShape mode_shape(const System& system, const Model& model, const VecX& x);
+
 /// A report with the file's identity filled in (version, formulation, mass and beam models,
 /// sha256, the reader's warnings, node and body names), before any analysis.
 SolveReport report_of(const ModelFile& file);

@@ -120,51 +120,56 @@ std::string sweep_partial_row(const SweepPoint& p, int modes) {
   return row;
 }
 
-SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open sweep partial file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+namespace {
 
-  SweepPartial out;
-  std::size_t end = text.size();
-  if (!text.empty() && text.back() != '\n') {
-    end = text.rfind('\n');
-    end = end == std::string::npos ? 0 : end + 1;
-    out.truncated_tail = true;  // the fragment after the last '\n' is ignored
-  }
-
-  int lineno = 0;
-  std::size_t pos = 0;
-  auto next_line = [&](std::string& line) {
-    if (pos >= end) return false;
-    const std::size_t nl = text.find('\n', pos);
-    line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    ++lineno;
+/// The complete lines of a partial file's text, numbered from 1 ('\r' before '\n' dropped).
+class PartialLines {
+ public:
+  PartialLines(const std::string& path, const std::string& text, std::size_t end)
+      : path_(path), text_(text), end_(end) {}
+  /// The next line; false at the end of the complete lines.
+  bool next(std::string& line) {
+    if (pos_ >= end_) return false;
+    const std::size_t nl = text_.find('\n', pos_);
+    line = text_.substr(pos_, nl - pos_);
+    pos_ = nl + 1;
+    ++lineno_;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
-  };
-  auto where = [&] { return path + ":" + std::to_string(lineno) + ": "; };
+  }
+  /// "PATH:LINE: " of the last line read.
+  std::string where() const { return path_ + ":" + std::to_string(lineno_) + ": "; }
+  int lineno() const { return lineno_; }
+  const std::string& path() const { return path_; }
 
-  std::string line;
-  if (!next_line(line) || line != kMagic)
+ private:
+  const std::string& path_;
+  const std::string& text_;
+  std::size_t end_;
+  std::size_t pos_ = 0;
+  int lineno_ = 0;
+};
+
+/// Reads the magic line and the "# key: value" lines into `h`; `line` is left holding the
+/// column header (checked against the modes).
+void read_partial_header(PartialLines& lines, SweepPartialHeader& h, std::string& line) {
+  const std::string& path = lines.path();
+  if (!lines.next(line) || line != kMagic)
     throw InputError(path + ":1: not a pkmfe sweep partial file (bad first line)");
   std::map<std::string, std::string> keys;
   for (;;) {
-    if (!next_line(line)) throw InputError(where() + "partial file ends inside its header");
+    if (!lines.next(line)) throw InputError(lines.where() + "partial file ends inside its header");
     if (line.rfind("# ", 0) != 0) break;
     const std::size_t colon = line.find(": ");
-    if (colon == std::string::npos) throw InputError(where() + "bad header line '" + line + "'");
+    if (colon == std::string::npos)
+      throw InputError(lines.where() + "bad header line '" + line + "'");
     keys[line.substr(2, colon - 2)] = line.substr(colon + 2);
   }
-  const int header_line = lineno;
+  const int header_line = lines.lineno();
   for (const char* k : {"input_sha256", "grid", "modes", "formulation", "mass", "beam"})
     if (!keys.count(k))
       throw InputError(path + ":" + std::to_string(header_line) + ": header key '" + k +
                        "' missing");
-  SweepPartialHeader& h = out.header;
   h.input = keys["input"];
   h.input_sha256 = keys["input_sha256"];
   h.grid = keys["grid"];
@@ -180,67 +185,100 @@ SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) 
                      keys["modes"] + "'");
   }
   if (line != column_header(h.modes))
-    throw InputError(where() + "bad column header (expected '" + column_header(h.modes) + "')");
+    throw InputError(lines.where() + "bad column header (expected '" + column_header(h.modes) +
+                     "')");
+}
 
-  const int ncols = 8 + h.modes + 3;
+/// A finite number field ("where" is "PATH:LINE: "); empty gives NaN when allowed.
+double partial_number(const std::string& where, const std::string& s, const char* what,
+                      bool allow_empty) {
+  if (s.empty()) {
+    if (allow_empty) return std::numeric_limits<double>::quiet_NaN();
+    throw InputError(where + what + ": missing value");
+  }
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || !std::isfinite(v))
+    throw InputError(where + what + ": bad number '" + s + "'");
+  return v;
+}
+
+/// A 0/1 field.
+bool partial_flag(const std::string& where, const std::string& s, const char* what) {
+  if (s != "0" && s != "1") throw InputError(where + what + ": expected 0 or 1");
+  return s == "1";
+}
+
+/// The point of a row's fields (8 + modes + 3 of them), its pose from the grid; throws
+/// InputError for an index outside the grid or seen before, or a pose not the grid's.
+SweepPoint partial_point(const std::string& where, const std::vector<std::string>& f,
+                         const SweepGrid& grid, int modes, std::set<int>& seen) {
   const int n = grid.size();
+  const double idx = partial_number(where, f[0], "index", false);
+  if (idx != std::floor(idx) || idx < 0 || idx >= n)
+    throw InputError(where + "index '" + f[0] + "' outside the grid (" + std::to_string(n) +
+                     " poses)");
+  SweepPoint p;
+  p.index = static_cast<int>(idx);
+  if (!seen.insert(p.index).second) throw InputError(where + "index " + f[0] + " appears twice");
+  p.pose = grid.pose(p.index);
+  p.rotation_z = grid.rotation_z(p.index);
+  const double x[4] = {
+      partial_number(where, f[1], "x", false), partial_number(where, f[2], "y", false),
+      partial_number(where, f[3], "z", false), partial_number(where, f[4], "rot_z", false)};
+  const double g[4] = {p.pose.position.x(), p.pose.position.y(), p.pose.position.z(), p.rotation_z};
+  for (int k = 0; k < 4; ++k)
+    if (std::abs(x[k] - g[k]) > 1e-9)
+      throw InputError(where + "pose of index " + f[0] + " is not the grid's (another grid?)");
+  p.reachable = partial_flag(where, f[5], "reachable");
+  p.status = partial_flag(where, f[6], "ok") ? Status::ok : Status::failed;
+  p.singular = partial_flag(where, f[7], "singular");
+  int nf = 0;
+  while (nf < modes && !f[8 + nf].empty()) ++nf;
+  for (int k = nf; k < modes; ++k)
+    if (!f[8 + k].empty()) throw InputError(where + "f" + std::to_string(k + 1) + " after a gap");
+  p.frequencies_hz.resize(nf);
+  for (int k = 0; k < nf; ++k) p.frequencies_hz(k) = partial_number(where, f[8 + k], "f", false);
+  p.kmin = partial_number(where, f[8 + modes], "kmin", true);
+  p.reason = f[9 + modes];
+  p.message = f[10 + modes];
+  return p;
+}
+
+}  // namespace
+
+SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open sweep partial file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+
+  SweepPartial out;
+  std::size_t end = text.size();
+  if (!text.empty() && text.back() != '\n') {
+    end = text.rfind('\n');
+    end = end == std::string::npos ? 0 : end + 1;
+    out.truncated_tail = true;  // the fragment after the last '\n' is ignored
+  }
+  PartialLines lines(path, text, end);
+  std::string line;
+  read_partial_header(lines, out.header, line);
+
+  const int modes = out.header.modes;
+  const int ncols = 8 + modes + 3;
   std::set<int> seen;
   std::vector<std::string> f;
-  while (next_line(line)) {
+  while (lines.next(line)) {
     if (line.empty()) continue;
     if (!split_csv(line, f) || static_cast<int>(f.size()) != ncols)
-      throw InputError(where() + "bad row: expected " + std::to_string(ncols) + " fields");
-    auto number = [&](const std::string& s, const char* what, bool allow_empty) {
-      if (s.empty()) {
-        if (allow_empty) return std::numeric_limits<double>::quiet_NaN();
-        throw InputError(where() + what + ": missing value");
-      }
-      std::size_t used = 0;
-      double v = 0.0;
-      try {
-        v = std::stod(s, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != s.size() || !std::isfinite(v))
-        throw InputError(where() + what + ": bad number '" + s + "'");
-      return v;
-    };
-    auto flag = [&](const std::string& s, const char* what) {
-      if (s != "0" && s != "1") throw InputError(where() + what + ": expected 0 or 1");
-      return s == "1";
-    };
-    const double idx = number(f[0], "index", false);
-    if (idx != std::floor(idx) || idx < 0 || idx >= n)
-      throw InputError(where() + "index '" + f[0] + "' outside the grid (" + std::to_string(n) +
-                       " poses)");
-    SweepPoint p;
-    p.index = static_cast<int>(idx);
-    if (!seen.insert(p.index).second)
-      throw InputError(where() + "index " + f[0] + " appears twice");
-    p.pose = grid.pose(p.index);
-    p.rotation_z = grid.rotation_z(p.index);
-    const double x[4] = {number(f[1], "x", false), number(f[2], "y", false),
-                         number(f[3], "z", false), number(f[4], "rot_z", false)};
-    const double g[4] = {p.pose.position.x(), p.pose.position.y(), p.pose.position.z(),
-                         p.rotation_z};
-    for (int k = 0; k < 4; ++k)
-      if (std::abs(x[k] - g[k]) > 1e-9)
-        throw InputError(where() + "pose of index " + f[0] + " is not the grid's (another grid?)");
-    p.reachable = flag(f[5], "reachable");
-    p.status = flag(f[6], "ok") ? Status::ok : Status::failed;
-    p.singular = flag(f[7], "singular");
-    int nf = 0;
-    while (nf < h.modes && !f[8 + nf].empty()) ++nf;
-    for (int k = nf; k < h.modes; ++k)
-      if (!f[8 + k].empty())
-        throw InputError(where() + "f" + std::to_string(k + 1) + " after a gap");
-    p.frequencies_hz.resize(nf);
-    for (int k = 0; k < nf; ++k) p.frequencies_hz(k) = number(f[8 + k], "f", false);
-    p.kmin = number(f[8 + h.modes], "kmin", true);
-    p.reason = f[9 + h.modes];
-    p.message = f[10 + h.modes];
-    out.points.push_back(std::move(p));
+      throw InputError(lines.where() + "bad row: expected " + std::to_string(ncols) + " fields");
+    out.points.push_back(partial_point(lines.where(), f, grid, modes, seen));
   }
   return out;
 }
