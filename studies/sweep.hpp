@@ -1,6 +1,6 @@
 #pragma once
 /// \file sweep.hpp
-/// Workspace maps (issue #4): natural frequencies and translational stiffness of a family's
+/// Workspace maps: natural frequencies and translational stiffness of a family's
 /// platform over a grid of poses, computed in parallel with one Model + one System per thread
 /// (built at the first reachable pose the thread handles, then moved with Family::update() and
 /// System::refill(), so the symbolic work is done once per thread), and the global indices of
@@ -75,8 +75,9 @@ struct SweepOptions {
   std::function<void(int done, int total, double poses_per_s)> progress;
   /// Called after each computed pose with the point as computed (before the post-pass
   /// singularity flags of finish_sweep()), e.g. to append it to a partial file
-  /// (io/sweep_partial.hpp). Serialised with `progress` (never concurrently). If it throws, the
-  /// other threads stop after their current pose and run_sweep() rethrows the exception.
+  /// (io/pipelines/sweep_partial.hpp). Serialised with `progress` (never concurrently). If it
+  /// throws, the other threads stop after their current pose and run_sweep() rethrows the
+  /// exception.
   std::function<void(const SweepPoint& point)> on_point;
   /// Cancellation: polled by every worker thread before it starts a pose (concurrently: it
   /// must be thread-safe, e.g. read a std::atomic set by a signal handler). Once it returns

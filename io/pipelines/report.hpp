@@ -75,7 +75,7 @@ struct TransientReport {
 };
 
 /// The elastic response along a family file's trajectory (`pkmfe simulate`,
-/// solver/trajectory_response.hpp): the platform reference point's deviation from the rigid path.
+/// studies/trajectory_response.hpp): the platform reference point's deviation from the rigid path.
 struct TrajectoryReport {
   std::string description;  ///< Trajectory::describe()
   std::string method;       ///< "ida", "cvode"
