@@ -106,7 +106,7 @@ void bm_pose(benchmark::State& state, int r) {
   // Warm-up: symbolic analyses (K, K - sigma M, the eigen solver's own factor).
   kf.analyze(sys.K());
   shift_f.analyze(SparseMat((sys.K() - eo.shift * sys.M()).triangularView<Eigen::Upper>()));
-  if (!pkmfe::solve_modal(sys, eo).ok) {
+  if (!pkmfe::solve_modal(sys, eo).ok()) {
     state.SkipWithError("modal solve failed at the first pose");
     return;
   }
@@ -132,7 +132,7 @@ void bm_pose(benchmark::State& state, int r) {
     const double t_modal = ms_since(t0);
     const double total = t_update + t_fact + t_modal;
     state.SetIterationTime(1e-3 * total);
-    if (!kok || !res.ok) {
+    if (!kok || !res.ok()) {
       state.SkipWithError(kok ? res.message.c_str() : "K is not positive definite");
       break;
     }

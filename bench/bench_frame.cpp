@@ -270,7 +270,7 @@ void bm_modal(benchmark::State& state, Case c, EigenOptions options, double shif
   if (shift_fraction > 0.0) {
     const pkmfe::EigenResult first =
         pkmfe::solve_generalized_eigs(sys.K(), sys.M(), options, sys.shifted_factor());
-    if (!first.ok) {
+    if (!first.ok()) {
       state.SkipWithError(first.message.c_str());
       return;
     }
@@ -293,7 +293,7 @@ void bm_modal(benchmark::State& state, Case c, EigenOptions options, double shif
   std::optional<pkmfe::EigenResult> er;
   if (d.stats.flops < 2e10) {
     er = pkmfe::solve_generalized_eigs(sys.K(), sys.M(), options, sys.shifted_factor());
-    if (!er->ok) {
+    if (!er->ok()) {
       state.SkipWithError(er->message.c_str());
       return;
     }
@@ -302,7 +302,7 @@ void bm_modal(benchmark::State& state, Case c, EigenOptions options, double shif
   const Stopwatch watch;
   for (auto _ : state) {
     res = pkmfe::solve_modal(sys, options);
-    if (!res.ok) state.SkipWithError(res.message.c_str());
+    if (!res.ok()) state.SkipWithError(res.message.c_str());
   }
   const Timing t = watch.per(state.iterations());
   set_common_counters(state, d);

@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
   EigenOptions eo;
   eo.modes = 10;
   const ModalResult modal = solve_modal(sys, eo);
-  if (!modal.ok) {
+  if (!modal.ok()) {
     std::fprintf(stderr, "modal failed: %s\n", modal.message.c_str());
     return 1;
   }

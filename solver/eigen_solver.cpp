@@ -76,9 +76,11 @@ bool all_finite(const SparseMat& A) {
   return true;
 }
 
-/// Checks sizes and options; returns an empty string when valid, else the reason.
-std::string validate(const SparseMat& K, const SparseMat& M, const EigenOptions& o) {
+/// Checks sizes, options and entries; returns false with r.status (invalid_input or
+/// non_finite) and r.message set when they cannot be solved.
+bool validate(const SparseMat& K, const SparseMat& M, const EigenOptions& o, EigenResult& r) {
   std::ostringstream s;
+  Status status = Status::invalid_input;
   if (K.rows() != K.cols()) {
     s << "K is " << K.rows() << " x " << K.cols() << ", not square";
   } else if (M.rows() != M.cols()) {
@@ -86,10 +88,10 @@ std::string validate(const SparseMat& K, const SparseMat& M, const EigenOptions&
   } else if (K.rows() != M.rows()) {
     s << "size mismatch: K is " << K.rows() << " x " << K.cols() << ", M is " << M.rows() << " x "
       << M.cols();
-  } else if (K.rows() < 2) {
-    s << "the problem has n = " << K.rows() << " dofs; need n >= 2";
-  } else if (o.modes < 1 || o.modes >= K.rows()) {
-    s << "modes = " << o.modes << " must satisfy 1 <= modes < n = " << K.rows();
+  } else if (K.rows() < 1) {
+    s << "the problem has n = " << K.rows() << " dofs; need n >= 1";
+  } else if (o.modes < 1 || o.modes > K.rows()) {
+    s << "modes = " << o.modes << " must satisfy 1 <= modes <= n = " << K.rows();
   } else if (o.ncv != 0 && (o.ncv <= o.modes || o.ncv > K.rows())) {
     s << "ncv = " << o.ncv << " must be 0 or satisfy modes = " << o.modes
       << " < ncv <= n = " << K.rows();
@@ -103,10 +105,15 @@ std::string validate(const SparseMat& K, const SparseMat& M, const EigenOptions&
     s << "force_dense and force_sparse are both set";
   } else if (!all_finite(K)) {
     s << "K has a non-finite entry";
+    status = Status::non_finite;
   } else if (!all_finite(M)) {
     s << "M has a non-finite entry";
+    status = Status::non_finite;
   }
-  return s.str();
+  r.message = s.str();
+  if (r.message.empty()) return true;
+  r.status = status;
+  return false;
 }
 
 std::string not_pd_message(double sigma, int column, int dof) {
@@ -135,7 +142,8 @@ int dense_failed_column(MatX A) {
 
 /// Fills eigenvalues lambda = sigma + 1/nu, mass-normalised eigenvectors and residuals from the
 /// largest eigenvalues nu (descending) and the back-transformed vectors Phi (phi = P' L^{-T} y,
-/// any scale). Sets ok = false (keeping the finite leading pairs) if some nu is not positive.
+/// any scale). Sets status invalid_input (keeping the finite leading pairs) if some nu is not
+/// positive, else ok.
 void finish(const SparseMat& K, const SparseMat& M, double sigma, const VecX& nu, MatX Phi,
             EigenResult& r) {
   const Eigen::Index k = nu.size();
@@ -176,10 +184,10 @@ void finish(const SparseMat& K, const SparseMat& M, double sigma, const VecX& nu
     s << "only " << finite << " of the " << k
       << " requested eigenvalues are finite: M is singular (massless dofs) and has fewer "
          "massive directions than modes requested";
-    r.ok = false;
+    r.status = Status::invalid_input;
     r.message = s.str();
   } else {
-    r.ok = true;
+    r.status = Status::ok;
   }
 }
 
@@ -198,6 +206,7 @@ EigenResult solve_dense(const SparseMat& K, const SparseMat& M, const EigenOptio
   Eigen::LLT<MatX> llt(A);
   if (llt.info() != Eigen::Success) {
     const int col = dense_failed_column(A);
+    r.status = Status::not_positive_definite;
     r.message = not_pd_message(sigma, col, col);
     return r;
   }
@@ -208,6 +217,7 @@ EigenResult solve_dense(const SparseMat& K, const SparseMat& M, const EigenOptio
   S = 0.5 * (S + S.transpose()).eval();
   Eigen::SelfAdjointEigenSolver<MatX> es(S);
   if (es.info() != Eigen::Success) {
+    r.status = Status::not_converged;
     r.message = "dense symmetric eigensolver did not converge";
     return r;
   }
@@ -276,44 +286,21 @@ VecX random_start(Eigen::Index n, unsigned seed) {
   return v;
 }
 
-EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
-                         CholmodFactor& factor) {
-  EigenResult r;
-  r.dense = false;
-  const Eigen::Index n = K.rows();
-  const double sigma = o.shift;
-  if (factor.kind() != CholmodFactor::Kind::llt) {
-    r.message = "the shift-invert eigensolver needs a CholmodFactor of Kind::llt";
-    return r;
-  }
-  // Upper triangle of K - sigma M on the union of K's and M's stored patterns (kept even when
-  // sigma = 0 or values cancel), so the symbolic analysis of `factor` stays valid across calls.
-  const SparseMat A = (K - sigma * M).triangularView<Eigen::Upper>();
-  if (!factor.compute(A)) {
-    r.message = not_pd_message(sigma, factor.failed_column(), factor.failed_dof());
-    return r;
-  }
-
+/// A single-vector Lanczos process sees one direction per eigenspace of S (exactly so in exact
+/// arithmetic): copies of a repeated eigenvalue (symmetric structures) appear only through
+/// round-off and can be missed while everything "converges". Check: Lanczos on S deflated by
+/// the pairs found; an eigenvalue of the deflated operator above the smallest wanted nu is a
+/// missed mode. Merge (keeping the o.modes largest nu, descending) and repeat until none is
+/// found; counts the passes and recovered modes in r.
+void recover_missing_modes(const ShiftInvertOp& op, const EigenOptions& o, std::vector<double>& nu,
+                           std::vector<VecX>& Y, EigenResult& r) {
   const int k = o.modes;
-  int ncv = o.ncv > 0 ? o.ncv : std::max(2 * k + 1, k + 20);
-  ncv = std::min<int>(ncv, static_cast<int>(n));
-
-  ShiftInvertOp op(factor, M);
-  std::vector<double> nu;
-  std::vector<VecX> Y;
-  bool converged = lanczos_pass(op, k, ncv, o, random_start(n, 1), nu, Y, r.iterations);
-
-  // A single-vector Lanczos process sees one direction per eigenspace of S (exactly so in exact
-  // arithmetic): copies of a repeated eigenvalue (symmetric structures) appear only through
-  // round-off and can be missed while everything "converges". Check: Lanczos on S deflated by
-  // the pairs found; an eigenvalue of the deflated operator above the smallest wanted nu is a
-  // missed mode. Merge and repeat until none is found.
+  const Eigen::Index n = op.rows();
   const double nu_floor =
       100.0 * std::numeric_limits<double>::epsilon() * (nu.empty() ? 0.0 : std::abs(nu.front()));
   const int max_passes = 2 * k + 2;
-  while (converged && o.check_missing_modes && static_cast<int>(nu.size()) == k &&
-         nu.back() > nu_floor && static_cast<Eigen::Index>(Y.size()) + 2 <= n &&
-         r.deflation_passes < max_passes) {
+  while (static_cast<int>(nu.size()) == k && nu.back() > nu_floor &&
+         static_cast<Eigen::Index>(Y.size()) + 2 <= n && r.deflation_passes < max_passes) {
     MatX Q(n, static_cast<Eigen::Index>(Y.size()));
     for (std::size_t i = 0; i < Y.size(); ++i) Q.col(static_cast<Eigen::Index>(i)) = Y[i];
     // One eigenvalue per pass (each pass finds the largest one left; a multiplicity m missed
@@ -345,6 +332,38 @@ EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOpti
     nu.resize(static_cast<std::size_t>(k));  // the k largest nu = the k lowest lambda
     Y.resize(static_cast<std::size_t>(k));
   }
+}
+
+EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
+                         CholmodFactor& factor) {
+  EigenResult r;
+  r.dense = false;
+  const Eigen::Index n = K.rows();
+  const double sigma = o.shift;
+  if (factor.kind() != CholmodFactor::Kind::llt) {
+    r.status = Status::invalid_input;
+    r.message = "the shift-invert eigensolver needs a CholmodFactor of Kind::llt";
+    return r;
+  }
+  // Upper triangle of K - sigma M on the union of K's and M's stored patterns (kept even when
+  // sigma = 0 or values cancel), so the symbolic analysis of `factor` stays valid across calls.
+  const SparseMat A = (K - sigma * M).triangularView<Eigen::Upper>();
+  if (!factor.compute(A)) {
+    r.status = Status::not_positive_definite;
+    r.message = not_pd_message(sigma, factor.failed_column(), factor.failed_dof());
+    return r;
+  }
+
+  const int k = o.modes;
+  int ncv = o.ncv > 0 ? o.ncv : std::max(2 * k + 1, k + 20);
+  ncv = std::min<int>(ncv, static_cast<int>(n));
+
+  ShiftInvertOp op(factor, M);
+  std::vector<double> nu;
+  std::vector<VecX> Y;
+  bool converged = lanczos_pass(op, k, ncv, o, random_start(n, 1), nu, Y, r.iterations);
+
+  if (converged && o.check_missing_modes) recover_missing_modes(op, o, nu, Y, r);
   r.operator_solves = op.applications();
 
   VecX nuv(static_cast<Eigen::Index>(nu.size()));
@@ -359,7 +378,7 @@ EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOpti
     s << "Lanczos did not converge: " << nu.size() << " of " << k << " eigenpairs after "
       << r.iterations << " restarts (tolerance " << o.tolerance << ", ncv " << ncv << ")";
     if (!r.message.empty()) s << "; " << r.message;
-    r.ok = false;
+    r.status = Status::not_converged;
     r.message = s.str();
   }
   return r;
@@ -377,17 +396,20 @@ EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
                                    const EigenOptions& options, CholmodFactor& factor) {
   EigenResult r;
-  r.message = detail::validate(K, M, options);
-  if (!r.message.empty()) return r;
+  if (!detail::validate(K, M, options, r)) return r;
   const Eigen::Index n = K.rows();
+  // Spectra's Lanczos finds at most n - 1 eigenpairs: all n are the dense path's, whatever
+  // force_sparse says.
+  const bool all_modes = options.modes >= n;
   const bool dense =
-      !options.force_sparse && (options.force_dense || n <= options.dense_threshold ||
-                                2 * static_cast<Eigen::Index>(options.modes) > n);
+      all_modes || (!options.force_sparse && (options.force_dense || n <= options.dense_threshold ||
+                                              2 * static_cast<Eigen::Index>(options.modes) > n));
   try {
     return dense ? detail::solve_dense(K, M, options) : detail::solve_sparse(K, M, options, factor);
   } catch (const std::exception& e) {  // CHOLMOD or Spectra failures: a status, not a throw
     r = EigenResult();
     r.dense = dense;
+    r.status = Status::failed;
     r.message = std::string("eigensolver failed: ") + e.what();
     return r;
   }

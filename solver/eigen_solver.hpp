@@ -9,17 +9,19 @@
 /// eigenvalues are nu = 1/(lambda - sigma) and phi = P' L^{-T} y. Dense path: the same
 /// transformation with Eigen's LLT and SelfAdjointEigenSolver (all eigenpairs).
 #include <pkmfe/elements/types.hpp>
+#include <pkmfe/solver/status.hpp>
 #include <string>
 
 namespace pkmfe {
 
 struct EigenOptions {
-  int modes = 10;             ///< number of lowest eigenpairs wanted
-  double shift = -1.0;        ///< sigma, rad^2/s^2; must be < lowest eigenvalue (negative is safe)
-  int ncv = 0;                ///< Lanczos basis size; 0 = max(2 modes + 1, modes + 20), <= n
+  int modes = 10;       ///< number of lowest eigenpairs wanted, 1 <= modes <= n (n: dense path)
+  double shift = -1.0;  ///< sigma, rad^2/s^2; must be < lowest eigenvalue (negative is safe)
+  int ncv = 0;          ///< Lanczos basis size; 0 = max(2 modes + 1, modes + 20), <= n
   int max_iterations = 1000;  ///< restarts of the Lanczos process
   double tolerance = 1e-10;   ///< Spectra's relative convergence tolerance
-  /// Dense path when n <= dense_threshold, or when 2 modes > n (unless force_sparse).
+  /// Dense path when n <= dense_threshold, or when 2 modes > n (unless force_sparse), and
+  /// always when modes = n (Spectra's Lanczos needs modes < n; force_sparse cannot change that).
   /// Measured crossover (cantilevers, 10 modes): dense 0.05 / 0.29 / 1.3 / 5.2 ms against sparse
   /// 0.14 / 0.24 / 0.38 / 0.68 ms at n = 30 / 60 / 102 / 180.
   int dense_threshold = 64;
@@ -33,10 +35,15 @@ struct EigenOptions {
 };
 
 struct EigenResult {
-  bool ok = false;
+  /// ok; invalid_input (sizes, modes, options, a factor of the wrong kind, or more modes than M
+  /// has massive directions); non_finite (an entry of K or M); not_positive_definite
+  /// (K - sigma M); not_converged (Lanczos or the dense eigensolver); failed (CHOLMOD or
+  /// Spectra threw); not_run.
+  Status status = Status::not_run;
   std::string message;  ///< empty when ok, else why not
-  VecX eigenvalues;     ///< lambda = omega^2, ascending, rad^2/s^2
-  MatX eigenvectors;    ///< n x k, mass-normalised: phi' M phi = I
+  bool ok() const { return status == Status::ok; }
+  VecX eigenvalues;   ///< lambda = omega^2, ascending, rad^2/s^2
+  MatX eigenvectors;  ///< n x k, mass-normalised: phi' M phi = I
   /// Per mode: ||K phi - lambda M phi|| / (||A phi|| + |lambda - sigma| ||M phi||), with
   /// A = K - sigma M: the relative residual of the shifted pencil that is solved. Equal to
   /// ||K phi - lambda M phi|| / (||K phi|| + |lambda| ||M phi||) up to O(|sigma| / lambda), and,
@@ -51,8 +58,8 @@ struct EigenResult {
 
 /// Computes the `modes` lowest eigenpairs. K and M are n x n symmetric (full storage, or upper
 /// triangle only: only the upper triangles are read). Never throws for numerical failure or
-/// invalid input: returns ok = false with a message (sizes, modes, non-finite entries; K - sigma
-/// M not positive definite, with the failed column; Lanczos not converged; fewer finite
+/// invalid input: returns a status other than ok with a message (sizes, modes, non-finite entries;
+/// K - sigma M not positive definite, with the failed column; Lanczos not converged; fewer finite
 /// eigenvalues than modes because M has too few massive directions). Massless directions have
 /// infinite eigenvalues (nu = 0) and are never among the returned modes.
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,

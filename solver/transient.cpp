@@ -712,7 +712,7 @@ bool reduced_modes(System& system, const SparseMat& K, const SparseMat& M, int k
     EigenOptions eo;
     eo.modes = k;
     const EigenResult er = solve_generalized_eigs(K, M, eo, system.shifted_factor());
-    if (!er.ok) {
+    if (!er.ok()) {
       message = "transient: modes: " + er.message;
       return false;
     }

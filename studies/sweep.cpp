@@ -83,7 +83,7 @@ struct Worker {
   /// Cartesian stiffness and natural frequencies on the refilled system.
   void analyse(SweepPoint& pt) {
     const CartesianStiffnessResult ks = cartesian_stiffness(*system, DofOwner::body(platform));
-    if (ks.ok) {
+    if (ks.ok()) {
       const Mat3 Ktt = 0.5 * (ks.K.topLeftCorner<3, 3>() + ks.K.topLeftCorner<3, 3>().transpose());
       Eigen::SelfAdjointEigenSolver<Mat3> es(Ktt, Eigen::EigenvaluesOnly);
       pt.kmin = es.eigenvalues()(0);
@@ -96,7 +96,7 @@ struct Worker {
     EigenOptions eo;
     eo.modes = options.modes;
     const ModalResult mr = solve_modal(*system, eo);
-    if (mr.ok) {
+    if (mr.ok()) {
       pt.frequencies_hz = mr.frequencies_hz;
       pt.ok = true;
     } else if (pt.singular) {

@@ -301,7 +301,7 @@ TrajectoryResponseResult solve_trajectory_response(const Family& family,
     lc.name = "gravity";
     lc.gravity = o.gravity;
     const StaticResult st = solve_static(sys, lc);
-    if (!st.ok) {
+    if (!st.ok()) {
       res.message = "trajectory response: static deflection at the end pose: " + st.message;
       return res;
     }

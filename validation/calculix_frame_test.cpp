@@ -109,7 +109,7 @@ TEST(CalculixFrame, TwoStoreyFrameFrequencies) {
     EigenOptions eo;
     eo.modes = kModes;
     const ModalResult r = solve_modal(sys, eo);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     ASSERT_EQ(r.frequencies_hz.size(), kModes);
     const bool timo = theory == BeamTheory::timoshenko;
     for (int k = 0; k < kModes; ++k) {

@@ -99,8 +99,8 @@ VecX pkmfe_frequencies(const Model& m, BeamTheory theory, int modes) {
   EigenOptions eo;
   eo.modes = modes;
   const ModalResult r = solve_modal(sys, eo);
-  EXPECT_TRUE(r.ok) << r.message;
-  return r.ok ? r.frequencies_hz : VecX::Zero(modes);
+  EXPECT_TRUE(r.ok()) << r.message;
+  return r.ok() ? r.frequencies_hz : VecX::Zero(modes);
 }
 
 TEST(CalculixPkm, TwoBeamHingeFrequencies) {
@@ -269,7 +269,7 @@ TEST(CalculixPkm, DISABLED_CcxMeshStudy) {
     eo.modes = 10;
     const ModalResult res = solve_modal(sys, eo);
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ASSERT_TRUE(res.ok) << res.message;
+    ASSERT_TRUE(res.ok()) << res.message;
     std::printf("\n  pkmfe from scratch %.4f s:", t);
     for (int k = 0; k < res.frequencies_hz.size(); ++k) std::printf(" %.3f", res.frequencies_hz(k));
     std::printf("\n");

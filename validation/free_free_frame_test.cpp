@@ -102,7 +102,7 @@ void run_free_frame(MassModel mass, bool dense) {
   eo.force_dense = dense;
   eo.force_sparse = !dense;
   const ModalResult r = solve_modal(sys, eo);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.frequencies_hz.size(), 12);
   const double f7 = r.frequencies_hz(6);
   EXPECT_GT(f7, 0.0);

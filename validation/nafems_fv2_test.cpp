@@ -79,7 +79,7 @@ void run_fv2(int per_arm, MassModel mass, bool dense, bool assert_tolerance) {
   eo.force_dense = dense;
   eo.force_sparse = !dense;
   const ModalResult r = solve_modal(sys, eo);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.frequencies_hz.size(), 16);
   EXPECT_EQ(r.dense, dense);
 

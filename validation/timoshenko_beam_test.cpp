@@ -103,7 +103,7 @@ ModalResult solve(BeamTheory theory, bool dense) {
 TEST(TimoshenkoBeam, HingedHingedStockyBeam) {
   for (bool dense : {false, true}) {
     const ModalResult r = solve(BeamTheory::timoshenko, dense);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     ASSERT_EQ(r.frequencies_hz.size(), kModes);
     for (int n = 1; n <= kModes; ++n) {
       ReportRow row;
@@ -124,7 +124,7 @@ TEST(TimoshenkoBeam, HingedHingedStockyBeam) {
 // does see the shear flexibility.
 TEST(TimoshenkoBeam, HingedHingedRayleighLimit) {
   const ModalResult r = solve(BeamTheory::euler_bernoulli, false);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.frequencies_hz.size(), kModes);
   for (int n = 1; n <= kModes; ++n) {
     ReportRow row;

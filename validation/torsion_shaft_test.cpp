@@ -57,7 +57,7 @@ double shaft_hz(int n, double Jt, double Ip) {
 /// from the torsion constant J, inertia from the polar moment Iy + Iz), within 0.1%.
 void check_shaft(const Section& s, const std::string& case_name) {
   const ModalResult r = solve_shaft(s);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   ASSERT_EQ(r.frequencies_hz.size(), kModes);
   for (int n = 1; n <= kModes; ++n) {
     ReportRow row;

@@ -52,7 +52,7 @@ int main() {
         const double ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count();
-        if (!st.ok || !md.ok) {
+        if (!st.ok() || !md.ok()) {
           std::printf("| failed: %s %s |\n", st.message.c_str(), md.message.c_str());
           return 1;
         }

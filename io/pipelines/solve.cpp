@@ -139,11 +139,12 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
 
   const bool run_modal = a.run_modal || options.modes > 0;
   const int modes = options.modes > 0 ? options.modes : a.modes;
-  if (run_modal && modes >= sys.reduced_dofs()) {
+  if (run_modal && modes > sys.reduced_dofs()) {
     const std::string where = options.modes > 0 ? file.source + ": --modes" : a.modes_where;
-    throw InputError(
-        where + ": " + std::to_string(modes) + " modes requested but the model has only " +
-        std::to_string(sys.reduced_dofs()) + " independent dofs (modes must be less than that)");
+    throw InputError(where + ": " + std::to_string(modes) +
+                     " modes requested but the model has only " +
+                     std::to_string(sys.reduced_dofs()) +
+                     " independent dofs (modes must be at most the number of independent dofs)");
   }
   if (mob.mobility > 0 && (a.run_static || a.run_cartesian))
     throw NumericalError(file.source + ": the model is a mechanism, " + mob.summary() +
@@ -158,7 +159,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
         throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
       const LoadCase& lc = model.load_cases()[*idx];
       const StaticResult r = solve_static(sys, lc);
-      if (!r.ok)
+      if (!r.ok())
         throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
       StaticCaseReport c;
       c.name = name;
@@ -198,7 +199,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
     eo.modes = modes;
     if (a.has_shift) eo.shift = a.shift;
     const ModalResult mr = solve_modal(sys, eo);
-    if (!mr.ok) throw NumericalError(file.source + ": modal analysis: " + mr.message);
+    if (!mr.ok()) throw NumericalError(file.source + ": modal analysis: " + mr.message);
     ModalReport m;
     m.dense = mr.dense;
     for (int k = 0; k < mr.frequencies_hz.size(); ++k) {
@@ -224,7 +225,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   if (a.run_cartesian) {
     t = Clock::now();
     const CartesianStiffnessResult cr = cartesian_stiffness(sys, a.cartesian_owner);
-    if (!cr.ok) throw NumericalError(a.cartesian_where + ": " + cr.message);
+    if (!cr.ok()) throw NumericalError(a.cartesian_where + ": " + cr.message);
     CartesianReport c;
     c.target = a.cartesian_target;
     c.body = a.cartesian_owner.kind == DofOwner::Kind::body;

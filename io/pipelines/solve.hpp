@@ -181,7 +181,7 @@ ModelSummary summarize(const ModelFile& file, const System& system, const Mobili
 ModelSummary inspect_model(const ModelFile& file);
 
 /// Runs the analyses of the file. Throws InputError for bad settings found only now (modal
-/// modes >= the dof count, with the file:line of the key), NumericalError for numerical
+/// modes > the dof count, with the file:line of the key), NumericalError for numerical
 /// failures: a mechanism (mobility > 0) when a static or Cartesian stiffness analysis is asked
 /// for (naming the free directions), a failed factorisation, an eigensolver that did not
 /// converge. A modal analysis alone is allowed on a mechanism (its zero modes are reported).

@@ -186,7 +186,7 @@ TEST(Schonflies, HomePoseStaticsModesAndCartesianStiffness) {
   EXPECT_EQ(sys.constraints().redundant, 0);
   const int plat = f.platform_body(m);
   const StaticResult r = solve_static(sys, m.load_cases()[*m.find_load_case("fx_1000N")]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const Vec6 u = r.displacement(sys, DofOwner::body(plat));
   EXPECT_TRUE(u.allFinite());
   EXPECT_GT(u(0) * 1000.0, 0.0);
@@ -196,10 +196,10 @@ TEST(Schonflies, HomePoseStaticsModesAndCartesianStiffness) {
   EigenOptions eo;
   eo.modes = 10;
   const ModalResult modal = solve_modal(sys, eo);
-  ASSERT_TRUE(modal.ok) << modal.message;
+  ASSERT_TRUE(modal.ok()) << modal.message;
   EXPECT_GT(modal.frequencies_hz(0), 0.5);
   const CartesianStiffnessResult cs = cartesian_stiffness(sys, DofOwner::body(plat));
-  ASSERT_TRUE(cs.ok) << cs.message;
+  ASSERT_TRUE(cs.ok()) << cs.message;
   Eigen::SelfAdjointEigenSolver<Mat6> es(0.5 * (cs.K + cs.K.transpose()));
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
 }

@@ -148,7 +148,7 @@ TEST(Stewart, HomePoseStaticsModesAndCartesianStiffness) {
   const int plat = f.platform_body(m);
   const LoadCase& lc = m.load_cases()[*m.find_load_case("fx_1000N")];
   const StaticResult r = solve_static(sys, lc);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const Vec6 u = r.displacement(sys, DofOwner::body(plat));
   EXPECT_TRUE(u.allFinite());
   EXPECT_GT(u.head<3>().dot(Vec3(1000, 0, 0)), 0.0);
@@ -156,11 +156,11 @@ TEST(Stewart, HomePoseStaticsModesAndCartesianStiffness) {
   EigenOptions eo;
   eo.modes = 10;
   const ModalResult modal = solve_modal(sys, eo);
-  ASSERT_TRUE(modal.ok) << modal.message;
+  ASSERT_TRUE(modal.ok()) << modal.message;
   EXPECT_GT(modal.frequencies_hz(0), 1.0);
   for (int k = 1; k < 10; ++k) EXPECT_GE(modal.frequencies_hz(k), modal.frequencies_hz(k - 1));
   const CartesianStiffnessResult cs = cartesian_stiffness(sys, DofOwner::body(plat));
-  ASSERT_TRUE(cs.ok) << cs.message;
+  ASSERT_TRUE(cs.ok()) << cs.message;
   Eigen::SelfAdjointEigenSolver<Mat6> es(0.5 * (cs.K + cs.K.transpose()));
   EXPECT_GT(es.eigenvalues().minCoeff(), 0.0);
   // Compliance from the Cartesian result reproduces the static displacement.

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <pkmfe/solver/cholmod_factor.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <random>
@@ -138,7 +139,7 @@ TEST_P(EigenPaths, FixedFreeChain) {
   EigenOptions o = options(modes, dense);
   o.shift = -10.0;
   const EigenResult r = solve_generalized_eigs(K, M, o);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_EQ(r.dense, dense);
   VecX want(modes);
   for (int j = 1; j <= modes; ++j) want(j - 1) = fixed_free_lambda(j, n, k, m);
@@ -165,7 +166,7 @@ TEST_P(EigenPaths, RepeatedEigenvaluesOfTwoIdenticalChains) {
   K *= k;
   M *= m;
   const EigenResult r = solve_generalized_eigs(K, M, options(modes, dense));
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   VecX want(modes);
   for (int j = 0; j < modes; ++j) want(j) = fixed_free_lambda(j / 2 + 1, nc, k, m);
   expect_relative(r.eigenvalues, want, 1e-9, "double eigenvalues");
@@ -194,7 +195,7 @@ TEST(EigenSolver, RepeatedEigenvaluesMissedByOneLanczosPassAreRecovered) {
   EigenOptions o = options(modes, false);
   o.shift = -1e-3;
   const EigenResult r = solve_generalized_eigs(K, M, o);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   VecX want(modes);
   for (int j = 0; j < modes; ++j) want(j) = fixed_free_lambda(j / 2 + 1, nc, 1.0, 1.0);
   expect_relative(r.eigenvalues, want, 1e-9, "recovered copies");
@@ -206,7 +207,7 @@ TEST(EigenSolver, RepeatedEigenvaluesMissedByOneLanczosPassAreRecovered) {
   EigenOptions plain = o;
   plain.check_missing_modes = false;
   const EigenResult p = solve_generalized_eigs(K, M, plain);
-  ASSERT_TRUE(p.ok) << p.message;
+  ASSERT_TRUE(p.ok()) << p.message;
   EXPECT_EQ(p.deflation_passes, 0);
   bool plain_right = true;
   for (int j = 0; j < modes; ++j)
@@ -252,7 +253,7 @@ TEST_P(EigenPaths, SemiDefiniteMassMatchesStaticCondensation) {
   const VecX ref = dense_reference(Kc, MatX(mm.asDiagonal())).head(modes);
 
   const EigenResult r = solve_generalized_eigs(K, M, options(modes, dense));
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   expect_relative(r.eigenvalues, ref, 1e-9, "condensed reference");
   expect_mass_normalised(r, M, 1e-9, 1e-8, "semi-definite M");
   // The massless dofs of each mode are the static response to the massive ones.
@@ -277,14 +278,14 @@ TEST_P(EigenPaths, MoreModesThanMassiveDofsIsReported) {
   EigenOptions o = options(5, dense);
   o.dense_threshold = 0;
   const EigenResult r = solve_generalized_eigs(assemble(n, t), diagonal(mass), o);
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
   EXPECT_NE(r.message.find("finite"), std::string::npos) << r.message;
   EXPECT_LE(r.eigenvalues.size(), 3);
   for (int i = 0; i < r.eigenvalues.size(); ++i) EXPECT_TRUE(std::isfinite(r.eigenvalues(i)));
   // Asking for the three finite ones works.
   o.modes = 3;
   const EigenResult r3 = solve_generalized_eigs(assemble(n, t), diagonal(mass), o);
-  ASSERT_TRUE(r3.ok) << r3.message;
+  ASSERT_TRUE(r3.ok()) << r3.message;
   expect_mass_normalised(r3, diagonal(mass), 1e-9, 1e-8, "three massive dofs");
 }
 
@@ -299,7 +300,7 @@ TEST_P(EigenPaths, FreeFreeChainHasAZeroEigenvalue) {
   EigenOptions o = options(modes, dense);
   o.shift = -1.0;
   const EigenResult r = solve_generalized_eigs(K, M, o);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double l2 = free_free_lambda(2, n, k, m);
   EXPECT_LT(std::abs(r.eigenvalues(0)), 1e-8 * l2);
   VecX want(modes - 1);
@@ -341,8 +342,8 @@ TEST(EigenSolver, SparseAndDensePathsAgreeOnALattice) {
   lattice(8, 7, 6, 21, K, M);  // 336 dofs
   const EigenResult rs = solve_generalized_eigs(K, M, options(12, false));
   const EigenResult rd = solve_generalized_eigs(K, M, options(12, true));
-  ASSERT_TRUE(rs.ok) << rs.message;
-  ASSERT_TRUE(rd.ok) << rd.message;
+  ASSERT_TRUE(rs.ok()) << rs.message;
+  ASSERT_TRUE(rd.ok()) << rd.message;
   expect_relative(rs.eigenvalues, rd.eigenvalues, 1e-9, "sparse vs dense");
   expect_mass_normalised(rs, M, 1e-9, 1e-8, "sparse");
   expect_mass_normalised(rd, M, 1e-9, 1e-8, "dense");
@@ -356,7 +357,7 @@ TEST(EigenSolver, SparseAndDensePathsAgreeOnALattice) {
   o.modes = 200;
   const EigenResult many = solve_generalized_eigs(K, M, o);
   EXPECT_TRUE(many.dense);
-  EXPECT_TRUE(many.ok) << many.message;
+  EXPECT_TRUE(many.ok()) << many.message;
 }
 
 TEST(EigenSolver, ReusedFactorGivesScaledEigenvaluesForScaledK) {
@@ -365,11 +366,11 @@ TEST(EigenSolver, ReusedFactorGivesScaledEigenvaluesForScaledK) {
   EigenOptions o = options(6, false);
   CholmodFactor factor(CholmodFactor::Kind::llt);
   const EigenResult r1 = solve_generalized_eigs(K, M, o, factor);
-  ASSERT_TRUE(r1.ok) << r1.message;
+  ASSERT_TRUE(r1.ok()) << r1.message;
   const double s = 3.7;
   const SparseMat K2 = s * K;
   const EigenResult r2 = solve_generalized_eigs(K2, M, o, factor);
-  ASSERT_TRUE(r2.ok) << r2.message;
+  ASSERT_TRUE(r2.ok()) << r2.message;
   expect_relative(r2.eigenvalues, s * r1.eigenvalues, 1e-9, "scaled K");
   EXPECT_EQ(factor.analysis_count(), 1);  // symbolic analysis reused
   // Same mode shapes (mass normalisation does not depend on K).
@@ -384,11 +385,11 @@ TEST(EigenSolver, InvalidInputIsReported) {
   const SparseMat K = assemble(n, t);
   const SparseMat M = diagonal(VecX::Constant(n, 1.0));
   auto fails = [](const EigenResult& r, const std::string& needle) {
-    EXPECT_FALSE(r.ok);
+    EXPECT_FALSE(r.ok());
     EXPECT_NE(r.message.find(needle), std::string::npos) << r.message;
   };
   EigenOptions o;
-  o.modes = n;
+  o.modes = n + 1;
   fails(solve_generalized_eigs(K, M, o), "modes");
   o.modes = 0;
   fails(solve_generalized_eigs(K, M, o), "modes");
@@ -457,12 +458,90 @@ TEST(EigenSolver, DirichletLaplacianOnA141x141Grid) {
   o.modes = modes;
   o.shift = -1.0;
   const EigenResult r = solve_generalized_eigs(K, M, o);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_FALSE(r.dense);
   expect_relative(r.eigenvalues, want, 1e-8, "Laplacian");
   expect_mass_normalised(r, M, 1e-9, 1e-8, "Laplacian");
   RecordProperty("operator_solves", r.operator_solves);
   RecordProperty("iterations", r.iterations);
+}
+
+// All n eigenpairs: the dense path, chosen even when the sparse one is forced (Lanczos finds
+// at most n - 1), equal to Eigen's generalized solver; n + 1 is invalid input.
+TEST(EigenSolver, AllEigenpairsComeFromTheDensePath) {
+  const int n = 12;
+  const double k = 7.0, m = 0.4;
+  Triplets t;
+  add_chain(t, 0, n, k, true);
+  const SparseMat K = assemble(n, t);
+  const SparseMat M = diagonal(VecX::Constant(n, m));
+  const VecX ref = dense_reference(dense_sym(K), dense_sym(M));
+  for (bool dense : {false, true}) {
+    const EigenResult r = solve_generalized_eigs(K, M, options(n, dense));
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.status, Status::ok);
+    EXPECT_TRUE(r.dense);
+    expect_relative(r.eigenvalues, ref, 1e-10, "all modes");
+    expect_mass_normalised(r, M, 1e-10, 1e-10, "all modes");
+  }
+  // n - 1 still goes through Lanczos when forced.
+  const EigenResult sparse = solve_generalized_eigs(K, M, options(n - 1, false));
+  ASSERT_TRUE(sparse.ok()) << sparse.message;
+  EXPECT_FALSE(sparse.dense);
+  expect_relative(sparse.eigenvalues, ref.head(n - 1), 1e-9, "n - 1 modes");
+  const EigenResult over = solve_generalized_eigs(K, M, options(n + 1, true));
+  EXPECT_EQ(over.status, Status::invalid_input);
+  EXPECT_NE(over.message.find("modes = 13"), std::string::npos) << over.message;
+  // A single dof is a problem too.
+  const EigenResult one = solve_generalized_eigs(
+      diagonal(VecX::Constant(1, 4.0)), diagonal(VecX::Constant(1, 1.0)), options(1, true));
+  ASSERT_TRUE(one.ok()) << one.message;
+  EXPECT_NEAR(one.eigenvalues(0), 4.0, 1e-12);
+}
+
+TEST(EigenSolver, StatusOfEachFailureKind) {
+  const int n = 20;
+  Triplets t;
+  add_chain(t, 0, n, 50.0, true);
+  const SparseMat K = assemble(n, t);
+  const SparseMat M = diagonal(VecX::Constant(n, 1.0));
+  EXPECT_EQ(EigenResult().status, Status::not_run);
+  EXPECT_EQ(solve_generalized_eigs(K, M, options(3, true)).status, Status::ok);
+  EigenOptions o = options(0, true);
+  EXPECT_EQ(solve_generalized_eigs(K, M, o).status, Status::invalid_input);
+  SparseMat Kbad = K;
+  Kbad.coeffRef(3, 3) = std::nan("");
+  EXPECT_EQ(solve_generalized_eigs(Kbad, M, options(3, true)).status, Status::non_finite);
+  SparseMat Mbad = M;
+  Mbad.coeffRef(2, 2) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(solve_generalized_eigs(K, Mbad, options(3, false)).status, Status::non_finite);
+  CholmodFactor ldlt(CholmodFactor::Kind::ldlt);
+  EXPECT_EQ(solve_generalized_eigs(K, M, options(3, false), ldlt).status, Status::invalid_input);
+  const double l1 = fixed_free_lambda(1, n, 50.0, 1.0), l2 = fixed_free_lambda(2, n, 50.0, 1.0);
+  for (bool dense : {false, true}) {
+    EigenOptions s = options(3, dense);
+    s.shift = 0.5 * (l1 + l2);
+    EXPECT_EQ(solve_generalized_eigs(K, M, s).status, Status::not_positive_definite);
+    // Fewer massive directions than modes.
+    VecX mass = VecX::Zero(n);
+    mass(4) = 1.0;
+    mass(11) = 2.0;
+    EXPECT_EQ(solve_generalized_eigs(K, diagonal(mass), options(4, dense)).status,
+              Status::invalid_input);
+  }
+}
+
+// One restart with a minimal Lanczos basis cannot converge on a 336-dof lattice.
+TEST(EigenSolver, LanczosThatDoesNotConvergeIsNotConverged) {
+  SparseMat K, M;
+  lattice(8, 7, 6, 21, K, M);
+  EigenOptions o = options(12, false);
+  o.max_iterations = 1;
+  o.ncv = 13;
+  o.tolerance = 1e-14;
+  const EigenResult r = solve_generalized_eigs(K, M, o);
+  EXPECT_EQ(r.status, Status::not_converged) << r.message;
+  EXPECT_NE(r.message.find("did not converge"), std::string::npos) << r.message;
 }
 
 }  // namespace

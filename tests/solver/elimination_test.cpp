@@ -26,7 +26,7 @@ TEST(Elimination, EqualsLagrangeMultiplierSolveOnRandomClosedLoops) {
     ++tested;
     EXPECT_EQ(sys.constraints().redundant, 3) << "seed " << seed;
     const StaticResult r = solve_static(sys, m.load_cases()[0]);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     // Saddle point [K C'; C 0] [x; l] = [f; 0] over the full unknowns, all rows (the redundant
     // ones make it singular but consistent: minimum-norm solution, x unique).
     const auto& rows = sys.internals().rows;
@@ -76,7 +76,7 @@ TEST(Elimination, RefillAtANewPoseEqualsAFreshBuild) {
     EigenOptions eo;
     eo.modes = 6;
     const ModalResult f0 = solve_modal(sys, eo);
-    ASSERT_TRUE(f0.ok) << f0.message;
+    ASSERT_TRUE(f0.ok()) << f0.message;
     Model moved = m;
     // Beams keep their default orientation reference (global Z), which does not rotate with
     // the model: use a rotation about Z so that the sections rotate with it.
@@ -89,7 +89,7 @@ TEST(Elimination, RefillAtANewPoseEqualsAFreshBuild) {
     EXPECT_LT((MatX(sys.M()) - MatX(fresh.M())).norm(), 1e-9 * MatX(fresh.M()).norm());
     EXPECT_LT((MatX(sys.T()) - MatX(fresh.T())).norm(), 1e-9 * MatX(fresh.T()).norm());
     const ModalResult f1 = solve_modal(sys, eo);
-    ASSERT_TRUE(f1.ok);
+    ASSERT_TRUE(f1.ok());
     for (int k = 0; k < 6; ++k)
       EXPECT_NEAR(f1.frequencies_hz(k), f0.frequencies_hz(k), 1e-7 * f0.frequencies_hz(k));
     return;

@@ -47,7 +47,7 @@ TEST(Mobility, PendulumOnASphericalJointIsNamed) {
   EXPECT_EQ(mob.mobility, 3);
   EXPECT_NE(mob.summary().find("joint ball"), std::string::npos) << mob.summary();
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
   EXPECT_NE(r.message.find("mechanism"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("joint ball"), std::string::npos) << r.message;
 }
@@ -131,7 +131,7 @@ TEST(Mobility, LockingOneRevoluteOfTheFlexibleParallelogram) {
   System sys(m);
   EXPECT_EQ(analyse_mobility(sys).mobility, 0);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_GT(r.displacement(sys, DofOwner::node(*m.find_node("k2")))(0), 0.0);
 }
 

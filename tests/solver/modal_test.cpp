@@ -1,6 +1,7 @@
 /// Natural frequencies through Model -> System -> solve_modal against closed forms.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <pkmfe/solver/analysis.hpp>
@@ -50,7 +51,7 @@ TEST(Modal, CantileverBendingFrequencies) {
       eo.force_dense = dense;
       eo.force_sparse = !dense;
       const ModalResult r = solve_modal(sys, eo);
-      ASSERT_TRUE(r.ok) << r.message;
+      ASSERT_TRUE(r.ok()) << r.message;
       EXPECT_EQ(r.dense, dense);
       EXPECT_LT(r.residuals.maxCoeff(), mass == MassModel::lumped ? 1e-6 : 1e-8);
       // Bending modes picked by their shape (transverse motion dominant), so that the test
@@ -89,7 +90,7 @@ TEST(Modal, SimplySupportedBeam) {
   EigenOptions eo;
   eo.modes = 4;
   const ModalResult r = solve_modal(sys, eo);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double EI = steel().E * s.Iy, rhoA = steel().rho * s.A;
   for (int k = 0; k < 4; ++k)
     EXPECT_LT(rel(r.frequencies_hz(k), bending_hz((k / 2 + 1) * kPi, L, EI, rhoA)), 5e-4);
@@ -109,7 +110,7 @@ TEST(Modal, FreeFreeBeamHasSixRigidModes) {
   EigenOptions eo;
   eo.modes = 10;
   const ModalResult r = solve_modal(sys, eo);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double EI = steel().E * s.Iy, rhoA = steel().rho * s.A;
   const double f1 = bending_hz(4.730041, L, EI, rhoA);
   for (int k = 0; k < 6; ++k) EXPECT_LT(r.frequencies_hz(k), 1e-4 * f1);
@@ -130,7 +131,7 @@ TEST(Modal, LumpedTranslationalMassConvergesToTheSameLimit) {
   EigenOptions eo;
   eo.modes = 2;
   const ModalResult r = solve_modal(sys, eo);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double f1 = bending_hz(1.875104, L, steel().E * s.Iy, steel().rho * s.A);
   EXPECT_LT(rel(r.frequencies_hz(0), f1), 5e-4);
 }
@@ -168,7 +169,7 @@ TEST(Modal, RigidBodyOnSprings) {
   eo.modes = 1;
   eo.force_dense = true;
   ModalResult r = solve_modal(sys, eo);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   // Closed form: det(K - w^2 M) = 0 with uz(x) = uz - x ry.
   const double K11 = k1 + k2, K12 = -(k2 * b - k1 * a), K22 = k1 * a * a + k2 * b * b;
   const double A = mass * Iyy, B = -(K11 * Iyy + K22 * mass), C = K11 * K22 - K12 * K12;
@@ -210,6 +211,63 @@ TEST(Modal, MassMatrixCarriesEveryMass) {
   for (int i = 0; i < sys.full_dofs(); ++i)
     if (sys.dof_info(i).kind != DofInfo::Kind::joint && sys.dof_info(i).local == 1) r(i) = 1.0;
   EXPECT_LT(rel(r.dot(Mf * r), beams + 0.3 + 0.2 + 1.5 + 2.5), 1e-12);
+}
+
+// A one-element cantilever has n = 6 independent dofs: all six modes can be asked for (the
+// dense path serves them, even with force_sparse, which Spectra's Lanczos cannot), and they
+// equal Eigen's dense generalized solver on (K, M); seven are refused.
+TEST(Modal, AllModesOfASixDofModelEqualTheDenseReference) {
+  Model m = cantilever(0.7, 1, square_section());
+  System sys(m);
+  const int n = sys.reduced_dofs();
+  ASSERT_EQ(n, 6);
+  const MatX K = MatX(sys.K()), M = MatX(sys.M());
+  Eigen::GeneralizedSelfAdjointEigenSolver<MatX> ref(K, M);
+  ASSERT_EQ(ref.info(), Eigen::Success);
+  for (bool force_sparse : {false, true}) {
+    EigenOptions eo;
+    eo.modes = n;
+    eo.force_sparse = force_sparse;
+    const ModalResult r = solve_modal(sys, eo);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.status, Status::ok);
+    EXPECT_TRUE(r.dense);
+    ASSERT_EQ(r.eigenvalues.size(), n);
+    for (int k = 0; k < n; ++k)
+      EXPECT_NEAR(r.eigenvalues(k), ref.eigenvalues()(k), 1e-9 * ref.eigenvalues()(k)) << k;
+    EXPECT_LT(r.residuals.maxCoeff(), 1e-9);
+    // Mass-normalised modes over the full unknowns: x = T z, z' M z = I.
+    EXPECT_EQ(r.modes.cols(), n);
+  }
+  EigenOptions too_many;
+  too_many.modes = n + 1;
+  const ModalResult r = solve_modal(sys, too_many);
+  EXPECT_EQ(r.status, Status::invalid_input);
+  EXPECT_NE(r.message.find("between 1 and 6"), std::string::npos) << r.message;
+  EigenOptions none;
+  none.modes = 0;
+  EXPECT_EQ(solve_modal(sys, none).status, Status::invalid_input);
+}
+
+// An eigensolver failure keeps its status: a shift above the lowest eigenvalue makes
+// K - sigma M indefinite.
+TEST(Modal, EigensolverStatusIsPassedOn) {
+  Model m = cantilever(1.0, 4, square_section());
+  System sys(m);
+  EigenOptions eo;
+  eo.modes = 3;
+  const ModalResult good = solve_modal(sys, eo);
+  ASSERT_TRUE(good.ok()) << good.message;
+  // The square section gives bending pairs: the shift goes between the first pair and the
+  // next eigenvalue.
+  ASSERT_GT(good.eigenvalues(2), 1.1 * good.eigenvalues(1));
+  eo.shift = 0.5 * (good.eigenvalues(1) + good.eigenvalues(2));
+  for (bool dense : {false, true}) {
+    eo.force_dense = dense;
+    eo.force_sparse = !dense;
+    const ModalResult r = solve_modal(sys, eo);
+    EXPECT_EQ(r.status, Status::not_positive_definite) << r.message;
+  }
 }
 
 }  // namespace

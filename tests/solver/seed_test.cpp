@@ -35,7 +35,7 @@ double compare(const Model& m, const DofOwner& target, MassModel mass) {
   for (const auto& lc : m.load_cases()) {
     const StaticResult a = solve_static(exact, lc);
     const StaticResult b = solve_static(seed, lc);
-    EXPECT_TRUE(a.ok && b.ok) << a.message << b.message;
+    EXPECT_TRUE(a.ok() && b.ok()) << a.message << b.message;
     EXPECT_LT((a.x - b.x).norm(), 1e-9 * a.x.norm()) << "load " << lc.name;
     for (std::size_t s = 0; s < a.support_reactions.size(); ++s)
       EXPECT_LT((a.support_reactions[s] - b.support_reactions[s]).norm(),
@@ -43,13 +43,13 @@ double compare(const Model& m, const DofOwner& target, MassModel mass) {
   }
   const CartesianStiffnessResult ka = cartesian_stiffness(exact, target);
   const CartesianStiffnessResult kb = cartesian_stiffness(seed, target);
-  EXPECT_TRUE(ka.ok && kb.ok);
+  EXPECT_TRUE(ka.ok() && kb.ok());
   EXPECT_LT((ka.C - kb.C).norm(), 1e-9 * ka.C.norm());
   EigenOptions opts;
   opts.modes = std::min(6, seed.reduced_dofs() - 1);
   const ModalResult fa = solve_modal(exact, opts);
   const ModalResult fb = solve_modal(seed, opts);
-  EXPECT_TRUE(fa.ok && fb.ok) << fa.message << fb.message;
+  EXPECT_TRUE(fa.ok() && fb.ok()) << fa.message << fb.message;
   double worst = 0.0;
   for (int k = 0; k < opts.modes; ++k) {
     EXPECT_GE(fb.frequencies_hz(k), fa.frequencies_hz(k) * (1.0 - 1e-9)) << "mode " << k;
@@ -113,7 +113,7 @@ TEST(Seed, ReportsAMechanismLikeTheExactFormulation) {
   Model m = testing::pendulum_on_cantilever();
   System sys(m, seed_options());
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.ok());
   EXPECT_NE(r.message.find("mechanism"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("joint ball"), std::string::npos) << r.message;
 }

@@ -31,12 +31,12 @@ TEST(Static, CantileverTipDeflectionAndRotationExactWithOneElement) {
   m.add_load_case(point_load("y", tip, Vec3(0, P, 0)));
   System sys(m);
   StaticResult rz = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(rz.ok) << rz.message;
+  ASSERT_TRUE(rz.ok()) << rz.message;
   const Vec6 uz = rz.displacement(sys, DofOwner::node(tip));
   EXPECT_LT(rel(uz(2), -P * L * L * L / (3 * E * s.Iy)), 1e-10);
   EXPECT_LT(rel(uz(4), P * L * L / (2 * E * s.Iy)), 1e-10);  // -w' = ry > 0 for w < 0
   StaticResult ry = solve_static(sys, m.load_cases()[1]);
-  ASSERT_TRUE(ry.ok);
+  ASSERT_TRUE(ry.ok());
   const Vec6 uy = ry.displacement(sys, DofOwner::node(tip));
   EXPECT_LT(rel(uy(1), P * L * L * L / (3 * E * s.Iz)), 1e-10);
   EXPECT_LT(rel(uy(5), P * L * L / (2 * E * s.Iz)), 1e-10);
@@ -57,10 +57,10 @@ TEST(Static, AxialAndTorsionalStiffness) {
   System sys(m);
   const Section s = test_section();
   const StaticResult a = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(a.ok);
+  ASSERT_TRUE(a.ok());
   EXPECT_LT(rel(a.displacement(sys, DofOwner::node(tip))(0), 1000 * L / (steel().E * s.A)), 1e-12);
   const StaticResult t = solve_static(sys, m.load_cases()[1]);
-  ASSERT_TRUE(t.ok);
+  ASSERT_TRUE(t.ok());
   EXPECT_LT(rel(t.displacement(sys, DofOwner::node(tip))(3), 7.0 * L / (steel().G * s.J)), 1e-12);
 }
 
@@ -75,7 +75,7 @@ TEST(Static, GravityOnACantileverGivesTheUniformLoadDeflection) {
   m.add_load_case(g);
   System sys(m);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   const Section s = test_section();
   const double q = steel().rho * s.A * 9.81;
   const double w = r.displacement(sys, DofOwner::node(*m.find_node("tip")))(2);
@@ -113,7 +113,7 @@ TEST(Static, TwoCantileversJoinedBySphericalJoint) {
   Model m = two_cantilevers(L, j, Vec3(0, 0, -P));
   System sys(m);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double EI = steel().E * test_section().Iy;
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(2), -P * L * L * L / (6 * EI)), 1e-10);
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(2))(2), -P * L * L * L / (6 * EI)), 1e-10);
@@ -140,7 +140,7 @@ TEST(Static, RevoluteJointNormalOrInTheBendingPlane) {
     Model m = two_cantilevers(L, j, Vec3(0, 0, -P));
     System sys(m);
     const StaticResult r = solve_static(sys, m.load_cases()[0]);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(2), -P * L * L * L / (6 * EI)), 1e-10);
   }
   j.axes = {Vec3(1, 0, 0)};
@@ -148,7 +148,7 @@ TEST(Static, RevoluteJointNormalOrInTheBendingPlane) {
     Model m = two_cantilevers(L, j, Vec3(0, 0, -P));
     System sys(m);
     const StaticResult r = solve_static(sys, m.load_cases()[0]);
-    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(2), -P * std::pow(2 * L, 3) / (192 * EI)),
               1e-10);
   }
@@ -165,7 +165,7 @@ TEST(Static, PrismaticJointReleasesTheAxialForce) {
   Model m = two_cantilevers(L, j, Vec3(P, 0, -P));
   System sys(m);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const Section s = test_section();
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(0), P * L / (steel().E * s.A)), 1e-10);
   EXPECT_LT(std::abs(r.displacement(sys, DofOwner::node(2))(0)), 1e-12);
@@ -192,7 +192,7 @@ TEST(Static, ElasticActuatorInSeries) {
   Model m = two_cantilevers(L, j, Vec3(P, 0, 0));
   System sys(m);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double k_total = kb + k * kb / (k + kb);
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(1))(0), P / k_total), 1e-10);
 }
@@ -217,7 +217,7 @@ TEST(Static, RigidBodyTransmitsForceAndLeverArm) {
   m.add_load_case(lc);
   System sys(m);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   const double EI = steel().E * test_section().Iy;
   const double w_tip = -(F * L * L * L / (3 * EI) + F * d * L * L / (2 * EI));
   EXPECT_LT(rel(r.displacement(sys, DofOwner::node(tip))(2), w_tip), 1e-10);
@@ -232,7 +232,7 @@ TEST(Static, CartesianStiffnessOfACantileverTip) {
   Model m = cantilever(L, 3);
   System sys(m);
   const CartesianStiffnessResult c = cartesian_stiffness(sys, DofOwner::node(*m.find_node("tip")));
-  ASSERT_TRUE(c.ok) << c.message;
+  ASSERT_TRUE(c.ok()) << c.message;
   const Section s = test_section();
   const double E = steel().E, G = steel().G;
   Mat6 C = Mat6::Zero();
@@ -286,7 +286,7 @@ TEST(Static, ReactionsBalanceTheLoads) {
   m.add_load_case(lc);
   System sys(m);
   const StaticResult r = solve_static(sys, m.load_cases()[0]);
-  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.ok()) << r.message;
   // Total external wrench about the origin: f (full load vector incl. gravity) + reactions.
   const VecX f = sys.load_vector(m.load_cases()[0]);
   Vec3 F = Vec3::Zero(), Mo = Vec3::Zero();
@@ -313,6 +313,76 @@ TEST(Static, ReactionsBalanceTheLoads) {
   for (int i = 0; i < sys.full_dofs(); ++i)
     if (sys.dof_info(i).kind != DofInfo::Kind::joint && sys.dof_info(i).local == 2) fz += f(i);
   EXPECT_LT(rel(fz, 30.0 - mass * 9.81), 1e-10);
+}
+
+// A mechanism is a status, not a crash: the result says mechanism, names the free directions,
+// and its accessors throw ResultError instead of reading displacements never computed.
+TEST(Static, MechanismHasStatusMechanismAndItsAccessorsThrow) {
+  Model m = testing::pendulum_on_cantilever();
+  System sys(m);
+  const StaticResult r = solve_static(sys, m.load_cases()[0]);
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.status, Status::mechanism);
+  EXPECT_NE(r.message.find("joint ball"), std::string::npos) << r.message;
+  const DofOwner q = DofOwner::node(*m.find_node("q"));
+  EXPECT_THROW(r.displacement(sys, q), ResultError);
+  EXPECT_THROW(r.joint_coordinates(sys, 0), ResultError);
+  try {
+    r.displacement(sys, q);
+  } catch (const ResultError& e) {
+    EXPECT_EQ(e.status(), Status::mechanism);
+    EXPECT_NE(std::string(e.what()).find("StaticResult::displacement: mechanism"),
+              std::string::npos)
+        << e.what();
+  }
+  const CartesianStiffnessResult c = cartesian_stiffness(sys, q);
+  EXPECT_EQ(c.status, Status::mechanism);
+  EXPECT_FALSE(c.ok());
+}
+
+TEST(Static, ResultsThatWereNotRunThrowOnAccess) {
+  Model m = cantilever(1.0, 1);
+  System sys(m);
+  const StaticResult r;
+  EXPECT_EQ(r.status, Status::not_run);
+  EXPECT_FALSE(r.ok());
+  EXPECT_THROW(r.displacement(sys, DofOwner::node(*m.find_node("tip"))), ResultError);
+  EXPECT_EQ(CartesianStiffnessResult().status, Status::not_run);
+}
+
+// Everything fixed: no unknowns to solve for is an invalid input, for statics and the
+// Cartesian stiffness alike.
+TEST(Static, NoFreeUnknownIsInvalidInput) {
+  Model m = cantilever(1.0, 1);
+  const int tip = *m.find_node("tip");
+  m.add_support(tip, all_fixed());
+  m.add_load_case(point_load("z", tip, Vec3(0, 0, -1)));
+  System sys(m);
+  ASSERT_EQ(sys.reduced_dofs(), 0);
+  const StaticResult r = solve_static(sys, m.load_cases()[0]);
+  EXPECT_EQ(r.status, Status::invalid_input);
+  EXPECT_NE(r.message.find("no free unknowns"), std::string::npos) << r.message;
+  EXPECT_EQ(cartesian_stiffness(sys, DofOwner::node(tip)).status, Status::invalid_input);
+}
+
+// The compliance at a supported node is zero: a target that cannot be asked.
+TEST(Static, CartesianStiffnessAtARestrainedNodeIsInvalidInput) {
+  Model m = cantilever(1.0, 2);
+  System sys(m);
+  const CartesianStiffnessResult c = cartesian_stiffness(sys, DofOwner::node(0));
+  EXPECT_EQ(c.status, Status::invalid_input);
+  EXPECT_NE(c.message.find("singular"), std::string::npos) << c.message;
+}
+
+TEST(Static, SuccessfulSolveIsOk) {
+  Model m = cantilever(1.0, 2);
+  const int tip = *m.find_node("tip");
+  m.add_load_case(point_load("z", tip, Vec3(0, 0, -1)));
+  System sys(m);
+  const StaticResult r = solve_static(sys, m.load_cases()[0]);
+  EXPECT_EQ(r.status, Status::ok);
+  EXPECT_TRUE(r.message.empty()) << r.message;
+  EXPECT_NO_THROW(r.displacement(sys, DofOwner::node(tip)));
 }
 
 }  // namespace

@@ -247,7 +247,7 @@ TEST(TransientCantilever, DampedStepReachesTheStaticDeflection) {
   b.model.add_load_case(lc);
   System sys(b.model);
   const StaticResult st = solve_static(sys, b.model.load_cases()[0]);
-  ASSERT_TRUE(st.ok);
+  ASSERT_TRUE(st.ok());
   for (const TransientMethod m : kMethods) {
     auto o = b.options(m);
     o.t_end = 0.5;

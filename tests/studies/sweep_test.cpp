@@ -84,12 +84,12 @@ TEST(SweepRun, EveryPoseEqualsAFreshSystemAndNoSymbolicRework) {
     EigenOptions eo;
     eo.modes = 3;
     const ModalResult mr = solve_modal(fresh, eo);
-    ASSERT_TRUE(mr.ok) << mr.message;
+    ASSERT_TRUE(mr.ok()) << mr.message;
     for (int k = 0; k < 3; ++k)
       EXPECT_LT(rel(p.frequencies_hz(k), mr.frequencies_hz(k)), 1e-9) << p.index << " f" << k;
     const CartesianStiffnessResult ks =
         cartesian_stiffness(fresh, DofOwner::body(f->platform_body(m)));
-    ASSERT_TRUE(ks.ok);
+    ASSERT_TRUE(ks.ok());
     Eigen::SelfAdjointEigenSolver<Mat3> es(Mat3(ks.K.topLeftCorner<3, 3>()));
     EXPECT_LT(rel(p.kmin, es.eigenvalues()(0)), 1e-9) << p.index;
     EXPECT_GT(p.kmin, 0.0);

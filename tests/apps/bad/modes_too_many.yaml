@@ -15,4 +15,4 @@ loads:
     forces: [{node: b, F: [0, 0, -100]}]
 analysis:
   static: {loads: [tip]}
-  modal: {modes: 12}
+  modal: {modes: 13}

@@ -29,7 +29,7 @@ int main() {
 
   System system(model);
   const StaticResult r = solve_static(system, model.load_cases()[0]);
-  if (!r.ok) {
+  if (!r.ok()) {
     std::printf("static solve failed: %s\n", r.message.c_str());
     return 1;
   }

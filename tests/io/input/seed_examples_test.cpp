@@ -32,14 +32,14 @@ TEST(SeedExamples, StaticsEqualAndFrequenciesBoundTheExactOnes) {
     for (const auto& lc : m.load_cases()) {
       const StaticResult a = solve_static(exact, lc);
       const StaticResult b = solve_static(seed, lc);
-      ASSERT_TRUE(a.ok && b.ok) << a.message << " / " << b.message;
+      ASSERT_TRUE(a.ok() && b.ok()) << a.message << " / " << b.message;
       EXPECT_LT((a.x - b.x).norm(), 1e-9 * a.x.norm()) << lc.name;
     }
     EigenOptions eo;
     eo.modes = std::min(6, seed.reduced_dofs() - 1);
     const ModalResult fa = solve_modal(exact, eo);
     const ModalResult fb = solve_modal(seed, eo);
-    ASSERT_TRUE(fa.ok && fb.ok) << fa.message << " / " << fb.message;
+    ASSERT_TRUE(fa.ok() && fb.ok()) << fa.message << " / " << fb.message;
     for (int k = 0; k < eo.modes; ++k)
       EXPECT_GE(fb.frequencies_hz(k), fa.frequencies_hz(k) * (1.0 - 1e-9)) << "mode " << k;
     ++checked;

@@ -160,13 +160,13 @@ TEST(RunTest, MechanismIsANumericalErrorNamingTheFreeDirection) {
 TEST(RunTest, ModesNotLessThanDofsIsAnInputErrorWithTheKeyLine) {
   std::string yaml = kHinged;
   yaml.replace(yaml.find("  static: {}\n"), 13, "");
-  yaml.replace(yaml.find("modes: 2"), 8, "modes: 13");  // now line 10; 13 independent dofs
+  yaml.replace(yaml.find("modes: 2"), 8, "modes: 14");  // now line 10; 13 independent dofs
   const ModelFile f = read_model_string(yaml, "m.yaml");
   try {
     run_analyses(f);
     ADD_FAILURE();
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("m.yaml:10: analysis.modal.modes: 13 modes", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("m.yaml:10: analysis.modal.modes: 14 modes", 0), 0u)
         << e.what();
   }
   RunOptions opt;

@@ -1,0 +1,34 @@
+#pragma once
+/// \file mobility.hpp
+/// Mobility of a System: the zero-stiffness modes of K_z, counted and named.
+#include <pkmfe/solver/system.hpp>
+#include <string>
+#include <vector>
+
+namespace pkmfe {
+
+/// One zero-stiffness (free) direction of a mechanism, described by its largest components.
+struct FreeDirection {
+  std::vector<std::string> components;  ///< e.g. "joint hinge rot1 (1.00)", "node p uz (0.50)"
+  VecX x;                               ///< the mode over the full unknowns, max-norm 1
+};
+
+struct MobilityResult {
+  int mobility = 0;                 ///< number of zero-stiffness modes of K_z
+  std::vector<FreeDirection> free;  ///< one per zero mode (up to max_modes)
+  std::string summary() const;      ///< "mobility 1: joint hinge rot1 (1.00)"
+};
+
+struct MobilityOptions {
+  /// An eigenvalue of the diagonally scaled unit-stiffness Gram matrix (unit diagonal; its null
+  /// space is K_z's) below this is a zero mode. True zeros come out near 1e-15; the smallest
+  /// physical ones near 1/(4 n^2) for a member cut into n elements (2.5e-9 at n = 10,000).
+  double zero_tolerance = 1e-11;
+  int max_modes = 24;  ///< the largest mobility reported
+};
+
+/// Counts and names the zero-stiffness modes of K_z. Throws NumericalError if the sparse
+/// eigensolver of a large Gram matrix fails.
+MobilityResult analyse_mobility(System& system, const MobilityOptions& options = {});
+
+}  // namespace pkmfe

@@ -1,0 +1,39 @@
+#include <algorithm>
+#include <cmath>
+#include <pkmfe/solver/modal.hpp>
+
+namespace pkmfe {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+ModalResult solve_modal(System& system, const EigenOptions& options) {
+  ModalResult res;
+  const int n = system.reduced_dofs();
+  if (options.modes < 1 || options.modes > n) {
+    res.status = Status::invalid_input;
+    res.message = "modal: modes must be between 1 and " + std::to_string(n) +
+                  " (the number of independent unknowns), got " + std::to_string(options.modes);
+    return res;
+  }
+  const EigenResult er =
+      solve_generalized_eigs(system.K(), system.M(), options, system.shifted_factor());
+  res.dense = er.dense;
+  res.operator_solves = er.operator_solves;
+  if (!er.ok()) {
+    res.status = er.status;
+    res.message = er.message;
+    return res;
+  }
+  res.eigenvalues = er.eigenvalues;
+  res.residuals = er.residuals;
+  res.frequencies_hz.resize(er.eigenvalues.size());
+  for (int k = 0; k < er.eigenvalues.size(); ++k)
+    res.frequencies_hz(k) = std::sqrt(std::max(0.0, er.eigenvalues(k))) / (2.0 * kPi);
+  res.modes = system.T() * er.eigenvectors;
+  res.status = Status::ok;
+  return res;
+}
+
+}  // namespace pkmfe

@@ -1,0 +1,127 @@
+#include <Eigen/SparseCholesky>
+#include <pkmfe/solver/detail/stiffness_check.hpp>
+#include <pkmfe/solver/detail/system_impl.hpp>
+#include <pkmfe/solver/static.hpp>
+
+namespace pkmfe {
+
+namespace {
+
+/// The independent constraint rows and their multipliers lambda, from the residual
+/// r = K x - f = C' lambda (least squares over the independent rows C). False if C C' cannot
+/// be factorised.
+bool constraint_multipliers(const System& system, const detail::SystemImpl& impl, const VecX& r,
+                            std::vector<int>& rows, VecX& lambda) {
+  rows.clear();
+  for (std::size_t i = 0; i < impl.rows.size(); ++i)
+    if (impl.rows[i].independent) rows.push_back(static_cast<int>(i));
+  std::vector<Eigen::Triplet<double>> trip;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    for (const auto& t : impl.rows[rows[k]].terms)
+      trip.emplace_back(static_cast<int>(k), t.first, t.second);
+  SparseMat C(static_cast<int>(rows.size()), system.full_dofs());
+  C.setFromTriplets(trip.begin(), trip.end());
+  lambda = VecX::Zero(static_cast<int>(rows.size()));
+  if (rows.empty()) return true;
+  const SparseMat A = C * SparseMat(C.transpose());
+  Eigen::SimplicialLDLT<SparseMat> ldlt(A);
+  if (ldlt.info() != Eigen::Success) return false;
+  lambda = ldlt.solve(C * r);
+  return true;
+}
+
+/// Support and fixed-body reactions and joint wrenches (global axes) from the multipliers.
+void scatter_reactions(const Model& model, const detail::SystemImpl& impl,
+                       const std::vector<int>& rows, const VecX& lambda, StaticResult& res) {
+  res.support_reactions.assign(model.supports().size(), Vec6::Zero());
+  res.body_reactions.assign(model.bodies().size(), Vec6::Zero());
+  res.joint_wrenches.assign(model.joints().size(), Vec6::Zero());
+  std::vector<Vec6> joint_local(model.joints().size(), Vec6::Zero());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const detail::ConstraintRow& row = impl.rows[rows[k]];
+    switch (row.kind) {
+      case detail::ConstraintRow::Kind::support:
+        res.support_reactions[row.owner](row.local) = lambda(k);
+        break;
+      case detail::ConstraintRow::Kind::fixed_body:
+        res.body_reactions[row.owner](row.local) = lambda(k);
+        break;
+      case detail::ConstraintRow::Kind::joint:
+        joint_local[row.owner](row.local) = lambda(k);
+        break;
+      default:
+        break;
+    }
+  }
+  // Joint rows are written in the joint frame Q: back to global axes.
+  for (std::size_t j = 0; j < model.joints().size(); ++j) {
+    const Mat3 Q = detail::joint_frame(model.joint_matrix(static_cast<int>(j)));
+    res.joint_wrenches[j].head<3>() = Q.transpose() * joint_local[j].head<3>();
+    res.joint_wrenches[j].tail<3>() = Q.transpose() * joint_local[j].tail<3>();
+  }
+}
+
+/// Local end forces of every beam element for the full unknowns x.
+std::vector<Vec12> beam_end_forces(const System& system, const VecX& x) {
+  const Model& model = system.model();
+  std::vector<Vec12> forces(model.beams().size());
+  for (std::size_t e = 0; e < model.beams().size(); ++e) {
+    const BeamElement& be = model.beams()[e];
+    const Vec3& xa = model.nodes()[be.node_a].x;
+    const Vec3& xb = model.nodes()[be.node_b].x;
+    const Mat3 R = beam_frame(xa, xb, be.orientation);
+    Vec12 u;
+    u.head<6>() = x.segment<6>(6 * be.node_a);
+    u.tail<6>() = x.segment<6>(6 * be.node_b);
+    const Mat12 Kl =
+        beam_stiffness_local((xb - xa).norm(), be.section, be.material, system.options().beam);
+    forces[e] = beam_end_forces_local(Kl, R, u);
+  }
+  return forces;
+}
+
+}  // namespace
+
+Vec6 StaticResult::displacement(const System& s, const DofOwner& owner) const {
+  require_ok(status, message, "StaticResult::displacement");
+  return x.segment<6>(s.dof(owner, 0));
+}
+
+VecX StaticResult::joint_coordinates(const System& s, int joint) const {
+  require_ok(status, message, "StaticResult::joint_coordinates");
+  return x.segment(s.joint_dof(joint, 0), s.joint_dof_count(joint));
+}
+
+StaticResult solve_static(System& system, const LoadCase& load_case) {
+  StaticResult res;
+  const detail::SystemImpl& impl = system.internals();
+  const detail::StiffnessCheck check = detail::check_stiffness(system);
+  if (check.status != Status::ok) {
+    res.status = check.status;
+    res.message = check.message;
+    return res;
+  }
+  const VecX f = system.load_vector(load_case);
+  res.x = system.static_response(f);
+  if (!res.x.allFinite()) {
+    res.status = Status::non_finite;
+    res.message = "the displacements are not finite (a non-finite load or stiffness)";
+    return res;
+  }
+  res.strain_energy = 0.5 * f.dot(res.x);
+
+  // Constraint forces: K x - f = C' lambda over the independent rows.
+  std::vector<int> rows;
+  VecX lambda;
+  if (!constraint_multipliers(system, impl, system.K_full() * res.x - f, rows, lambda)) {
+    res.status = Status::failed;
+    res.message = "constraint forces: the independent constraint rows are not independent";
+    return res;
+  }
+  scatter_reactions(system.model(), impl, rows, lambda, res);
+  res.beam_end_forces = beam_end_forces(system, res.x);
+  res.status = Status::ok;
+  return res;
+}
+
+}  // namespace pkmfe
