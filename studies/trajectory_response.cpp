@@ -394,7 +394,7 @@ struct TrajectoryRun {
     lc.name = "gravity";
     lc.gravity = o.gravity;
     const StaticResult st = solve_static(sys, lc);
-    if (!st.ok)
+    if (!st.ok())
       return fail(Status::failed,
                   "trajectory response: static deflection at the end pose: " + st.message);
     const Vec6 ub = st.displacement(sys, DofOwner::body(pb));

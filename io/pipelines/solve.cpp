@@ -135,11 +135,11 @@ namespace {
 void check_mode_count(const ModelFile& file, const RunOptions& options, int modes,
                       const System& sys) {
   const AnalysisSettings& a = file.analysis;
-  if (modes < sys.reduced_dofs()) return;
+  if (modes <= sys.reduced_dofs()) return;
   const std::string where = options.modes > 0 ? file.source + ": --modes" : a.modes_where;
   throw InputError(where + ": " + std::to_string(modes) +
                    " modes requested but the model has only " + std::to_string(sys.reduced_dofs()) +
-                   " independent dofs (modes must be less than that)");
+                   " independent dofs (modes must be at most the number of independent dofs)");
 }
 
 /// The static load case `name`: displacements, reactions, joint coordinates and wrenches, and
@@ -152,7 +152,7 @@ StaticCaseReport static_case(const ModelFile& file, System& sys, const std::stri
     throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
   const LoadCase& lc = model.load_cases()[*idx];
   const StaticResult r = solve_static(sys, lc);
-  if (!r.ok) throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
+  if (!r.ok()) throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
   StaticCaseReport c;
   c.name = name;
   c.strain_energy = r.strain_energy;
@@ -191,7 +191,7 @@ ModalReport modal_analysis(const ModelFile& file, System& sys, int modes,
   eo.modes = modes;
   if (a.has_shift) eo.shift = a.shift;
   const ModalResult mr = solve_modal(sys, eo);
-  if (!mr.ok) throw NumericalError(file.source + ": modal analysis: " + mr.message);
+  if (!mr.ok()) throw NumericalError(file.source + ": modal analysis: " + mr.message);
   ModalReport m;
   m.dense = mr.dense;
   for (int k = 0; k < mr.frequencies_hz.size(); ++k) {
@@ -209,7 +209,7 @@ ModalReport modal_analysis(const ModelFile& file, System& sys, int modes,
 /// NumericalError when it cannot be computed.
 CartesianReport cartesian_analysis(const AnalysisSettings& a, System& sys) {
   const CartesianStiffnessResult cr = cartesian_stiffness(sys, a.cartesian_owner);
-  if (!cr.ok) throw NumericalError(a.cartesian_where + ": " + cr.message);
+  if (!cr.ok()) throw NumericalError(a.cartesian_where + ": " + cr.message);
   CartesianReport c;
   c.target = a.cartesian_target;
   c.body = a.cartesian_owner.kind == DofOwner::Kind::body;

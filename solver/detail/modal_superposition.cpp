@@ -207,7 +207,7 @@ Status reduced_modes(System& system, const SparseMat& K, const SparseMat& M, int
     EigenOptions eo;
     eo.modes = k;
     const EigenResult er = solve_generalized_eigs(K, M, eo, system.shifted_factor());
-    if (!er.ok) {
+    if (!er.ok()) {
       message = "transient: modes: " + er.message;
       return Status::failed;
     }

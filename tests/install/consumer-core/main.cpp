@@ -30,7 +30,7 @@ int main() {
   EigenOptions eo;
   eo.modes = 2;
   const ModalResult md = solve_modal(system, eo);
-  if (!st.ok || !md.ok) {
+  if (!st.ok() || !md.ok()) {
     std::printf("solve failed: %s %s\n", st.message.c_str(), md.message.c_str());
     return 1;
   }
