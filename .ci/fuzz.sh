@@ -59,7 +59,8 @@ for src in "${sources[@]}"; do
 done
 for p in "${pids[@]}"; do wait "$p"; done
 "$cxx" -fsanitize=fuzzer,address,undefined "${objects[@]}" -lyaml-cpp -lcholmod \
-  -lsundials_ida -lsundials_cvode -lsundials_nvecserial -lpthread -o "$out/model_reader_fuzz"
+  -lsundials_ida -lsundials_cvode -lsundials_nvecserial -lcrypto -lpthread \
+  -o "$out/model_reader_fuzz"
 
 cp examples/*.yaml tests/apps/bad/*.yaml "$out/seeds/"
 echo "fuzz.sh: running the model reader fuzzer for ${seconds} s"

@@ -1,0 +1,117 @@
+#pragma once
+/// \file reader.hpp
+/// The model reader proper (private to io/input): the Model under construction plus the
+/// bookkeeping for messages. Its parts are defined one concept per file: the facade
+/// (model_reader.cpp), the structure (reader_structure.cpp), joints and springs
+/// (reader_joints.cpp), family files and their trajectory (reader_family.cpp), the analysis
+/// block (reader_analysis.cpp) and analysis.transient with its load histories
+/// (reader_transient.cpp); CSV tables are read by tables.cpp.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <optional>
+#include <pkmfe/io/input/detail/reader_checks.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <string>
+#include <utility>
+
+namespace pkmfe::detail {
+
+/// Reads one model file; every check throws InputError "FILE:LINE: KEY: what" (Checks).
+class Reader : public Checks {
+ public:
+  explicit Reader(std::string file) : Checks(std::move(file)) {}
+
+  /// Parses `text` (the file's bytes) and reads it; the warnings end in ModelFile::warnings.
+  ModelFile read(const std::string& text);
+
+ private:
+  ModelFile out_;
+  std::map<std::string, Material> materials_;
+  std::map<std::string, Section> sections_;
+  Names material_names_, section_names_, body_names_, load_names_;
+  long total_elements_ = 0;
+  bool has_trajectory_ = false;  ///< a family file's `trajectory` was read (before `analysis`)
+  double move_duration_ = 0.0;   ///< its duration, s
+
+  Model& model() { return out_.model; }
+
+  // ---- model_reader.cpp: the root ------------------------------------------------------------
+  /// `pkmfe: 1`, then a structure file or a family file.
+  void read_root(const YAML::Node& root);
+
+  // ---- reader_structure.cpp: a file of nodes, beams, ... -------------------------------------
+  void read_structure_file(const YAML::Node& root);
+  void reject_family_keys(const YAML::Node& root) const;
+  void read_materials(const YAML::Node& map);
+  void read_sections(const YAML::Node& map);
+  void read_nodes(const YAML::Node& map);
+  void read_beams(const YAML::Node& list);
+  void read_bodies(const YAML::Node& list);
+  void read_supports(const YAML::Node& map);
+  void read_masses(const YAML::Node& map);
+  void read_loads(const YAML::Node& list);
+  /// References by name, with suggestions.
+  int node_ref(const YAML::Node& n, const std::string& key);
+  DofOwner owner_ref(const YAML::Node& n, const std::string& key, bool body_only);
+  /// Two distinct node references.
+  std::pair<int, int> node_pair(const YAML::Node& n, const std::string& key);
+
+  // ---- reader_joints.cpp: joints and springs -------------------------------------------------
+  void read_joints(const YAML::Node& list);
+  Joint joint_ends(const YAML::Node& j, const std::string& p, const Names& type_names,
+                   const Names& joint_names);
+  void read_joint_axes(const YAML::Node& j, const std::string& p, Joint& joint) const;
+  std::optional<MatX> joint_stiffness(const YAML::Node& j, const std::string& p, const Joint& joint,
+                                      int m) const;
+  void read_joint_actuation(const YAML::Node& a, const std::string& ap, Joint& joint, int m) const;
+  /// Parses one actuation value: passive | locked | {stiffness: k}; returns k (0 otherwise).
+  Actuation actuation_value(const YAML::Node& n, const std::string& key, double& k) const;
+  void read_joint_mass(const YAML::Node& n, const std::string& p, JointMass& a, JointMass& b) const;
+  void read_springs(const YAML::Node& list);
+  Mat6 spring_stiffness(const YAML::Node& s, const std::string& p) const;
+
+  // ---- reader_family.cpp: a family file and its trajectory ----------------------------------
+  void read_family_file(const YAML::Node& root);
+  void read_family_parameters(const YAML::Node& ps, Family& family, const std::string& fname) const;
+  Pose read_pose(const YAML::Node& pn, const Pose& home) const;
+  void build_family_model(const YAML::Node& root, const FamilySpec& spec, const std::string& fname);
+  SweepGrid read_sweep(const YAML::Node& sw, const Pose& pose) const;
+  void read_trajectory_block(const YAML::Node& n, FamilySpec& spec);
+  void check_trajectory_keys(const YAML::Node& n, const std::string& p) const;
+  void check_trajectory_reachable(const YAML::Node& n, const std::string& p, const Trajectory& traj,
+                                  const Family& fam) const;
+  /// With a trajectory: `pkmfe simulate` follows it (defaults without analysis.transient).
+  void follow_trajectory(const FamilySpec& spec);
+
+  // ---- reader_analysis.cpp: the analysis block ----------------------------------------------
+  void read_analysis(const YAML::Node& a);
+  void read_analysis_models(const YAML::Node& a, const std::string& p);
+  void read_static(const YAML::Node& st, const std::string& sp);
+  void read_modal(const YAML::Node& mo, const std::string& mp);
+  void read_cartesian(const YAML::Node& c, const std::string& cp);
+
+  // ---- reader_transient.cpp: analysis.transient and its load histories -----------------------
+  void read_transient(const YAML::Node& t, const std::string& p);
+  void check_transient_keys(const YAML::Node& t, const std::string& p) const;
+  void read_transient_method(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
+  void read_transient_times(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
+  void read_transient_solver(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
+  void read_transient_loads(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
+  void warn_about_histories(const YAML::Node& t, const std::string& p, const TransientSettings& s);
+  void read_transient_outputs(const YAML::Node& t, const std::string& p, TransientSettings& s);
+  void check_recorded_values(const YAML::Node& t, const std::string& p,
+                             const TransientSettings& s) const;
+  /// The nodes and bodies loaded by the transient loads and the initial case (in order of
+  /// appearance); the named nodes when the loads are gravity only.
+  void default_outputs(TransientSettings& s);
+  std::string load_case_ref(const YAML::Node& n, const std::string& key) const;
+  Damping damping(const YAML::Node& n, const std::string& key) const;
+  /// A start time t0 >= 0.
+  double start_time(const YAML::Node& n, const std::string& key) const;
+  LoadHistory history(const YAML::Node& n, const std::string& key) const;
+  void history_parameters(const YAML::Node& v, const std::string& kind, const std::string& kp,
+                          LoadHistory& h) const;
+};
+
+}  // namespace pkmfe::detail
