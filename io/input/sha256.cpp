@@ -7,7 +7,7 @@
 namespace pkmfe {
 
 std::string sha256_hex(const std::string& data) {
-  // OpenSSL's EVP digest API (libcrypto); the hand-written FIPS 180-4 rounds are gone.
+  // OpenSSL's EVP digest API (libcrypto).
   const std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)> ctx(EVP_MD_CTX_new(),
                                                                     &EVP_MD_CTX_free);
   unsigned char digest[EVP_MAX_MD_SIZE];

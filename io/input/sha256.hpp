@@ -1,6 +1,7 @@
 #pragma once
 /// \file sha256.hpp
-/// SHA-256 (FIPS 180-4) of a byte string, for the input-file hash recorded in results.json.
+/// SHA-256 (FIPS 180-4) of a byte string, for the input-file hash recorded in results.json
+/// (computed by OpenSSL's libcrypto).
 #include <string>
 
 namespace pkmfe {

@@ -41,7 +41,10 @@ class Reader : public Checks {
   void read_root(const YAML::Node& root);
 
   // ---- reader_structure.cpp: a file of nodes, beams, ... -------------------------------------
+  /// A file that spells its structure out: materials ... loads, then analysis; the Model is
+  /// validated at the end.
   void read_structure_file(const YAML::Node& root);
+  /// The keys of a family file (parameters, pose, sweep, trajectory) are errors here.
   void reject_family_keys(const YAML::Node& root) const;
   void read_materials(const YAML::Node& map);
   void read_sections(const YAML::Node& map);
@@ -59,6 +62,7 @@ class Reader : public Checks {
 
   // ---- reader_joints.cpp: joints and springs -------------------------------------------------
   void read_joints(const YAML::Node& list);
+  /// The steps of one joint, in the order of their checks.
   Joint joint_ends(const YAML::Node& j, const std::string& p, const Names& type_names,
                    const Names& joint_names);
   void read_joint_axes(const YAML::Node& j, const std::string& p, Joint& joint) const;
