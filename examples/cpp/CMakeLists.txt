@@ -6,27 +6,7 @@ if(PKMFE_BUILD_TESTS)
   set_tests_properties(example.case_study PROPERTIES LABELS example)
 endif()
 
-# ex1_pkm and the README's program use the typed outcome of the results (status, ok(),
-# accessors throwing ResultError). They are built when the results have it.
-include(CheckCXXSourceCompiles)
-set(CMAKE_REQUIRED_INCLUDES ${PKMFE_BUILD_INCLUDE} ${PKMFE_GENERATED_INCLUDE})
-set(CMAKE_REQUIRED_LIBRARIES Eigen3::Eigen)
-check_cxx_source_compiles([[
-#include <pkmfe/solver/analysis.hpp>
-#include <pkmfe/solver/status.hpp>
-int main() {
-  pkmfe::StaticResult r;
-  const pkmfe::Status s = r.status;
-  return r.ok() && s == pkmfe::Status::ok ? 0 : 1;
-}]] PKMFE_RESULTS_HAVE_STATUS)
-unset(CMAKE_REQUIRED_INCLUDES)
-unset(CMAKE_REQUIRED_LIBRARIES)
-if(NOT PKMFE_RESULTS_HAVE_STATUS)
-  message(WARNING "the results have no `Status status` / ok() yet: ex1_pkm and the README "
-                  "program are not built")
-  return()
-endif()
-
+# A small PKM through the API, in numbered steps, every result's status checked.
 add_executable(pkmfe_ex1_pkm ex1_pkm.cpp)
 target_link_libraries(pkmfe_ex1_pkm PRIVATE pkmfe::core pkmfe_warnings)
 if(PKMFE_BUILD_TESTS)
