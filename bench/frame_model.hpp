@@ -8,7 +8,8 @@
 /// neither regular nor symmetric (no repeated eigenvalues by construction) yet reproducible. The
 /// base nodes (z = 0) are clamped. Members are split into a few elements (columns and beams 2,
 /// braces 3), so element lengths are 0.47-0.5 m: the size is scaled by adding members, never by
-/// refining one member (DESIGN.md "Numerics to respect").
+/// refining one member (the condition number of an Euler beam grows like (member length / element
+/// length)^4).
 #include <algorithm>
 #include <array>
 #include <cmath>

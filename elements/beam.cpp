@@ -172,9 +172,9 @@ Mat12 beam_stiffness_local(double L, const Section& s, const Material& m, BeamTh
 
 /// consistent: Przemieniecki 1968, eq 11.41 (Euler-Bernoulli, with rotary inertia rho Iy, rho Iz
 /// per length) or eq 11.53 (Timoshenko); axial rho A L [1/3 1/6; 1/6 1/3]; torsion
-/// rho Ip L [1/3 1/6; 1/6 1/3] with the polar moment Ip = Iy + Iz (NOTES.md reads the chapter's
-/// I_x as rho J; that is the rotary inertia only for circular sections, where J = Ip: the
-/// torsion constant J governs stiffness, Ip inertia).
+/// rho Ip L [1/3 1/6; 1/6 1/3] with the polar moment Ip = Iy + Iz (docs/book-notes.md: reading
+/// the chapter's I_x as rho J is the rotary inertia only for circular sections, where J = Ip:
+/// the torsion constant J governs stiffness, Ip inertia).
 /// lumped: Ch.5 eqs 35-36 — each end node carries half the mass m = rho A L in each translation
 /// and the mass dyad's inertia of its half-beam about the half's own centre of mass (eq 35 is a
 /// dyad about the centre of mass; the offset to the node is what a diagonal matrix cannot hold):

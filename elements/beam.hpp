@@ -8,8 +8,8 @@
 /// coordinates (so that u_local = R u_global).
 ///
 /// Stiffness: the standard 3D Euler-Bernoulli frame element (Przemieniecki, Theory of Matrix
-/// Structural Analysis, 1968, eq 5.116; the printed Ch.5 eq 6 of the seed book is garbled, see
-/// shared/seed/NOTES.md), optionally with Timoshenko shear flexibility (Przemieniecki eq 5.139,
+/// Structural Analysis, 1968, eq 5.116; the printed Ch.5 eq 6 of the source book is garbled, see
+/// docs/book-notes.md), optionally with Timoshenko shear flexibility (Przemieniecki eq 5.139,
 /// Phi_y = 12 E Iz / (G Asy L^2), Phi_z = 12 E Iy / (G Asz L^2)).
 /// Mass: consistent (Przemieniecki eq 11.41 with rotary inertia rho*Iy, rho*Iz per length and
 /// polar inertia rho*Ip*L/3, L/6 with Ip = Iy + Iz (the torsion constant J is for stiffness only);

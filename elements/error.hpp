@@ -1,6 +1,6 @@
 #pragma once
 /// \file error.hpp
-/// Typed exceptions thrown at the API and input boundaries (DESIGN.md "Errors").
+/// Typed exceptions thrown at the API and input boundaries (docs/architecture.md, "Errors").
 ///
 /// - InputError: the caller gave something invalid (bad value, unknown reference). Carries the
 ///   context (file, line, field or element name) in its message. The CLI maps it to exit 2.

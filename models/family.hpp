@@ -1,6 +1,6 @@
 #pragma once
 /// \file family.hpp
-/// Parametric PKM families (DESIGN.md "Concepts: Family"): a parameter table, a pose, inverse
+/// Parametric PKM families (docs/architecture.md, "Concepts"): a parameter table, a pose, inverse
 /// kinematics and a Model at that pose with the same structure at every reachable pose, so that
 /// System::refill() reuses the symbolic work across the workspace.
 ///
@@ -54,7 +54,7 @@ struct Pose {
   Mat3 rotation = Mat3::Identity();
 
   /// R = Rz(yaw) Ry(pitch) Rx(roll): roll about fixed x, then pitch about fixed y, then yaw
-  /// about fixed z (Ch.2 eq 3 of the seed book, alpha = roll, beta = pitch, gamma = yaw).
+  /// about fixed z (Ch.2 eq 3 of the source book, alpha = roll, beta = pitch, gamma = yaw).
   static Pose from_rpy(const Vec3& position, double roll, double pitch, double yaw);
   /// Schoenflies pose: R = Rz(rotation_z).
   static Pose from_rotation_z(const Vec3& position, double rotation_z);

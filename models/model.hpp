@@ -1,8 +1,8 @@
 #pragma once
 /// \file model.hpp
 /// The description of a structure: nodes, beams, rigid bodies, joints, supports, springs, point
-/// masses and load cases (DESIGN.md "Concepts"). A Model holds no computed state; everything a
-/// computation allocates lives in a System (solver/system.hpp).
+/// masses and load cases (docs/architecture.md, "Concepts"). A Model holds no computed state;
+/// everything a computation allocates lives in a System (solver/system.hpp).
 ///
 /// Indices are stable: add_* returns the index of the new item. Names are unique per kind
 /// (nodes, beams, bodies, joints, springs, load cases); internal nodes of a subdivided beam are

@@ -1,7 +1,7 @@
 #pragma once
 /// \file schonflies_4leg.hpp
 /// A four-leg 3T1R (Schoenflies-motion) PKM with the leg architecture of the case study of Ch.5
-/// sec 7 of the seed book (Cammarata, in Kucuk (ed.), Serial and Parallel Robot Manipulators,
+/// sec 7 of the source book (Cammarata, in Kucuk (ed.), Serial and Parallel Robot Manipulators,
 /// InTech 2012, CC BY 3.0): base -R(actuated)- first link -R- parallelogram (Pi joint: rigid
 /// input and output links, two flexible couplers, four revolutes) -R- second link -R(vertical)-
 /// moving platform. The book gives no geometry (it cites Salgado et al. 2008); the geometry here

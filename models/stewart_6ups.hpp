@@ -1,8 +1,9 @@
 #pragma once
 /// \file stewart_6ups.hpp
-/// The 6-UPS Gough-Stewart platform of Ch.2 of the seed book (Bingul & Karahan, "Dynamic
-/// Modeling and Simulation of Stewart Platform", in Kucuk (ed.), Serial and Parallel Robot
-/// Manipulators - Kinematics, Dynamics, Control and Optimization, InTech 2012, CC BY 3.0).
+/// The 6-UPS Gough-Stewart platform of Ch.2 of the source book (docs/book-notes.md) (Bingul &
+/// Karahan, "Dynamic Modeling and Simulation of Stewart Platform", in Kucuk (ed.), Serial and
+/// Parallel Robot Manipulators - Kinematics, Dynamics, Control and Optimization, InTech 2012, CC
+/// BY 3.0).
 ///
 /// Geometry from the chapter's point tables (Table 1: platform points GT_i, Table 2: base points
 /// B_i; the attachment formulas eqs 1-2 disagree with them and are not used), treated as a 6-6

@@ -84,10 +84,10 @@ reproduces them for comparison only.
 5. Torsion of a uniform fixed-free shaft, f_n = (2n - 1) / (4 L) sqrt(G J / (rho Ip)) (e.g.
    R. D. Blevins, *Formulas for Natural Frequency and Mode Shape*, Van Nostrand Reinhold, 1979),
    J of a square 0.1406 a^4 (S. P. Timoshenko, J. N. Goodier, *Theory of Elasticity*, 3rd ed.,
-   1970). Known issue, reported not asserted: pkmfe's beam mass gives torsion the inertia
-   rho J per length (the seed's Ch.5 convention) instead of rho Ip, exact only for circular
-   sections; a square shaft's torsional frequencies come out sqrt(Ip / J) = 1.089 times too
-   high.
+   1970). pkmfe's beam mass gives torsion the inertia rho Ip per length (Ip = Iy + Iz, the
+   polar moment), not rho J: the two agree only for circular sections, and with rho J a square
+   shaft's torsional frequencies would come out sqrt(Ip / J) = 1.089 times too high. Both the
+   circular and the square shaft are asserted.
 
 ## Results
 

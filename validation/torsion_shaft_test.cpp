@@ -8,7 +8,7 @@
 /// side a, Jt = 0.1406 a^4 (S. P. Timoshenko, J. N. Goodier, Theory of Elasticity, 3rd ed., 1970,
 /// torsion of rectangular bars) and Ip = a^4 / 6.
 ///
-/// pkmfe's masses give torsion the inertia rho Ip per length (the seed NOTES' "rho*J" is right
+/// pkmfe's masses give torsion the inertia rho Ip per length (the book notes' "rho*J" is right
 /// only for circular sections; with it the square shaft came out sqrt(Ip / Jt) = 1.089 times
 /// the reference). Both sections are asserted.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-/// The 6-UPS Stewart family (Ch.2 of the seed book): kinematics checked against the model the
+/// The 6-UPS Stewart family (Ch.2 of the source book): kinematics checked against the model the
 /// family builds and against the solver's own mobility analysis.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 /// Rigid-body trajectories: motion laws against finite differences and closed forms
-/// (Biagiotti & Melchiorri 2008 Sec. 3.2/3.4; the Ch.12 moves of the seed book), Kane's
+/// (Biagiotti & Melchiorri 2008 Sec. 3.2/3.4; the Ch.12 moves of the source book), Kane's
 /// transition function (Ch.10 eq 6), the circle's kinematics, the butterfly of Ch.1 eqs 57-58,
 /// twist and acceleration against finite differences of the pose, input errors, model-file specs.
 #include <gtest/gtest.h>

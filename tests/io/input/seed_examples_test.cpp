@@ -1,5 +1,5 @@
 /// Every example model solved in both formulations: the seed formulation's statics equal the
-/// exact ones to round-off, its frequencies are never below the exact ones (issue #4).
+/// exact ones to round-off, its frequencies are never below the exact ones.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -75,7 +75,7 @@ TEST(RunTest, TwoBeamsPinnedShareTheLoad) {
   EXPECT_NEAR((*p1)(4), -(*p2)(4), 1e-12);  // symmetric: opposite end rotations
 }
 
-// DESIGN.md: statics of the seed formulation equal the exact formulation's to round-off; its
+// By construction: statics of the seed formulation equal the exact formulation's to round-off; its
 // frequencies are upper bounds of the exact ones.
 TEST(RunTest, SeedFormulationMatchesExactStatics) {
   for (const char* name : {"two_beams_pinned", "tripod_3rps"}) {
