@@ -18,6 +18,7 @@
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pkmfe {
@@ -56,6 +57,19 @@ struct ConstraintSummary {
   int redundant = 0;                        ///< dependent rows dropped (overconstraint)
   int eliminated = 0;                       ///< = rows - redundant = full dofs - reduced dofs
   std::vector<std::string> redundant_rows;  ///< descriptions of the dropped rows
+};
+
+/// One constraint equation sum_k c_k x_k = 0 over the full unknowns x, as written by the
+/// System (supports, fixed bodies, locked joint coordinates, rigid attachments, joints). Its
+/// Lagrange multiplier is the constraint force along the row: a support or fixed-body reaction
+/// component (N or N m, global axes), or a joint wrench component in the joint's own frame.
+struct ConstraintRow {
+  enum class Kind { support, fixed_body, locked, attachment, joint } kind = Kind::support;
+  int owner = -1;    ///< support entry, body, joint or node index
+  int local = 0;     ///< dof (0..5: ux uy uz rx ry rz) or joint coordinate or joint row (t1..r3)
+  std::string what;  ///< e.g. "support of node p1 uz"
+  std::vector<std::pair<int, double>> terms;  ///< (full index in x, coefficient c_k)
+  bool independent = true;                    ///< false: redundant (dropped by the elimination)
 };
 
 class System {
