@@ -177,6 +177,14 @@ CholmodFactor& System::stiffness_factor() {
   return s.factor;
 }
 
+int System::exact_dofs() const { return impl_->elim.n_reduced; }
+const SparseMat& System::exact_T() const { return impl_->elim.T; }
+int System::full_index_of_exact(int j) const { return impl_->elim.x_of_z(j); }
+SparseMat System::gram_matrix() const {
+  return impl_->assembly.assemble_gram(*impl_->model, impl_->options, impl_->elim);
+}
+const std::vector<ConstraintRow>& System::constraint_rows() const { return impl_->rows; }
+
 int System::rebuilds() const { return impl_->rebuilds; }
 const std::vector<std::string>& System::warnings() const { return impl_->warnings; }
 CholmodFactor& System::shifted_factor() { return impl_->shifted; }

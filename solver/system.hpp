@@ -139,7 +139,33 @@ class System {
   /// Number of times refill() had to redo the symbolic work (pivots or pattern changed).
   int rebuilds() const;
 
-  /// Implementation state, for pkmfe's own analyses (solver/analysis.cpp); not a stable API.
+  // ---- The exact elimination, whatever the formulation --------------------------------------
+
+  /// Number of independent unknowns z of the exact elimination x = T_exact z (full_dofs minus
+  /// the independent constraint rows). Equals reduced_dofs() in the exact formulation; larger in
+  /// the seed formulation, whose condensed coordinates it still counts.
+  int exact_dofs() const;
+  /// The exact elimination x = T_exact z (full_dofs x exact_dofs), whatever the formulation
+  /// (T() is T_exact Psi in the seed formulation).
+  const SparseMat& exact_T() const;
+  /// Full index in x of exact independent unknown j (0 <= j < exact_dofs()); the unknowns z are
+  /// the masters of the elimination, numbered in increasing full index. Linear in full_dofs.
+  int full_index_of_exact(int j) const;
+  /// Unit-stiffness Gram matrix over the exact unknowns z (exact_dofs x exact_dofs, full
+  /// symmetric storage, K's exact pattern), assembled on demand: each stiffness block
+  /// contributes T' B'B T with B'B of unit scale and the null space of the element stiffness
+  /// (for a beam, its relative deformation over its whole member's length). Its null space is
+  /// the mobility of the structure.
+  SparseMat gram_matrix() const;
+  /// Every constraint row C x = 0 as written (before elimination), in the order supports,
+  /// fixed bodies, locked coordinates, attachments, joints; each marked independent or
+  /// redundant, with its coefficients at the current pose. The independent rows have full row
+  /// rank: their multipliers are the constraint forces (C' lambda = K_full x - f).
+  const std::vector<ConstraintRow>& constraint_rows() const;
+
+  /// Deprecated: implementation state, kept only until solver/analysis.cpp and
+  /// studies/trajectory_response.cpp use the named reads above (exact_dofs, exact_T,
+  /// full_index_of_exact, gram_matrix, constraint_rows). Not a stable API.
   const detail::SystemImpl& internals() const { return *impl_; }
 
  private:

@@ -6,7 +6,6 @@
 #include <Eigen/Geometry>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
-#include <pkmfe/solver/detail/system_impl.hpp>
 #include <random>
 
 #include "random_models.hpp"
@@ -29,7 +28,7 @@ TEST(Elimination, EqualsLagrangeMultiplierSolveOnRandomClosedLoops) {
     ASSERT_TRUE(r.ok) << r.message;
     // Saddle point [K C'; C 0] [x; l] = [f; 0] over the full unknowns, all rows (the redundant
     // ones make it singular but consistent: minimum-norm solution, x unique).
-    const auto& rows = sys.internals().rows;
+    const auto& rows = sys.constraint_rows();
     const int n = sys.full_dofs(), nr = static_cast<int>(rows.size());
     // Constraint rows scaled to the stiffness so that the saddle matrix is well balanced.
     MatX A = MatX::Zero(n + nr, n + nr);
