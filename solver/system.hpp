@@ -1,6 +1,6 @@
 #pragma once
 /// \file system.hpp
-/// The computational state of a Model (DESIGN.md "Data"): DOF map, exact constraint elimination
+/// The computational state of a Model: DOF map, exact constraint elimination
 /// x = T z, sparsity patterns, element scatter, and the reduced stiffness and mass matrices.
 ///
 /// Full unknowns x: 6 per node, 6 per rigid body (its reference at the centre of mass), m per
