@@ -1,6 +1,6 @@
 #pragma once
 /// \file system.hpp
-/// The computational state of a Model (DESIGN.md "Data"): DOF map, exact constraint elimination
+/// The computational state of a Model: DOF map, exact constraint elimination
 /// x = T z, sparsity patterns, element scatter, and the reduced stiffness and mass matrices.
 ///
 /// Full unknowns x: 6 per node, 6 per rigid body (its reference at the centre of mass), m per
@@ -18,6 +18,7 @@
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pkmfe {
@@ -56,6 +57,19 @@ struct ConstraintSummary {
   int redundant = 0;                        ///< dependent rows dropped (overconstraint)
   int eliminated = 0;                       ///< = rows - redundant = full dofs - reduced dofs
   std::vector<std::string> redundant_rows;  ///< descriptions of the dropped rows
+};
+
+/// One constraint equation sum_k c_k x_k = 0 over the full unknowns x, as written by the
+/// System (supports, fixed bodies, locked joint coordinates, rigid attachments, joints). Its
+/// Lagrange multiplier is the constraint force along the row: a support or fixed-body reaction
+/// component (N or N m, global axes), or a joint wrench component in the joint's own frame.
+struct ConstraintRow {
+  enum class Kind { support, fixed_body, locked, attachment, joint } kind = Kind::support;
+  int owner = -1;    ///< support entry, body, joint or node index
+  int local = 0;     ///< dof (0..5: ux uy uz rx ry rz) or joint coordinate or joint row (t1..r3)
+  std::string what;  ///< e.g. "support of node p1 uz"
+  std::vector<std::pair<int, double>> terms;  ///< (full index in x, coefficient c_k)
+  bool independent = true;                    ///< false: redundant (dropped by the elimination)
 };
 
 class System {
@@ -125,7 +139,33 @@ class System {
   /// Number of times refill() had to redo the symbolic work (pivots or pattern changed).
   int rebuilds() const;
 
-  /// Implementation state, for pkmfe's own analyses (solver/analysis.cpp); not a stable API.
+  // ---- The exact elimination, whatever the formulation --------------------------------------
+
+  /// Number of independent unknowns z of the exact elimination x = T_exact z (full_dofs minus
+  /// the independent constraint rows). Equals reduced_dofs() in the exact formulation; larger in
+  /// the seed formulation, whose condensed coordinates it still counts.
+  int exact_dofs() const;
+  /// The exact elimination x = T_exact z (full_dofs x exact_dofs), whatever the formulation
+  /// (T() is T_exact Psi in the seed formulation).
+  const SparseMat& exact_T() const;
+  /// Full index in x of exact independent unknown j (0 <= j < exact_dofs()); the unknowns z are
+  /// the masters of the elimination, numbered in increasing full index. Linear in full_dofs.
+  int full_index_of_exact(int j) const;
+  /// Unit-stiffness Gram matrix over the exact unknowns z (exact_dofs x exact_dofs, full
+  /// symmetric storage, K's exact pattern), assembled on demand: each stiffness block
+  /// contributes T' B'B T with B'B of unit scale and the null space of the element stiffness
+  /// (for a beam, its relative deformation over its whole member's length). Its null space is
+  /// the mobility of the structure.
+  SparseMat gram_matrix() const;
+  /// Every constraint row C x = 0 as written (before elimination), in the order supports,
+  /// fixed bodies, locked coordinates, attachments, joints; each marked independent or
+  /// redundant, with its coefficients at the current pose. The independent rows have full row
+  /// rank: their multipliers are the constraint forces (C' lambda = K_full x - f).
+  const std::vector<ConstraintRow>& constraint_rows() const;
+
+  /// Deprecated: implementation state, kept only until solver/analysis.cpp and
+  /// studies/trajectory_response.cpp use the named reads above (exact_dofs, exact_T,
+  /// full_index_of_exact, gram_matrix, constraint_rows). Not a stable API.
   const detail::SystemImpl& internals() const { return *impl_; }
 
  private:
