@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <numeric>
 #include <pkmfe/elements/error.hpp>
-#include <pkmfe/solver/detail/system_impl.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <pkmfe/solver/mobility.hpp>
 
@@ -57,10 +56,10 @@ struct ScaledGram {
   SparseMat Gs;                ///< keep.size() x keep.size(), unit diagonal
 };
 
-ScaledGram scaled_gram(const detail::SystemImpl& impl) {
+ScaledGram scaled_gram(const System& system) {
   ScaledGram g;
-  const int n = impl.n_reduced;
-  const SparseMat G = impl.assemble_gram();
+  const int n = system.exact_dofs();
+  const SparseMat G = system.gram_matrix();
   g.d = G.diagonal();
   const double dmax = g.d.cwiseAbs().maxCoeff();
   for (int i = 0; i < n; ++i) (g.d(i) <= 1e-14 * dmax ? g.zero_diag : g.keep).push_back(i);
@@ -140,15 +139,15 @@ FreeDirection name_direction(const System& system, VecX m, int pivot, const VecX
 /// Expresses the first max_modes null vectors over x, in comparable units, and brings them to
 /// a form where each mode is 1 on one "pivot" unknown and 0 on the others' pivots (joint
 /// coordinates preferred), then names each.
-std::vector<FreeDirection> free_directions(const System& system, const detail::SystemImpl& impl,
-                                           const std::vector<VecX>& null_z, int max_modes) {
+std::vector<FreeDirection> free_directions(const System& system, const std::vector<VecX>& null_z,
+                                           int max_modes) {
   const int nf = system.full_dofs();
   const double Lc = characteristic_length(system.model());
   const int k = std::min<int>(static_cast<int>(null_z.size()), max_modes);
   MatX N(nf, k);
   VecX w(nf);
   for (int i = 0; i < nf; ++i) w(i) = unit_scale(system, i, Lc);
-  for (int j = 0; j < k; ++j) N.col(j) = (impl.T * null_z[j]).cwiseProduct(w);
+  for (int j = 0; j < k; ++j) N.col(j) = (system.exact_T() * null_z[j]).cwiseProduct(w);
   VecX pref(nf);
   for (int i = 0; i < nf; ++i)
     pref(i) = system.dof_info(i).kind == DofInfo::Kind::joint ? 4.0 : 1.0;
@@ -179,14 +178,13 @@ std::string MobilityResult::summary() const {
 }
 
 MobilityResult analyse_mobility(System& system, const MobilityOptions& options) {
-  const detail::SystemImpl& impl = system.internals();
   MobilityResult result;
-  const int n = impl.n_reduced;  // exact unknowns, whatever the formulation
+  const int n = system.exact_dofs();  // exact unknowns, whatever the formulation
   if (n == 0) return result;
-  const std::vector<VecX> null_z = null_space(scaled_gram(impl), n, options);
+  const std::vector<VecX> null_z = null_space(scaled_gram(system), n, options);
   result.mobility = static_cast<int>(null_z.size());
   if (result.mobility == 0) return result;
-  result.free = free_directions(system, impl, null_z, options.max_modes);
+  result.free = free_directions(system, null_z, options.max_modes);
   return result;
 }
 

@@ -1,6 +1,6 @@
 #include <Eigen/SparseCholesky>
+#include <pkmfe/solver/detail/constraint_rows.hpp>
 #include <pkmfe/solver/detail/stiffness_check.hpp>
-#include <pkmfe/solver/detail/system_impl.hpp>
 #include <pkmfe/solver/static.hpp>
 
 namespace pkmfe {
@@ -10,14 +10,14 @@ namespace {
 /// The independent constraint rows and their multipliers lambda, from the residual
 /// r = K x - f = C' lambda (least squares over the independent rows C). False if C C' cannot
 /// be factorised.
-bool constraint_multipliers(const System& system, const detail::SystemImpl& impl, const VecX& r,
-                            std::vector<int>& rows, VecX& lambda) {
+bool constraint_multipliers(const System& system, const std::vector<ConstraintRow>& constraint_rows,
+                            const VecX& r, std::vector<int>& rows, VecX& lambda) {
   rows.clear();
-  for (std::size_t i = 0; i < impl.rows.size(); ++i)
-    if (impl.rows[i].independent) rows.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < constraint_rows.size(); ++i)
+    if (constraint_rows[i].independent) rows.push_back(static_cast<int>(i));
   std::vector<Eigen::Triplet<double>> trip;
   for (std::size_t k = 0; k < rows.size(); ++k)
-    for (const auto& t : impl.rows[rows[k]].terms)
+    for (const auto& t : constraint_rows[rows[k]].terms)
       trip.emplace_back(static_cast<int>(k), t.first, t.second);
   SparseMat C(static_cast<int>(rows.size()), system.full_dofs());
   C.setFromTriplets(trip.begin(), trip.end());
@@ -31,22 +31,22 @@ bool constraint_multipliers(const System& system, const detail::SystemImpl& impl
 }
 
 /// Support and fixed-body reactions and joint wrenches (global axes) from the multipliers.
-void scatter_reactions(const Model& model, const detail::SystemImpl& impl,
+void scatter_reactions(const Model& model, const std::vector<ConstraintRow>& constraint_rows,
                        const std::vector<int>& rows, const VecX& lambda, StaticResult& res) {
   res.support_reactions.assign(model.supports().size(), Vec6::Zero());
   res.body_reactions.assign(model.bodies().size(), Vec6::Zero());
   res.joint_wrenches.assign(model.joints().size(), Vec6::Zero());
   std::vector<Vec6> joint_local(model.joints().size(), Vec6::Zero());
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const detail::ConstraintRow& row = impl.rows[rows[k]];
+    const ConstraintRow& row = constraint_rows[rows[k]];
     switch (row.kind) {
-      case detail::ConstraintRow::Kind::support:
+      case ConstraintRow::Kind::support:
         res.support_reactions[row.owner](row.local) = lambda(k);
         break;
-      case detail::ConstraintRow::Kind::fixed_body:
+      case ConstraintRow::Kind::fixed_body:
         res.body_reactions[row.owner](row.local) = lambda(k);
         break;
-      case detail::ConstraintRow::Kind::joint:
+      case ConstraintRow::Kind::joint:
         joint_local[row.owner](row.local) = lambda(k);
         break;
       default:
@@ -94,7 +94,7 @@ VecX StaticResult::joint_coordinates(const System& s, int joint) const {
 
 StaticResult solve_static(System& system, const LoadCase& load_case) {
   StaticResult res;
-  const detail::SystemImpl& impl = system.internals();
+  const std::vector<ConstraintRow>& constraint_rows = system.constraint_rows();
   const detail::StiffnessCheck check = detail::check_stiffness(system);
   if (check.status != Status::ok) {
     res.status = check.status;
@@ -113,12 +113,12 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
   // Constraint forces: K x - f = C' lambda over the independent rows.
   std::vector<int> rows;
   VecX lambda;
-  if (!constraint_multipliers(system, impl, system.K_full() * res.x - f, rows, lambda)) {
+  if (!constraint_multipliers(system, constraint_rows, system.K_full() * res.x - f, rows, lambda)) {
     res.status = Status::failed;
     res.message = "constraint forces: the independent constraint rows are not independent";
     return res;
   }
-  scatter_reactions(system.model(), impl, rows, lambda, res);
+  scatter_reactions(system.model(), constraint_rows, rows, lambda, res);
   res.beam_end_forces = beam_end_forces(system, res.x);
   res.status = Status::ok;
   return res;

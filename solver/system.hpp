@@ -163,11 +163,6 @@ class System {
   /// rank: their multipliers are the constraint forces (C' lambda = K_full x - f).
   const std::vector<ConstraintRow>& constraint_rows() const;
 
-  /// Deprecated: implementation state, kept only until solver/analysis.cpp and
-  /// studies/trajectory_response.cpp use the named reads above (exact_dofs, exact_T,
-  /// full_index_of_exact, gram_matrix, constraint_rows). Not a stable API.
-  const detail::SystemImpl& internals() const { return *impl_; }
-
  private:
   using Impl = detail::SystemImpl;
   std::unique_ptr<Impl> impl_;

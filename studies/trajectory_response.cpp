@@ -14,7 +14,6 @@
 #include <pkmfe/solver/detail/recorder.hpp>
 #include <pkmfe/solver/detail/segment_load.hpp>
 #include <pkmfe/solver/detail/sundials_driver.hpp>
-#include <pkmfe/solver/detail/system_impl.hpp>
 #include <pkmfe/studies/trajectory_response.hpp>
 #include <sstream>
 
@@ -268,8 +267,8 @@ struct TrajectoryRun {
       z.resize(sys.reduced_dofs());
       v.resize(sys.reduced_dofs());
       for (int j = 0; j < sys.reduced_dofs(); ++j) {
-        z(j) = x(sys.internals().x_of_z(j));
-        v(j) = xv(sys.internals().x_of_z(j));
+        z(j) = x(sys.full_index_of_exact(j));
+        v(j) = xv(sys.full_index_of_exact(j));
       }
       ++res.rebuilds;
       carry_on = false;  // other unknowns: restart the integrator

@@ -47,13 +47,6 @@ struct SystemImpl {
   void check_conditioning();
   /// K and M's values from the current model and T (allocates nothing).
   void fill_numeric();
-
-  // ---- Deprecated: for the remaining System::internals() users only; use System's named
-  // reads (exact_dofs, gram_matrix, exact_T, constraint_rows, full_index_of_exact). ----
-  const int& n_reduced = elim.n_reduced;
-  const SparseMat& T = elim.T;
-  SparseMat assemble_gram() const { return assembly.assemble_gram(*model, options, elim); }
-  int x_of_z(int z) const { return elim.x_of_z(z); }
 };
 
 }  // namespace pkmfe::detail
