@@ -28,6 +28,5 @@ add_executable(pkmfe_readme_example ${readme_cpp})
 target_link_libraries(pkmfe_readme_example PRIVATE pkmfe::pkmfe pkmfe_warnings)
 if(PKMFE_BUILD_TESTS)
   add_test(NAME example.readme COMMAND pkmfe_readme_example)
-  set_tests_properties(example.readme PROPERTIES LABELS example
-                       PASS_REGULAR_EXPRESSION "without the clamp: mechanism")
+  set_tests_properties(example.readme PROPERTIES LABELS example)  # exit 0: both paths checked
 endif()
