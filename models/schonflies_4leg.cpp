@@ -22,99 +22,128 @@ Mat3 rod_inertia(double m, double L, const Vec3& d) {
   return m * L * L / 12.0 * (Mat3::Identity() - d * d.transpose());
 }
 
-}  // namespace
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Schonflies4Leg::Schonflies4Leg() {
-  const double inf = std::numeric_limits<double>::infinity();
-  add_parameter(FamilyParameter::make(
-      "base_radius", 0.30, "m", 0.0, 10.0,
-      "distance from the base centre to each actuated axis (legs at 0, 90, 180, "
-      "270 deg; axes tangential)"));
-  add_parameter(FamilyParameter::make(
-      "platform_radius", 0.10, "m", 0.0, 10.0,
-      "distance from the platform reference point to each vertical revolute"));
-  add_parameter(FamilyParameter::make(
-      "leg_offset", 0.10, "m", 0.0, 10.0,
-      "sideways offset of each leg along its axis direction e_i, alternating "
-      "+, -, +, - (legs 1..4): the layout is symmetric about the base diagonals "
-      "and the platform's rotation about z reaches the actuators",
-      false));
-  add_parameter(FamilyParameter::make("arm_length", 0.35, "m", 0.0, 10.0,
-                                      "first link, actuated axis to elbow axis"));
-  add_parameter(FamilyParameter::make("coupler_length", 0.70, "m", 0.0, 10.0,
-                                      "parallelogram couplers, revolute to revolute"));
-  add_parameter(
+using Params = std::vector<FamilyParameter>;
+
+/// Leg and platform geometry, home pose (m).
+Params geometry_parameters() {
+  return {
+      FamilyParameter::make(
+          "base_radius", 0.30, "m", 0.0, 10.0,
+          "distance from the base centre to each actuated axis (legs at 0, 90, 180, "
+          "270 deg; axes tangential)"),
+      FamilyParameter::make("platform_radius", 0.10, "m", 0.0, 10.0,
+                            "distance from the platform reference point to each vertical revolute"),
+      FamilyParameter::make(
+          "leg_offset", 0.10, "m", 0.0, 10.0,
+          "sideways offset of each leg along its axis direction e_i, alternating "
+          "+, -, +, - (legs 1..4): the layout is symmetric about the base diagonals "
+          "and the platform's rotation about z reaches the actuators",
+          false),
+      FamilyParameter::make("arm_length", 0.35, "m", 0.0, 10.0,
+                            "first link, actuated axis to elbow axis"),
+      FamilyParameter::make("coupler_length", 0.70, "m", 0.0, 10.0,
+                            "parallelogram couplers, revolute to revolute"),
       FamilyParameter::make("pa_width", 0.15, "m", 0.0, 10.0,
-                            "parallelogram width: length of the rigid input and output links"));
-  add_parameter(
+                            "parallelogram width: length of the rigid input and output links"),
       FamilyParameter::make("link2_length", 0.08, "m", 0.0, 10.0,
                             "second link, horizontal radial, from the output link's axis to the "
-                            "vertical revolute"));
-  add_parameter(FamilyParameter::make(
-      "home_z", -0.70, "m", -10.0, 10.0,
-      "height of the platform reference point at the home pose (base plane z = 0)", false));
-  add_parameter(FamilyParameter::make("arm_diameter", 0.060, "m", 0.0, 1.0,
-                                      "first link tube outer diameter"));
-  add_parameter(FamilyParameter::make("arm_wall", 0.003, "m", 0.0, 1.0, "first link tube wall"));
-  add_parameter(FamilyParameter::make("coupler_diameter", 0.030, "m", 0.0, 1.0,
-                                      "coupler tube outer diameter"));
-  add_parameter(FamilyParameter::make("coupler_wall", 0.002, "m", 0.0, 1.0, "coupler tube wall"));
-  add_parameter(FamilyParameter::make("link2_diameter", 0.030, "m", 0.0, 1.0,
-                                      "second link tube outer diameter"));
-  add_parameter(FamilyParameter::make("link2_wall", 0.003, "m", 0.0, 1.0, "second link tube wall"));
-  add_parameter(FamilyParameter::make("youngs_modulus", 70e9, "Pa", 0.0, inf,
-                                      "links' Young's modulus (aluminium alloy 6061-T6)"));
-  add_parameter(
-      FamilyParameter::make("poisson_ratio", 0.33, "-", -1.0, 0.5, "links' Poisson's ratio"));
-  add_parameter(FamilyParameter::make("density", 2700.0, "kg/m^3", 0.0, inf, "links' density"));
-  add_parameter(
-      FamilyParameter::make("pa_link_mass", 0.10, "kg", 0.0, inf,
+                            "vertical revolute"),
+      FamilyParameter::make(
+          "home_z", -0.70, "m", -10.0, 10.0,
+          "height of the platform reference point at the home pose (base plane z = 0)", false)};
+}
+
+/// Tube sections of the flexible links (m).
+Params section_parameters() {
+  return {
+      FamilyParameter::make("arm_diameter", 0.060, "m", 0.0, 1.0, "first link tube outer diameter"),
+      FamilyParameter::make("arm_wall", 0.003, "m", 0.0, 1.0, "first link tube wall"),
+      FamilyParameter::make("coupler_diameter", 0.030, "m", 0.0, 1.0,
+                            "coupler tube outer diameter"),
+      FamilyParameter::make("coupler_wall", 0.002, "m", 0.0, 1.0, "coupler tube wall"),
+      FamilyParameter::make("link2_diameter", 0.030, "m", 0.0, 1.0,
+                            "second link tube outer diameter"),
+      FamilyParameter::make("link2_wall", 0.003, "m", 0.0, 1.0, "second link tube wall")};
+}
+
+/// Links' material.
+Params material_parameters() {
+  return {FamilyParameter::make("youngs_modulus", 70e9, "Pa", 0.0, kInf,
+                                "links' Young's modulus (aluminium alloy 6061-T6)"),
+          FamilyParameter::make("poisson_ratio", 0.33, "-", -1.0, 0.5, "links' Poisson's ratio"),
+          FamilyParameter::make("density", 2700.0, "kg/m^3", 0.0, kInf, "links' density")};
+}
+
+/// Lumped masses and the platform inertia.
+Params mass_parameters() {
+  return {
+      FamilyParameter::make("pa_link_mass", 0.10, "kg", 0.0, kInf,
                             "mass of each rigid input / output link of the parallelogram (with its "
                             "bearings)",
-                            false));
-  add_parameter(
-      FamilyParameter::make("platform_mass", 1.5, "kg", 0.0, inf, "moving platform mass", false));
-  add_parameter(
-      FamilyParameter::make("platform_inertia_xx", 0.00375, "kg m^2", 0.0, inf,
+                            false),
+      FamilyParameter::make("platform_mass", 1.5, "kg", 0.0, kInf, "moving platform mass", false),
+      FamilyParameter::make("platform_inertia_xx", 0.00375, "kg m^2", 0.0, kInf,
                             "platform inertia about x and y through its centre of mass (disc of "
                             "radius 0.1 m: m r^2 / 4)",
-                            false));
-  add_parameter(FamilyParameter::make("platform_inertia_zz", 0.0075, "kg m^2", 0.0, inf,
-                                      "platform inertia about z (disc: m r^2 / 2)", false));
-  add_parameter(FamilyParameter::make(
-      "actuator_stiffness", 5.0e4, "N m/rad", 0.0, inf,
-      "torsional stiffness of each actuated revolute (servo motor and gearbox)"));
-  add_parameter(FamilyParameter::make(
-      "actuator_mode", 2, "-", 0, 2,
-      "actuated revolutes: 0 passive (mechanism), 1 locked, 2 elastic", false, true));
-  add_parameter(
+                            false),
+      FamilyParameter::make("platform_inertia_zz", 0.0075, "kg m^2", 0.0, kInf,
+                            "platform inertia about z (disc: m r^2 / 2)", false)};
+}
+
+/// Actuated revolutes.
+Params actuator_parameters() {
+  return {FamilyParameter::make(
+              "actuator_stiffness", 5.0e4, "N m/rad", 0.0, kInf,
+              "torsional stiffness of each actuated revolute (servo motor and gearbox)"),
+          FamilyParameter::make("actuator_mode", 2, "-", 0, 2,
+                                "actuated revolutes: 0 passive (mechanism), 1 locked, 2 elastic",
+                                false, true)};
+}
+
+/// Links as rigid bodies or beams, beam elements per link.
+Params structure_parameters() {
+  return {
       FamilyParameter::make("rigid_links", 0, "-", 0, 1,
                             "1: first link, couplers and second link are rigid bodies (a different "
                             "structure: for kinematic checks); 0: flexible beams",
-                            false, true));
-  add_parameter(FamilyParameter::make("arm_elements", 3, "-", 1, 1000,
-                                      "beam elements per first link", false, true));
-  add_parameter(FamilyParameter::make("coupler_elements", 2, "-", 1, 1000,
-                                      "beam elements per coupler", false, true));
-  add_parameter(FamilyParameter::make("link2_elements", 1, "-", 1, 1000,
-                                      "beam elements per second link", false, true));
-  add_parameter(
+                            false, true),
+      FamilyParameter::make("arm_elements", 3, "-", 1, 1000, "beam elements per first link", false,
+                            true),
+      FamilyParameter::make("coupler_elements", 2, "-", 1, 1000, "beam elements per coupler", false,
+                            true),
+      FamilyParameter::make("link2_elements", 1, "-", 1, 1000, "beam elements per second link",
+                            false, true)};
+}
+
+/// Inverse kinematics branch and workspace limits (rad).
+Params limit_parameters() {
+  return {
       FamilyParameter::make("branch", 1, "-", -1, 1,
                             "inverse kinematics branch of each leg's planar 2R: +1 elbow out (arm "
                             "below the line A-C's outer side), -1 elbow in",
-                            false, true));
-  add_parameter(FamilyParameter::make("arm_angle_min", -60.0 * kDeg, "rad", -kPi, kPi,
-                                      "lowest actuated angle (arm angle below horizontal)", false));
-  add_parameter(FamilyParameter::make("arm_angle_max", 80.0 * kDeg, "rad", -kPi, kPi,
-                                      "highest actuated angle", false));
-  add_parameter(
+                            false, true),
+      FamilyParameter::make("arm_angle_min", -60.0 * kDeg, "rad", -kPi, kPi,
+                            "lowest actuated angle (arm angle below horizontal)", false),
+      FamilyParameter::make("arm_angle_max", 80.0 * kDeg, "rad", -kPi, kPi,
+                            "highest actuated angle", false),
       FamilyParameter::make("pa_angle_max", 50.0 * kDeg, "rad", 0.0, kPi / 2,
-                            "largest parallelogram angle |alpha| (coupler tilt towards e)"));
-  add_parameter(FamilyParameter::make(
-      "elbow_margin", 10.0 * kDeg, "rad", 0.0, kPi / 2,
-      "smallest distance of the elbow from its stretched / folded singularity: "
-      "|cos(q - phi)| >= sin(elbow_margin)",
-      false));
+                            "largest parallelogram angle |alpha| (coupler tilt towards e)"),
+      FamilyParameter::make(
+          "elbow_margin", 10.0 * kDeg, "rad", 0.0, kPi / 2,
+          "smallest distance of the elbow from its stretched / folded singularity: "
+          "|cos(q - phi)| >= sin(elbow_margin)",
+          false)};
+}
+
+}  // namespace
+
+Schonflies4Leg::Schonflies4Leg() {
+  for (const Params& group :
+       {geometry_parameters(), section_parameters(), material_parameters(), mass_parameters(),
+        actuator_parameters(), structure_parameters(), limit_parameters()})
+    for (const FamilyParameter& q : group) add_parameter(q);
   validate_parameters();
 }
 
@@ -260,122 +289,166 @@ MatX Schonflies4Leg::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
-Model Schonflies4Leg::build(const Pose& pose) const {
-  require_reachable(pose);
-  const Material mat = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
-  const Section arm_s = Section::tube(p("arm_diameter"), p("arm_wall"));
-  const Section cpl_s = Section::tube(p("coupler_diameter"), p("coupler_wall"));
-  const Section l2_s = Section::tube(p("link2_diameter"), p("link2_wall"));
-  const int mode = static_cast<int>(p("actuator_mode"));
-  const Actuation act =
-      mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-  const bool rigid = p("rigid_links") != 0.0;
-  const double w2 = 0.5 * p("pa_width");
+namespace {
 
-  struct LegNodes {
-    int base, arm_a, arm_b, in_B, in_P1, in_P2, c1a, c1b, c2a, c2b, out_Q1, out_Q2, out_C, l2a, l2b,
-        plat;
-  };
-  Model m;
-  m.name = "schonflies_4leg";
-  std::vector<LegState> st;
-  std::vector<LegNodes> ln(4);
-  for (int i = 0; i < 4; ++i) {
-    st.push_back(solve_leg(i, pose));
-    const LegState& s = st.back();
-    const std::string n = leg(i) + ".";
-    LegNodes& k = ln[i];
-    k.base = m.add_node("base.A" + std::to_string(i + 1), s.A);
-    k.arm_a = m.add_node(n + "arm_a", s.A);
-    k.arm_b = m.add_node(n + "arm_b", s.B);
-    k.in_B = m.add_node(n + "in_B", s.B);
-    k.in_P1 = m.add_node(n + "in_P1", s.B + w2 * s.e);
-    k.in_P2 = m.add_node(n + "in_P2", s.B - w2 * s.e);
-    k.c1a = m.add_node(n + "cpl1_a", s.B + w2 * s.e);
-    k.c1b = m.add_node(n + "cpl1_b", s.C + w2 * s.e);
-    k.c2a = m.add_node(n + "cpl2_a", s.B - w2 * s.e);
-    k.c2b = m.add_node(n + "cpl2_b", s.C - w2 * s.e);
-    k.out_Q1 = m.add_node(n + "out_Q1", s.C + w2 * s.e);
-    k.out_Q2 = m.add_node(n + "out_Q2", s.C - w2 * s.e);
-    k.out_C = m.add_node(n + "out_C", s.C);
-    k.l2a = m.add_node(n + "link2_a", s.C);
-    k.l2b = m.add_node(n + "link2_b", s.D);
-    k.plat = m.add_node("platform.D" + std::to_string(i + 1), s.D);
-  }
+using LegState = Schonflies4Leg::LegState;
+
+/// Node indices of one leg, base to platform.
+struct LegNodes {
+  int base, arm_a, arm_b, in_B, in_P1, in_P2, c1a, c1b, c2a, c2b, out_Q1, out_Q2, out_C, l2a, l2b,
+      plat;
+};
+
+/// Cross-sections, material and mesh of the flexible links (or their rigid stand-ins).
+struct LinkSpec {
+  Material mat;
+  Section arm, coupler, link2;
+  int arm_elements, coupler_elements, link2_elements;
+  bool rigid;      ///< links as rigid bodies of the tube's mass
+  double density;  ///< kg/m^3, for the rigid links' masses
+};
+
+Actuation actuation_from_mode(int mode) {
+  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+}
+
+/// The sixteen nodes of leg i at its solved configuration s; w2 = pa_width / 2 (m).
+LegNodes add_leg_nodes(Model& m, int i, const LegState& s, double w2) {
+  const std::string n = leg(i) + ".";
+  LegNodes k;
+  k.base = m.add_node("base.A" + std::to_string(i + 1), s.A);
+  k.arm_a = m.add_node(n + "arm_a", s.A);
+  k.arm_b = m.add_node(n + "arm_b", s.B);
+  k.in_B = m.add_node(n + "in_B", s.B);
+  k.in_P1 = m.add_node(n + "in_P1", s.B + w2 * s.e);
+  k.in_P2 = m.add_node(n + "in_P2", s.B - w2 * s.e);
+  k.c1a = m.add_node(n + "cpl1_a", s.B + w2 * s.e);
+  k.c1b = m.add_node(n + "cpl1_b", s.C + w2 * s.e);
+  k.c2a = m.add_node(n + "cpl2_a", s.B - w2 * s.e);
+  k.c2b = m.add_node(n + "cpl2_b", s.C - w2 * s.e);
+  k.out_Q1 = m.add_node(n + "out_Q1", s.C + w2 * s.e);
+  k.out_Q2 = m.add_node(n + "out_Q2", s.C - w2 * s.e);
+  k.out_C = m.add_node(n + "out_C", s.C);
+  k.l2a = m.add_node(n + "link2_a", s.C);
+  k.l2b = m.add_node(n + "link2_b", s.D);
+  k.plat = m.add_node("platform.D" + std::to_string(i + 1), s.D);
+  return k;
+}
+
+/// The fixed base body holding the four actuated axes' base nodes.
+void add_base(Model& m, const std::vector<LegNodes>& ln) {
   RigidBody base;
   base.name = "base";
   base.fixed = true;
   for (const auto& k : ln) base.nodes.push_back(k.base);
   m.add_rigid_body(base);
-  for (int i = 0; i < 4; ++i) {
-    const LegState& s = st[i];
-    const LegNodes& k = ln[i];
-    const Mat3 J = rod_inertia(p("pa_link_mass"), p("pa_width"), s.e);
-    m.add_rigid_body({leg(i) + ".input", p("pa_link_mass"), s.B, J, {k.in_B, k.in_P1, k.in_P2}});
-    m.add_rigid_body(
-        {leg(i) + ".output", p("pa_link_mass"), s.C, J, {k.out_Q1, k.out_Q2, k.out_C}});
-  }
+}
+
+/// Rigid input and output links of leg i's parallelogram: bars of mass (kg) and length
+/// width (m) along e.
+void add_parallelogram_links(Model& m, int i, const LegState& s, const LegNodes& k, double mass,
+                             double width) {
+  const Mat3 J = rod_inertia(mass, width, s.e);
+  m.add_rigid_body({leg(i) + ".input", mass, s.B, J, {k.in_B, k.in_P1, k.in_P2}});
+  m.add_rigid_body({leg(i) + ".output", mass, s.C, J, {k.out_Q1, k.out_Q2, k.out_C}});
+}
+
+/// The platform body at the pose: mass (kg), principal inertia (kg m^2, platform axes, turned
+/// to global), attached at the legs' platform nodes.
+void add_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia_diag,
+                  const std::vector<LegNodes>& ln) {
   RigidBody plat;
   plat.name = "platform";
-  plat.mass = p("platform_mass");
+  plat.mass = mass;
   plat.com = pose.position;
-  const Mat3 I_local =
-      Vec3(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"))
-          .asDiagonal();
+  const Mat3 I_local = inertia_diag.asDiagonal();
   plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
   plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
   for (const auto& k : ln) plat.nodes.push_back(k.plat);
   m.add_rigid_body(plat);
+}
 
-  for (int i = 0; i < 4; ++i) {
-    const LegState& s = st[i];
-    const LegNodes& k = ln[i];
-    const std::string n = leg(i) + ".";
-    auto member = [&](const std::string& name, int a, int b, const Section& sec, int elements,
-                      const Vec3& up) {
-      const Vec3 xa = m.nodes()[a].x, xb = m.nodes()[b].x;
-      if (rigid) {
-        const double L = (xb - xa).norm();
-        const double mass = sec.A * L * p("density");
-        m.add_rigid_body(
-            {name, mass, 0.5 * (xa + xb), rod_inertia(mass, L, (xb - xa) / L), {a, b}});
-      } else {
-        BeamOrientation o;
-        o.up = up;
-        m.add_beam(name, a, b, sec, mat, elements, o);
-      }
-    };
-    member(n + "arm", k.arm_a, k.arm_b, arm_s, static_cast<int>(p("arm_elements")), s.e);
-    member(n + "coupler1", k.c1a, k.c1b, cpl_s, static_cast<int>(p("coupler_elements")), s.r);
-    member(n + "coupler2", k.c2a, k.c2b, cpl_s, static_cast<int>(p("coupler_elements")), s.r);
-    member(n + "link2", k.l2a, k.l2b, l2_s, static_cast<int>(p("link2_elements")), Vec3::UnitZ());
+/// One link from node a to node b: a beam (up: its reference direction) or a rigid rod.
+void add_link(Model& m, const LinkSpec& spec, const std::string& name, int a, int b,
+              const Section& sec, int elements, const Vec3& up) {
+  const Vec3 xa = m.nodes()[a].x, xb = m.nodes()[b].x;
+  if (spec.rigid) {
+    const double L = (xb - xa).norm();
+    const double mass = sec.A * L * spec.density;
+    m.add_rigid_body({name, mass, 0.5 * (xa + xb), rod_inertia(mass, L, (xb - xa) / L), {a, b}});
+  } else {
+    BeamOrientation o;
+    o.up = up;
+    m.add_beam(name, a, b, sec, spec.mat, elements, o);
   }
+}
+
+/// Leg i's first link, two couplers and second link.
+void add_leg_links(Model& m, const LinkSpec& spec, int i, const LegState& s, const LegNodes& k) {
+  const std::string n = leg(i) + ".";
+  add_link(m, spec, n + "arm", k.arm_a, k.arm_b, spec.arm, spec.arm_elements, s.e);
+  add_link(m, spec, n + "coupler1", k.c1a, k.c1b, spec.coupler, spec.coupler_elements, s.r);
+  add_link(m, spec, n + "coupler2", k.c2a, k.c2b, spec.coupler, spec.coupler_elements, s.r);
+  add_link(m, spec, n + "link2", k.l2a, k.l2b, spec.link2, spec.link2_elements, Vec3::UnitZ());
+}
+
+/// Leg i's eight revolutes; the first (R1) is actuated with act and stiffness k_act (N m/rad).
+void add_leg_joints(Model& m, int i, const LegState& s, const LegNodes& k, Actuation act,
+                    double k_act) {
+  const std::string n = leg(i) + ".";
+  const Vec3 f = -rot_r(s.phi, s.r);  // parallelogram revolutes, normal to its plane
+  auto revolute = [&](const std::string& name, int a, int b, const Vec3& axis,
+                      Actuation actuation) {
+    Joint j;
+    j.name = name;
+    j.type = JointType::revolute;
+    j.node_a = a;
+    j.node_b = b;
+    j.axes = {axis};
+    j.actuation = {actuation};
+    j.actuator_stiffness = {k_act};
+    m.add_joint(j);
+  };
+  revolute(n + "R1", k.arm_a, k.base, s.e, act);
+  revolute(n + "R2", k.in_B, k.arm_b, s.e, Actuation::passive);
+  revolute(n + "Pa1", k.c1a, k.in_P1, f, Actuation::passive);
+  revolute(n + "Pa2", k.c2a, k.in_P2, f, Actuation::passive);
+  revolute(n + "Pa3", k.out_Q1, k.c1b, f, Actuation::passive);
+  revolute(n + "Pa4", k.out_Q2, k.c2b, f, Actuation::passive);
+  revolute(n + "R3", k.l2a, k.out_C, s.e, Actuation::passive);
+  revolute(n + "R4", k.plat, k.l2b, Vec3::UnitZ(), Actuation::passive);
+}
+
+}  // namespace
+
+Model Schonflies4Leg::build(const Pose& pose) const {
+  require_reachable(pose);
+  const LinkSpec links{Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density")),
+                       Section::tube(p("arm_diameter"), p("arm_wall")),
+                       Section::tube(p("coupler_diameter"), p("coupler_wall")),
+                       Section::tube(p("link2_diameter"), p("link2_wall")),
+                       static_cast<int>(p("arm_elements")),
+                       static_cast<int>(p("coupler_elements")),
+                       static_cast<int>(p("link2_elements")),
+                       p("rigid_links") != 0.0,
+                       p("density")};
+  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+
+  Model m;
+  m.name = "schonflies_4leg";
+  std::vector<LegState> st;
+  std::vector<LegNodes> ln;
   for (int i = 0; i < 4; ++i) {
-    const LegState& s = st[i];
-    const LegNodes& k = ln[i];
-    const std::string n = leg(i) + ".";
-    const Vec3 f = -rot_r(s.phi, s.r);  // parallelogram revolutes, normal to its plane
-    auto revolute = [&](const std::string& name, int a, int b, const Vec3& axis,
-                        Actuation actuation) {
-      Joint j;
-      j.name = name;
-      j.type = JointType::revolute;
-      j.node_a = a;
-      j.node_b = b;
-      j.axes = {axis};
-      j.actuation = {actuation};
-      j.actuator_stiffness = {p("actuator_stiffness")};
-      m.add_joint(j);
-    };
-    revolute(n + "R1", k.arm_a, k.base, s.e, act);
-    revolute(n + "R2", k.in_B, k.arm_b, s.e, Actuation::passive);
-    revolute(n + "Pa1", k.c1a, k.in_P1, f, Actuation::passive);
-    revolute(n + "Pa2", k.c2a, k.in_P2, f, Actuation::passive);
-    revolute(n + "Pa3", k.out_Q1, k.c1b, f, Actuation::passive);
-    revolute(n + "Pa4", k.out_Q2, k.c2b, f, Actuation::passive);
-    revolute(n + "R3", k.l2a, k.out_C, s.e, Actuation::passive);
-    revolute(n + "R4", k.plat, k.l2b, Vec3::UnitZ(), Actuation::passive);
+    st.push_back(solve_leg(i, pose));
+    ln.push_back(add_leg_nodes(m, i, st.back(), 0.5 * p("pa_width")));
   }
+  add_base(m, ln);
+  for (int i = 0; i < 4; ++i)
+    add_parallelogram_links(m, i, st[i], ln[i], p("pa_link_mass"), p("pa_width"));
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
+  add_platform(m, pose, p("platform_mass"), inertia, ln);
+  for (int i = 0; i < 4; ++i) add_leg_links(m, links, i, st[i], ln[i]);
+  for (int i = 0; i < 4; ++i) add_leg_joints(m, i, st[i], ln[i], act, p("actuator_stiffness"));
   LoadCase lc;
   lc.name = "fx_1000N";
   lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});

@@ -34,81 +34,115 @@ double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Params = std::vector<FamilyParameter>;
+
+/// Attachment circles, home pose and lower tube length (m).
+Params geometry_parameters() {
+  return {
+      FamilyParameter::make(
+          "base_radius", std::round(mean_radius(kBaseTable) * 1e6) / 1e6, "m", 0.0, 10.0,
+          "radius of the base attachment circle; the six points keep the angles of "
+          "Ch.2 Table 2 (default: Table 2's radius = Table 3's r_base / 2)"),
+      FamilyParameter::make(
+          "platform_radius", std::round(mean_radius(kPlatformTable) * 1e6) / 1e6, "m", 0.0, 10.0,
+          "radius of the platform attachment circle; the points keep the angles of "
+          "Ch.2 Table 1 (default: Table 1's radius = Table 3's r_p / 2)"),
+      FamilyParameter::make(
+          "home_height", 0.25, "m", 0.0, 10.0,
+          "height of the platform reference point above the base plane at the home "
+          "pose (Ch.2 eq 67: z = 0.25 m)"),
+      FamilyParameter::make(
+          "lower_tube_length", 0.22, "m", 0.0, 10.0,
+          "lower (fixed) tube, U centre to the P joint (Ch.2 Table 3: l1 = 0.22 m)")};
+}
+
+/// Workspace limits: leg lengths (m) and joint cones (rad).
+Params limit_parameters() {
+  return {
+      FamilyParameter::make("leg_length_min", 0.242, "m", 0.0, 10.0,
+                            "shortest leg (U to S centre): home length 0.2672 m minus the 25 mm "
+                            "stroke of Ch.2 sec 4"),
+      FamilyParameter::make("leg_length_max", 0.292, "m", 0.0, 10.0,
+                            "longest leg: home length plus the 25 mm stroke"),
+      FamilyParameter::make("u_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
+                            "largest angle of the leg from its home direction at the U joint"),
+      FamilyParameter::make(
+          "s_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
+          "largest angle of the leg, seen in platform axes, from its home direction "
+          "at the S joint")};
+}
+
+/// Tube sections (m).
+Params section_parameters() {
+  return {
+      FamilyParameter::make("lower_tube_diameter", 0.030, "m", 0.0, 1.0,
+                            "outer diameter of the lower tube (steel tube 30 x 2 mm)"),
+      FamilyParameter::make("lower_tube_wall", 0.002, "m", 0.0, 1.0,
+                            "wall thickness of the lower tube"),
+      FamilyParameter::make("upper_tube_diameter", 0.016, "m", 0.0, 1.0,
+                            "outer diameter of the upper (sliding) tube (steel tube 16 x 3 mm)"),
+      FamilyParameter::make("upper_tube_wall", 0.003, "m", 0.0, 1.0,
+                            "wall thickness of the upper tube")};
+}
+
+/// Tubes' material.
+Params material_parameters() {
+  return {FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, kInf,
+                                "tubes' Young's modulus (steel)"),
+          FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"),
+          FamilyParameter::make("density", 7850.0, "kg/m^3", 0.0, kInf, "tubes' density")};
+}
+
+/// Lumped masses and the platform inertia.
+Params mass_parameters() {
+  return {FamilyParameter::make(
+              "lower_extra_mass", 0.124, "kg", 0.0, kInf,
+              "motor and screw, lumped at the lower tube's U end: with the 30 x 2 tube "
+              "(0.304 kg) the lower part weighs Ch.2 Table 3's m1 = 0.4279 kg",
+              false),
+          FamilyParameter::make(
+              "upper_extra_mass", 0.078, "kg", 0.0, kInf,
+              "nut and rod end, lumped at the upper tube's S end: with the 16 x 3 tube at "
+              "home (0.045 kg) the upper part weighs Table 3's m2 = 0.1228 kg",
+              false),
+          FamilyParameter::make("platform_mass", 1.1324, "kg", 0.0, kInf,
+                                "moving platform mass (Ch.2 Table 3: m_up)", false),
+          FamilyParameter::make(
+              "platform_inertia_xx", 0.0025, "kg m^2", 0.0, kInf,
+              "platform inertia about its centre of mass, platform x (Table 3: I_mf)", false),
+          FamilyParameter::make("platform_inertia_yy", 0.0025, "kg m^2", 0.0, kInf,
+                                "platform inertia, platform y (Table 3)", false),
+          FamilyParameter::make("platform_inertia_zz", 0.005, "kg m^2", 0.0, kInf,
+                                "platform inertia, platform z (Table 3)", false)};
+}
+
+/// Prismatic actuators.
+Params actuator_parameters() {
+  return {FamilyParameter::make(
+              "actuator_stiffness", 2.0e7, "N/m", 0.0, kInf,
+              "axial stiffness of each actuator (ball screw, nut and bearings: 20 N/um)"),
+          FamilyParameter::make("actuator_mode", 2, "-", 0, 2,
+                                "prismatic actuators: 0 passive (mechanism), 1 locked, 2 elastic",
+                                false, true)};
+}
+
+/// Beam elements per tube.
+Params mesh_parameters() {
+  return {FamilyParameter::make("lower_elements", 2, "-", 1, 1000, "beam elements per lower tube",
+                                false, true),
+          FamilyParameter::make("upper_elements", 1, "-", 1, 1000, "beam elements per upper tube",
+                                false, true)};
+}
+
 }  // namespace
 
 Stewart6Ups::Stewart6Ups() {
-  const double inf = std::numeric_limits<double>::infinity();
-  add_parameter(FamilyParameter::make(
-      "base_radius", std::round(mean_radius(kBaseTable) * 1e6) / 1e6, "m", 0.0, 10.0,
-      "radius of the base attachment circle; the six points keep the angles of "
-      "Ch.2 Table 2 (default: Table 2's radius = Table 3's r_base / 2)"));
-  add_parameter(FamilyParameter::make(
-      "platform_radius", std::round(mean_radius(kPlatformTable) * 1e6) / 1e6, "m", 0.0, 10.0,
-      "radius of the platform attachment circle; the points keep the angles of "
-      "Ch.2 Table 1 (default: Table 1's radius = Table 3's r_p / 2)"));
-  add_parameter(FamilyParameter::make(
-      "home_height", 0.25, "m", 0.0, 10.0,
-      "height of the platform reference point above the base plane at the home "
-      "pose (Ch.2 eq 67: z = 0.25 m)"));
-  add_parameter(FamilyParameter::make(
-      "lower_tube_length", 0.22, "m", 0.0, 10.0,
-      "lower (fixed) tube, U centre to the P joint (Ch.2 Table 3: l1 = 0.22 m)"));
-  add_parameter(
-      FamilyParameter::make("leg_length_min", 0.242, "m", 0.0, 10.0,
-                            "shortest leg (U to S centre): home length 0.2672 m minus the 25 mm "
-                            "stroke of Ch.2 sec 4"));
-  add_parameter(FamilyParameter::make("leg_length_max", 0.292, "m", 0.0, 10.0,
-                                      "longest leg: home length plus the 25 mm stroke"));
-  add_parameter(
-      FamilyParameter::make("u_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
-                            "largest angle of the leg from its home direction at the U joint"));
-  add_parameter(FamilyParameter::make(
-      "s_joint_max_angle", 35.0 * kPi / 180.0, "rad", 0.0, kPi / 2,
-      "largest angle of the leg, seen in platform axes, from its home direction "
-      "at the S joint"));
-  add_parameter(FamilyParameter::make("lower_tube_diameter", 0.030, "m", 0.0, 1.0,
-                                      "outer diameter of the lower tube (steel tube 30 x 2 mm)"));
-  add_parameter(FamilyParameter::make("lower_tube_wall", 0.002, "m", 0.0, 1.0,
-                                      "wall thickness of the lower tube"));
-  add_parameter(
-      FamilyParameter::make("upper_tube_diameter", 0.016, "m", 0.0, 1.0,
-                            "outer diameter of the upper (sliding) tube (steel tube 16 x 3 mm)"));
-  add_parameter(FamilyParameter::make("upper_tube_wall", 0.003, "m", 0.0, 1.0,
-                                      "wall thickness of the upper tube"));
-  add_parameter(FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, inf,
-                                      "tubes' Young's modulus (steel)"));
-  add_parameter(
-      FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"));
-  add_parameter(FamilyParameter::make("density", 7850.0, "kg/m^3", 0.0, inf, "tubes' density"));
-  add_parameter(FamilyParameter::make(
-      "lower_extra_mass", 0.124, "kg", 0.0, inf,
-      "motor and screw, lumped at the lower tube's U end: with the 30 x 2 tube "
-      "(0.304 kg) the lower part weighs Ch.2 Table 3's m1 = 0.4279 kg",
-      false));
-  add_parameter(FamilyParameter::make(
-      "upper_extra_mass", 0.078, "kg", 0.0, inf,
-      "nut and rod end, lumped at the upper tube's S end: with the 16 x 3 tube at "
-      "home (0.045 kg) the upper part weighs Table 3's m2 = 0.1228 kg",
-      false));
-  add_parameter(FamilyParameter::make("platform_mass", 1.1324, "kg", 0.0, inf,
-                                      "moving platform mass (Ch.2 Table 3: m_up)", false));
-  add_parameter(FamilyParameter::make(
-      "platform_inertia_xx", 0.0025, "kg m^2", 0.0, inf,
-      "platform inertia about its centre of mass, platform x (Table 3: I_mf)", false));
-  add_parameter(FamilyParameter::make("platform_inertia_yy", 0.0025, "kg m^2", 0.0, inf,
-                                      "platform inertia, platform y (Table 3)", false));
-  add_parameter(FamilyParameter::make("platform_inertia_zz", 0.005, "kg m^2", 0.0, inf,
-                                      "platform inertia, platform z (Table 3)", false));
-  add_parameter(FamilyParameter::make(
-      "actuator_stiffness", 2.0e7, "N/m", 0.0, inf,
-      "axial stiffness of each actuator (ball screw, nut and bearings: 20 N/um)"));
-  add_parameter(FamilyParameter::make(
-      "actuator_mode", 2, "-", 0, 2,
-      "prismatic actuators: 0 passive (mechanism), 1 locked, 2 elastic", false, true));
-  add_parameter(FamilyParameter::make("lower_elements", 2, "-", 1, 1000,
-                                      "beam elements per lower tube", false, true));
-  add_parameter(FamilyParameter::make("upper_elements", 1, "-", 1, 1000,
-                                      "beam elements per upper tube", false, true));
+  for (const Params& group :
+       {geometry_parameters(), limit_parameters(), section_parameters(), material_parameters(),
+        mass_parameters(), actuator_parameters(), mesh_parameters()})
+    for (const FamilyParameter& q : group) add_parameter(q);
   validate_parameters();
 }
 
@@ -200,6 +234,87 @@ MatX Stewart6Ups::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
+namespace {
+
+/// Node indices of one leg, base to platform.
+struct LegNodes {
+  int base, bottom, slide_lo, slide_hi, top, plat;
+};
+
+/// Leg directions: u the unit leg axis at the pose, a1 the U joint's first axis (fixed in the
+/// base, normal to the home leg and to z).
+struct LegAxes {
+  Vec3 u, a1;
+};
+
+Actuation actuation_from_mode(int mode) {
+  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+}
+
+/// The six nodes of leg i from base point b to platform point t; l1 = lower tube length (m).
+LegNodes add_leg_nodes(Model& m, int i, const Vec3& b, const Vec3& t, const Vec3& u, double l1) {
+  const std::string n = leg(i);
+  LegNodes k;
+  k.base = m.add_node("base.B" + std::to_string(i + 1), b);
+  k.bottom = m.add_node(n + ".bottom", b);
+  k.slide_lo = m.add_node(n + ".slide_lower", b + l1 * u);
+  k.slide_hi = m.add_node(n + ".slide_upper", b + l1 * u);
+  k.top = m.add_node(n + ".top", t);
+  k.plat = m.add_node("platform.T" + std::to_string(i + 1), t);
+  return k;
+}
+
+/// The fixed ground body and the platform body at the pose: mass (kg), principal inertia
+/// (kg m^2, platform axes, turned to global).
+void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia_diag,
+                             const std::vector<LegNodes>& ln) {
+  RigidBody ground;
+  ground.name = "ground";
+  ground.fixed = true;
+  for (const auto& k : ln) ground.nodes.push_back(k.base);
+  m.add_rigid_body(ground);
+  RigidBody plat;
+  plat.name = "platform";
+  plat.mass = mass;
+  plat.com = pose.position;
+  const Mat3 I_local = inertia_diag.asDiagonal();
+  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
+  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
+  for (const auto& k : ln) plat.nodes.push_back(k.plat);
+  m.add_rigid_body(plat);
+}
+
+/// Leg i's U joint (base to lower tube), actuated P joint (lower to upper tube; act, stiffness
+/// k_act in N/m) and S joint (upper tube to platform).
+void add_leg_joints(Model& m, int i, const LegNodes& k, const LegAxes& ax, Actuation act,
+                    double k_act) {
+  const std::string n = leg(i);
+  Joint U;
+  U.name = n + ".U";
+  U.type = JointType::universal;
+  U.node_a = k.bottom;
+  U.node_b = k.base;
+  U.axes = {ax.a1, ax.u.cross(ax.a1).normalized()};
+  m.add_joint(U);
+  Joint P;
+  P.name = n + ".P";
+  P.type = JointType::prismatic;
+  P.node_a = k.slide_hi;
+  P.node_b = k.slide_lo;
+  P.axes = {ax.u};
+  P.actuation = {act};
+  P.actuator_stiffness = {k_act};
+  m.add_joint(P);
+  Joint S;
+  S.name = n + ".S";
+  S.type = JointType::spherical;
+  S.node_a = k.plat;
+  S.node_b = k.top;
+  m.add_joint(S);
+}
+
+}  // namespace
+
 Model Stewart6Ups::build(const Pose& pose) const {
   const IkResult ik = require_reachable(pose);
   const auto B = base_points();
@@ -208,81 +323,33 @@ Model Stewart6Ups::build(const Pose& pose) const {
   const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
   const Section lower = Section::tube(p("lower_tube_diameter"), p("lower_tube_wall"));
   const Section upper = Section::tube(p("upper_tube_diameter"), p("upper_tube_wall"));
-  const int mode = static_cast<int>(p("actuator_mode"));
-  const Actuation act =
-      mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-  const double l1 = p("lower_tube_length");
+  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
 
   Model m;
   m.name = "stewart_6ups";
-  std::vector<int> base_nodes, top_nodes, bottom, slide_lo, slide_hi, top;
-  std::vector<Vec3> a1(6), u(6);
+  std::vector<LegNodes> ln;
+  std::vector<LegAxes> ax(6);
   for (int i = 0; i < 6; ++i) {
     const Vec3 T = pose.position + pose.rotation * g[i];
-    u[i] = (T - B[i]) / ik.q(i);
+    ax[i].u = (T - B[i]) / ik.q(i);
     const Vec3 u0 = (home.position + home.rotation * g[i] - B[i]).normalized();
-    a1[i] = Vec3::UnitZ().cross(u0).normalized();  // fixed in the base
-    const std::string n = leg(i);
-    base_nodes.push_back(m.add_node("base.B" + std::to_string(i + 1), B[i]));
-    bottom.push_back(m.add_node(n + ".bottom", B[i]));
-    slide_lo.push_back(m.add_node(n + ".slide_lower", B[i] + l1 * u[i]));
-    slide_hi.push_back(m.add_node(n + ".slide_upper", B[i] + l1 * u[i]));
-    top.push_back(m.add_node(n + ".top", T));
-    top_nodes.push_back(m.add_node("platform.T" + std::to_string(i + 1), T));
+    ax[i].a1 = Vec3::UnitZ().cross(u0).normalized();  // fixed in the base
+    ln.push_back(add_leg_nodes(m, i, B[i], T, ax[i].u, p("lower_tube_length")));
   }
-  RigidBody ground;
-  ground.name = "ground";
-  ground.fixed = true;
-  ground.nodes = base_nodes;
-  m.add_rigid_body(ground);
-  RigidBody plat;
-  plat.name = "platform";
-  plat.mass = p("platform_mass");
-  plat.com = pose.position;
-  const Mat3 I_local =
-      Vec3(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"))
-          .asDiagonal();
-  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
-  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
-  plat.nodes = top_nodes;
-  m.add_rigid_body(plat);
-
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
+  add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
   for (int i = 0; i < 6; ++i) {
     BeamOrientation o;
-    o.up = a1[i];  // normal to the home leg; the leg stays within the U cone (< 90 deg)
-    m.add_beam(leg(i) + ".lower", bottom[i], slide_lo[i], lower, steel,
+    o.up = ax[i].a1;  // normal to the home leg; the leg stays within the U cone (< 90 deg)
+    m.add_beam(leg(i) + ".lower", ln[i].bottom, ln[i].slide_lo, lower, steel,
                static_cast<int>(p("lower_elements")), o);
-    m.add_beam(leg(i) + ".upper", slide_hi[i], top[i], upper, steel,
+    m.add_beam(leg(i) + ".upper", ln[i].slide_hi, ln[i].top, upper, steel,
                static_cast<int>(p("upper_elements")), o);
   }
+  for (int i = 0; i < 6; ++i) add_leg_joints(m, i, ln[i], ax[i], act, p("actuator_stiffness"));
   for (int i = 0; i < 6; ++i) {
-    const std::string n = leg(i);
-    Joint U;
-    U.name = n + ".U";
-    U.type = JointType::universal;
-    U.node_a = bottom[i];
-    U.node_b = base_nodes[i];
-    U.axes = {a1[i], u[i].cross(a1[i]).normalized()};
-    m.add_joint(U);
-    Joint P;
-    P.name = n + ".P";
-    P.type = JointType::prismatic;
-    P.node_a = slide_hi[i];
-    P.node_b = slide_lo[i];
-    P.axes = {u[i]};
-    P.actuation = {act};
-    P.actuator_stiffness = {p("actuator_stiffness")};
-    m.add_joint(P);
-    Joint S;
-    S.name = n + ".S";
-    S.type = JointType::spherical;
-    S.node_a = top_nodes[i];
-    S.node_b = top[i];
-    m.add_joint(S);
-  }
-  for (int i = 0; i < 6; ++i) {
-    if (p("lower_extra_mass") > 0.0) m.add_point_mass(bottom[i], p("lower_extra_mass"));
-    if (p("upper_extra_mass") > 0.0) m.add_point_mass(top[i], p("upper_extra_mass"));
+    if (p("lower_extra_mass") > 0.0) m.add_point_mass(ln[i].bottom, p("lower_extra_mass"));
+    if (p("upper_extra_mass") > 0.0) m.add_point_mass(ln[i].top, p("upper_extra_mass"));
   }
   LoadCase lc;
   lc.name = "fx_1000N";

@@ -289,16 +289,18 @@ std::unique_ptr<MotionLaw> make_trapezoid(double distance, double vmax, double a
   return law;
 }
 
-std::unique_ptr<MotionLaw> make_scurve(double distance, double vmax, double amax, double jmax) {
-  const char* fn = "make_scurve";
-  require_positive(fn, "distance", distance);
-  require_positive(fn, "vmax", vmax);
-  require_positive(fn, "amax", amax);
-  require_positive(fn, "jmax", jmax);
-  const double h = distance;
-  // Biagiotti & Melchiorri 2008, Sec. 3.4.1, rest to rest (v0 = v1 = 0, Ta = Td):
-  // Tj: jerk phase, Ta: acceleration phase (>= 2 Tj), Tv: cruise; alim = jmax Tj,
-  // vlim = alim (Ta - Tj), h = vlim (Ta + Tv).
+namespace {
+
+/// Phase durations of a rest-to-rest S-curve (s) and which limits it reaches.
+struct ScurveTimes {
+  double Tj, Ta, Tv;  ///< jerk phase, acceleration phase (>= 2 Tj), cruise
+  const char* which;
+};
+
+// Biagiotti & Melchiorri 2008, Sec. 3.4.1, rest to rest (v0 = v1 = 0, Ta = Td):
+// Tj: jerk phase, Ta: acceleration phase (>= 2 Tj), Tv: cruise; alim = jmax Tj,
+// vlim = alim (Ta - Tj), h = vlim (Ta + Tv).
+ScurveTimes scurve_times(double h, double vmax, double amax, double jmax) {
   double Tj, Ta, Tv;
   const char* which;
   // 1. Reach vmax, with or without reaching amax.
@@ -325,6 +327,20 @@ std::unique_ptr<MotionLaw> make_scurve(double distance, double vmax, double amax
       which = "neither vmax nor amax reached";
     }
   }
+  return {Tj, Ta, Tv, which};
+}
+
+}  // namespace
+
+std::unique_ptr<MotionLaw> make_scurve(double distance, double vmax, double amax, double jmax) {
+  const char* fn = "make_scurve";
+  require_positive(fn, "distance", distance);
+  require_positive(fn, "vmax", vmax);
+  require_positive(fn, "amax", amax);
+  require_positive(fn, "jmax", jmax);
+  const double h = distance;
+  const ScurveTimes t = scurve_times(h, vmax, amax, jmax);
+  const double Tj = t.Tj, Ta = t.Ta, Tv = t.Tv;
   const double alim = jmax * Tj;
   const double vlim = alim * (Ta - Tj);
   const double T = 2.0 * Ta + Tv;
@@ -333,7 +349,7 @@ std::unique_ptr<MotionLaw> make_scurve(double distance, double vmax, double amax
       "scurve: distance " + num(h) + ", vmax " + num(vmax) + ", amax " + num(amax) + ", jmax " +
           num(jmax) + "; T = " + num(T) + " s (Tj " + num(Tj) + ", Ta " + num(Ta) + ", Tv " +
           num(Tv) + " s), peak speed " + num(vlim) + ", peak acceleration " + num(alim) + " (" +
-          which + ")");
+          t.which + ")");
   law->push(Tj, 0.0, jmax);
   law->push(Ta - 2.0 * Tj, alim, 0.0);
   law->push(Tj, alim, -jmax);
@@ -480,10 +496,8 @@ void spec_check_start(const Vec3& p0, const Pose& start, const char* what) {
                              (std::string(what) == "circle" ? ", or change start_angle)" : ")"));
 }
 
-}  // namespace
-
-std::unique_ptr<Trajectory> trajectory_from_spec(const TrajectorySpec& s, const Pose& start) {
-  require_pose("trajectory_from_spec", "start", start);
+/// The spec's given vectors and numbers are finite.
+void spec_check_finite(const TrajectorySpec& s) {
   spec_vec(s.to_position, "to.position");
   spec_vec(s.to_rpy, "to.rpy");
   spec_vec(s.normal, "normal");
@@ -491,65 +505,77 @@ std::unique_ptr<Trajectory> trajectory_from_spec(const TrajectorySpec& s, const 
   spec_finite(s.to_rotation, "to.rotation_z");
   spec_finite(s.start_angle, "start_angle");
   spec_finite(s.turns, "turns");
+}
+
+/// type: line, from the start pose to `to` (position and/or rotation).
+std::unique_ptr<Trajectory> line_from_spec(const TrajectorySpec& s, const Pose& start) {
+  const std::string ctx = "a line";
+  spec_absent(s.radius.has_value(), "radius", ctx);
+  spec_absent(s.normal.has_value(), "normal", ctx);
+  spec_absent(s.start_angle.has_value(), "start_angle", ctx);
+  spec_absent(s.turns.has_value(), "turns", ctx);
+  spec_absent(s.size.has_value(), "size", ctx);
+  spec_absent(s.centre.has_value(), "centre", ctx);
+  if (!s.to_position && !s.to_rotation && !s.to_rpy)
+    spec_error("to", "missing (position, and rotation_z or rpy)");
+  if (s.to_rotation && s.to_rpy) spec_error("to.rpy", "give either rotation_z or rpy, not both");
+  const Vec3 to = s.to_position ? *s.to_position : start.position;
+  Vec3 phi = Vec3::Zero();
+  if (s.to_rotation) phi = Vec3(0.0, 0.0, *s.to_rotation - start.rotation_z());
+  if (s.to_rpy) {
+    const Pose target = Pose::from_rpy(to, s.to_rpy->x(), s.to_rpy->y(), s.to_rpy->z());
+    phi = rotation_log(target.rotation * start.rotation.transpose());
+  }
+  const double length = (to - start.position).norm();
+  double distance = length > 1e-12 * std::max(1.0, start.position.norm()) ? length : phi.norm();
+  if (distance <= 1e-12) distance = 0.0;
+  return make_line_rotating(start, to, phi, spec_law(s, distance));
+}
+
+/// type: circle of `radius` about `normal` through the start pose (or about `centre`).
+std::unique_ptr<Trajectory> circle_from_spec(const TrajectorySpec& s, const Pose& start) {
+  const std::string ctx = "a circle";
+  spec_absent(s.to_position || s.to_rotation || s.to_rpy, "to", ctx);
+  spec_absent(s.size.has_value(), "size", ctx);
+  const double r = spec_positive(s.radius, "radius");
+  const Vec3 n = s.normal ? *s.normal : Vec3::UnitZ();
+  if (!(n.norm() > 0.0)) spec_error("normal", "must be a nonzero vector");
+  const double a0 = s.start_angle ? *s.start_angle : 0.0;
+  const double turns = s.turns ? *s.turns : 1.0;
+  if (turns == 0.0) spec_error("turns", "must be nonzero");
+  Vec3 u, v;
+  circle_axes(n.normalized(), u, v);
+  const Vec3 radial = r * (std::cos(a0) * u + std::sin(a0) * v);
+  Pose centre = start;
+  centre.position = s.centre ? *s.centre : Vec3(start.position - radial);
+  if (s.centre) spec_check_start(centre.position + radial, start, "circle");
+  return make_circle(centre, r, n, a0, turns, spec_law(s, 2.0 * kPi * r * std::abs(turns)));
+}
+
+/// type: butterfly of `size` through the start pose (or about `centre`).
+std::unique_ptr<Trajectory> butterfly_from_spec(const TrajectorySpec& s, const Pose& start) {
+  const std::string ctx = "a butterfly";
+  spec_absent(s.to_position || s.to_rotation || s.to_rpy, "to", ctx);
+  spec_absent(s.radius.has_value(), "radius", ctx);
+  spec_absent(s.normal.has_value(), "normal", ctx);
+  spec_absent(s.start_angle.has_value(), "start_angle", ctx);
+  spec_absent(s.turns.has_value(), "turns", ctx);
+  const double a = spec_positive(s.size, "size");
+  Pose centre = start;
+  centre.position = s.centre ? *s.centre : Vec3(start.position - Vec3(a, 0.0, 0.0));
+  if (s.centre) spec_check_start(centre.position + Vec3(a, 0.0, 0.0), start, "butterfly");
+  return make_butterfly(centre, a, spec_law(s, butterfly_length(a)));
+}
+
+}  // namespace
+
+std::unique_ptr<Trajectory> trajectory_from_spec(const TrajectorySpec& s, const Pose& start) {
+  require_pose("trajectory_from_spec", "start", start);
+  spec_check_finite(s);
   if (s.type.empty()) spec_error("type", "missing (line, circle or butterfly)");
-
-  if (s.type == "line") {
-    const std::string ctx = "a line";
-    spec_absent(s.radius.has_value(), "radius", ctx);
-    spec_absent(s.normal.has_value(), "normal", ctx);
-    spec_absent(s.start_angle.has_value(), "start_angle", ctx);
-    spec_absent(s.turns.has_value(), "turns", ctx);
-    spec_absent(s.size.has_value(), "size", ctx);
-    spec_absent(s.centre.has_value(), "centre", ctx);
-    if (!s.to_position && !s.to_rotation && !s.to_rpy)
-      spec_error("to", "missing (position, and rotation_z or rpy)");
-    if (s.to_rotation && s.to_rpy) spec_error("to.rpy", "give either rotation_z or rpy, not both");
-    const Vec3 to = s.to_position ? *s.to_position : start.position;
-    Vec3 phi = Vec3::Zero();
-    if (s.to_rotation) phi = Vec3(0.0, 0.0, *s.to_rotation - start.rotation_z());
-    if (s.to_rpy) {
-      const Pose target = Pose::from_rpy(to, s.to_rpy->x(), s.to_rpy->y(), s.to_rpy->z());
-      phi = rotation_log(target.rotation * start.rotation.transpose());
-    }
-    const double length = (to - start.position).norm();
-    double distance = length > 1e-12 * std::max(1.0, start.position.norm()) ? length : phi.norm();
-    if (distance <= 1e-12) distance = 0.0;
-    return make_line_rotating(start, to, phi, spec_law(s, distance));
-  }
-
-  if (s.type == "circle") {
-    const std::string ctx = "a circle";
-    spec_absent(s.to_position || s.to_rotation || s.to_rpy, "to", ctx);
-    spec_absent(s.size.has_value(), "size", ctx);
-    const double r = spec_positive(s.radius, "radius");
-    const Vec3 n = s.normal ? *s.normal : Vec3::UnitZ();
-    if (!(n.norm() > 0.0)) spec_error("normal", "must be a nonzero vector");
-    const double a0 = s.start_angle ? *s.start_angle : 0.0;
-    const double turns = s.turns ? *s.turns : 1.0;
-    if (turns == 0.0) spec_error("turns", "must be nonzero");
-    Vec3 u, v;
-    circle_axes(n.normalized(), u, v);
-    const Vec3 radial = r * (std::cos(a0) * u + std::sin(a0) * v);
-    Pose centre = start;
-    centre.position = s.centre ? *s.centre : Vec3(start.position - radial);
-    if (s.centre) spec_check_start(centre.position + radial, start, "circle");
-    return make_circle(centre, r, n, a0, turns, spec_law(s, 2.0 * kPi * r * std::abs(turns)));
-  }
-
-  if (s.type == "butterfly") {
-    const std::string ctx = "a butterfly";
-    spec_absent(s.to_position || s.to_rotation || s.to_rpy, "to", ctx);
-    spec_absent(s.radius.has_value(), "radius", ctx);
-    spec_absent(s.normal.has_value(), "normal", ctx);
-    spec_absent(s.start_angle.has_value(), "start_angle", ctx);
-    spec_absent(s.turns.has_value(), "turns", ctx);
-    const double a = spec_positive(s.size, "size");
-    Pose centre = start;
-    centre.position = s.centre ? *s.centre : Vec3(start.position - Vec3(a, 0.0, 0.0));
-    if (s.centre) spec_check_start(centre.position + Vec3(a, 0.0, 0.0), start, "butterfly");
-    return make_butterfly(centre, a, spec_law(s, butterfly_length(a)));
-  }
-
+  if (s.type == "line") return line_from_spec(s, start);
+  if (s.type == "circle") return circle_from_spec(s, start);
+  if (s.type == "butterfly") return butterfly_from_spec(s, start);
   spec_error("type", "unknown '" + s.type + "' (line, circle or butterfly)");
 }
 
