@@ -62,6 +62,72 @@ int joint_axis_count(JointType type) {
   }
 }
 
+namespace {
+
+/// Column of H for a rotation about unit n.
+Vec6 rotation_column(const Vec3& n) {
+  Vec6 c = Vec6::Zero();
+  c.tail<3>() = n;
+  return c;
+}
+
+/// Column of H for a translation along unit n.
+Vec6 translation_column(const Vec3& n) {
+  Vec6 c = Vec6::Zero();
+  c.head<3>() = n;
+  return c;
+}
+
+/// Throws InputError unless axes has joint_axis_count(type) entries.
+void require_axis_count(JointType type, const std::vector<Vec3>& axes, const std::string& context) {
+  const int need = joint_axis_count(type);
+  if (static_cast<int>(axes.size()) != need)
+    throw InputError(context + ": a " + to_string(type) + " joint needs " + std::to_string(need) +
+                     (need == 1 ? " axis" : " axes") + ", got " + std::to_string(axes.size()));
+}
+
+/// Cylindrical: translation along and rotation about the axis (6 x 2).
+Mat6X cylindrical_matrix(const std::vector<Vec3>& axes, const std::string& context) {
+  const Vec3 n = unit_axis(axes[0], context);
+  Mat6X H(6, 2);
+  H.col(0) = translation_column(n);
+  H.col(1) = rotation_column(n);
+  return H;
+}
+
+/// Universal: rotations about two non-parallel axes (6 x 2).
+Mat6X universal_matrix(const std::vector<Vec3>& axes, const std::string& context) {
+  const Vec3 n1 = unit_axis(axes[0], context);
+  const Vec3 n2 = unit_axis(axes[1], context);
+  if (n1.cross(n2).norm() < 1e-6) throw InputError(context + ": universal joint axes are parallel");
+  Mat6X H(6, 2);
+  H.col(0) = rotation_column(n1);
+  H.col(1) = rotation_column(n2);
+  return H;
+}
+
+/// Spherical: the three rotations (6 x 3).
+Mat6X spherical_matrix() {
+  Mat6X H(6, 3);
+  H.setZero();
+  H.block<3, 3>(3, 0).setIdentity();
+  return H;
+}
+
+/// Planar: two translations in the plane normal to the axis and the rotation about it (6 x 3).
+Mat6X planar_matrix(const std::vector<Vec3>& axes, const std::string& context) {
+  const Vec3 n = unit_axis(axes[0], context);
+  Vec3 t1, t2;
+  complete_basis(n, t1, t2);
+  Mat6X H(6, 3);
+  H.col(0) = translation_column(t1);
+  H.col(1) = translation_column(t2);
+  H.col(2) = rotation_column(n);
+  return H;
+}
+
+}  // namespace
+
 Mat6X joint_matrix(JointType type, const std::vector<Vec3>& axes, bool flexure_real,
                    const std::string& context) {
   if (type == JointType::flexure && flexure_real) {
@@ -69,68 +135,25 @@ Mat6X joint_matrix(JointType type, const std::vector<Vec3>& axes, bool flexure_r
       throw InputError(context + ": a flexure joint takes one axis");
     return Mat6::Identity();
   }
-  const int need = joint_axis_count(type);
-  if (static_cast<int>(axes.size()) != need)
-    throw InputError(context + ": a " + to_string(type) + " joint needs " + std::to_string(need) +
-                     (need == 1 ? " axis" : " axes") + ", got " + std::to_string(axes.size()));
-  Mat6X H;
-  auto rot = [](const Vec3& n) {
-    Vec6 c = Vec6::Zero();
-    c.tail<3>() = n;
-    return c;
-  };
-  auto trans = [](const Vec3& n) {
-    Vec6 c = Vec6::Zero();
-    c.head<3>() = n;
-    return c;
-  };
+  require_axis_count(type, axes, context);
   switch (type) {
     case JointType::fixed:
-      H.resize(6, 0);
-      break;
+      return Mat6X(6, 0);
     case JointType::revolute:
     case JointType::flexure:
-      H.resize(6, 1);
-      H.col(0) = rot(unit_axis(axes[0], context));
-      break;
+      return rotation_column(unit_axis(axes[0], context));
     case JointType::prismatic:
-      H.resize(6, 1);
-      H.col(0) = trans(unit_axis(axes[0], context));
-      break;
-    case JointType::cylindrical: {
-      const Vec3 n = unit_axis(axes[0], context);
-      H.resize(6, 2);
-      H.col(0) = trans(n);
-      H.col(1) = rot(n);
-      break;
-    }
-    case JointType::universal: {
-      const Vec3 n1 = unit_axis(axes[0], context);
-      const Vec3 n2 = unit_axis(axes[1], context);
-      if (n1.cross(n2).norm() < 1e-6)
-        throw InputError(context + ": universal joint axes are parallel");
-      H.resize(6, 2);
-      H.col(0) = rot(n1);
-      H.col(1) = rot(n2);
-      break;
-    }
+      return translation_column(unit_axis(axes[0], context));
+    case JointType::cylindrical:
+      return cylindrical_matrix(axes, context);
+    case JointType::universal:
+      return universal_matrix(axes, context);
     case JointType::spherical:
-      H.resize(6, 3);
-      H.setZero();
-      H.block<3, 3>(3, 0).setIdentity();
-      break;
-    case JointType::planar: {
-      const Vec3 n = unit_axis(axes[0], context);
-      Vec3 t1, t2;
-      complete_basis(n, t1, t2);
-      H.resize(6, 3);
-      H.col(0) = trans(t1);
-      H.col(1) = trans(t2);
-      H.col(2) = rot(n);
-      break;
-    }
+      return spherical_matrix();
+    case JointType::planar:
+      return planar_matrix(axes, context);
   }
-  return H;
+  return Mat6X();
 }
 
 std::vector<std::string> joint_coordinate_names(const Mat6X& H) {

@@ -101,23 +101,24 @@ int Model::add_rigid_body(const RigidBody& body) {
   return id;
 }
 
-int Model::add_joint(const Joint& joint) {
-  const std::string ctx = "joint " + quoted(joint.name);
-  if (joint.name.empty()) throw InputError("joint with an empty name");
-  if (joint_index_.count(joint.name))
-    throw InputError("duplicate joint name " + quoted(joint.name));
-  const int n_nodes = static_cast<int>(nodes_.size());
+namespace {
+
+/// Both sides of a joint are distinct existing nodes at the same place.
+void check_joint_nodes(const Joint& joint, const std::vector<Node>& nodes, const std::string& ctx) {
+  const int n_nodes = static_cast<int>(nodes.size());
   if (joint.node_a < 0 || joint.node_a >= n_nodes || joint.node_b < 0 || joint.node_b >= n_nodes)
     throw InputError(ctx + ": node index out of range");
   if (joint.node_a == joint.node_b) throw InputError(ctx + ": both sides are the same node");
-  const Vec3& xa = nodes_[joint.node_a].x;
-  const Vec3& xb = nodes_[joint.node_b].x;
+  const Vec3& xa = nodes[joint.node_a].x;
+  const Vec3& xb = nodes[joint.node_b].x;
   if (!coincident(xa, xb))
-    throw InputError(ctx + ": nodes " + quoted(nodes_[joint.node_a].name) + " and " +
-                     quoted(nodes_[joint.node_b].name) + " do not coincide (distance " +
+    throw InputError(ctx + ": nodes " + quoted(nodes[joint.node_a].name) + " and " +
+                     quoted(nodes[joint.node_b].name) + " do not coincide (distance " +
                      std::to_string((xa - xb).norm()) + " m)");
-  const Mat6X H = pkmfe::joint_matrix(joint.type, joint.axes, joint.flexure_real, ctx);
-  const int m = static_cast<int>(H.cols());
+}
+
+/// Actuation and actuator stiffness sized for the m joint coordinates; elastic ones stiff.
+void check_joint_actuation(const Joint& joint, int m, const std::string& ctx) {
   if (!joint.actuation.empty() && static_cast<int>(joint.actuation.size()) != m)
     throw InputError(ctx + ": " + std::to_string(joint.actuation.size()) +
                      " actuation entries for " + std::to_string(m) + " joint coordinates");
@@ -135,20 +136,36 @@ int Model::add_joint(const Joint& joint) {
         (joint.actuator_stiffness.empty() || !(joint.actuator_stiffness[k] > 0.0)))
       throw InputError(ctx + ": elastic actuation of coordinate " + std::to_string(k + 1) +
                        " needs a positive actuator stiffness");
-  if (joint.stiffness.size() != 0) {
-    if (joint.stiffness.rows() != m || joint.stiffness.cols() != m)
-      throw InputError(ctx + ": stiffness must be " + std::to_string(m) + " x " +
-                       std::to_string(m));
-    if (!joint.stiffness.allFinite()) throw InputError(ctx + ": stiffness is not finite");
-    if ((joint.stiffness - joint.stiffness.transpose()).norm() >
-        1e-12 * (1.0 + joint.stiffness.norm()))
-      throw InputError(ctx + ": stiffness is not symmetric");
-    if (m > 0) {
-      Eigen::SelfAdjointEigenSolver<MatX> es(joint.stiffness, Eigen::EigenvaluesOnly);
-      if (es.eigenvalues().minCoeff() < -1e-12 * (1.0 + joint.stiffness.norm()))
-        throw InputError(ctx + ": stiffness is not positive semi-definite");
-    }
+}
+
+/// The joint's stiffness (if given) is m x m, finite, symmetric and positive semi-definite.
+void check_joint_stiffness(const Joint& joint, int m, const std::string& ctx) {
+  if (joint.stiffness.size() == 0) return;
+  if (joint.stiffness.rows() != m || joint.stiffness.cols() != m)
+    throw InputError(ctx + ": stiffness must be " + std::to_string(m) + " x " + std::to_string(m));
+  if (!joint.stiffness.allFinite()) throw InputError(ctx + ": stiffness is not finite");
+  if ((joint.stiffness - joint.stiffness.transpose()).norm() >
+      1e-12 * (1.0 + joint.stiffness.norm()))
+    throw InputError(ctx + ": stiffness is not symmetric");
+  if (m > 0) {
+    Eigen::SelfAdjointEigenSolver<MatX> es(joint.stiffness, Eigen::EigenvaluesOnly);
+    if (es.eigenvalues().minCoeff() < -1e-12 * (1.0 + joint.stiffness.norm()))
+      throw InputError(ctx + ": stiffness is not positive semi-definite");
   }
+}
+
+}  // namespace
+
+int Model::add_joint(const Joint& joint) {
+  const std::string ctx = "joint " + quoted(joint.name);
+  if (joint.name.empty()) throw InputError("joint with an empty name");
+  if (joint_index_.count(joint.name))
+    throw InputError("duplicate joint name " + quoted(joint.name));
+  check_joint_nodes(joint, nodes_, ctx);
+  const Mat6X H = pkmfe::joint_matrix(joint.type, joint.axes, joint.flexure_real, ctx);
+  const int m = static_cast<int>(H.cols());
+  check_joint_actuation(joint, m, ctx);
+  check_joint_stiffness(joint, m, ctx);
   check_inertia(joint.mass_a.m, joint.mass_a.J, ctx + " mass (side a)");
   check_inertia(joint.mass_b.m, joint.mass_b.J, ctx + " mass (side b)");
   const int id = static_cast<int>(joints_.size());
