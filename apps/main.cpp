@@ -3,12 +3,15 @@
 // failure, 2 bad input, 130 a sweep stopped with poses left.
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <exception>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <new>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/output/output.hpp>
 #include <pkmfe/io/pipelines/command.hpp>
 #include <pkmfe/io/pipelines/info.hpp>
 #include <pkmfe/io/pipelines/simulate.hpp>
@@ -28,6 +31,43 @@ std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "used from a signal handler");
 
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
+
+/// SIGINT/SIGTERM outside a sweep's computation: remove the temporaries being written (no
+/// hidden .tmp file stays in --out), then die of the signal (SA_RESETHAND: default action).
+extern "C" void on_fatal_signal(int sig) {
+  pkmfe::remove_own_temporaries();
+  ::raise(sig);
+}
+
+/// Installs on_fatal_signal for SIGINT and SIGTERM for the whole run.
+void install_cleanup_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_fatal_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+/// A number in [lo, hi]; NaN and infinities are refused (CLI::Range lets NaN through).
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& in) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(in, v) || !std::isfinite(v) || v < lo || v > hi)
+          return "Value " + in + " not a finite number in [" + std::to_string(lo) + ", " +
+                 std::to_string(hi) + "]";
+        return std::string();
+      },
+      "FINITE");
+}
+
+/// Upper bounds of the options, checked before any work (each far above any sensible run, low
+/// enough that no buffer sized by it can exhaust memory).
+constexpr int kMaxModes = 100000;    ///< --modes
+constexpr int kMaxThreads = 1024;    ///< --threads
+constexpr double kMaxTime = 1e9;     ///< --t-end, s
+constexpr double kMinDtOut = 1e-12;  ///< --dt-out, s
 
 /// Installs the SIGINT/SIGTERM handlers for the lifetime of the object. SA_RESETHAND: a second
 /// signal takes the default action (the partial file keeps every completed row anyway).
@@ -105,10 +145,10 @@ CLI::App* add_solve(CLI::App& app, pkmfe::SolveCommand& sa) {
   solve->add_flag("--mode-shapes", sa.mode_shapes, "include the mode shapes in results.json")
       ->needs(out);
   solve->add_option("--modes", sa.modes, "compute the K lowest modes (overrides the file)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxModes))
       ->type_name("K");
   solve->add_option("--threads", sa.threads, "threads (recorded; the solve is single-threaded)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxThreads))
       ->type_name("N");
 
   return solve;
@@ -134,13 +174,13 @@ CLI::App* add_simulate(CLI::App& app, pkmfe::SimulateCommand& ma) {
       ->check(CLI::IsMember({"ida", "cvode", "modal"}))
       ->type_name("ida|cvode|modal");
   simulate->add_option("--t-end", ma.t_end, "end time in s (overrides t_end)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_in(std::numeric_limits<double>::min(), kMaxTime))
       ->type_name("T");
   simulate->add_option("--dt-out", ma.dt_out, "output interval in s (overrides dt_out)")
-      ->check(CLI::PositiveNumber)
+      ->check(finite_in(kMinDtOut, kMaxTime))
       ->type_name("DT");
   simulate->add_option("--modes", ma.modes, "modes for modal superposition or modal damping")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxModes))
       ->type_name("K");
   simulate->add_flag("--vtk", ma.vtk, "also write the deformed shape over time (transient.pvd)")
       ->needs(sim_out);
@@ -164,10 +204,10 @@ CLI::App* add_sweep(CLI::App& app, pkmfe::SweepCommand& wa) {
   sweep->add_option("-o,--out", wa.out, "output directory (CSV, JSON, heat maps, the partial file)")
       ->type_name("DIR");
   sweep->add_option("--threads", wa.threads, "worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, kMaxThreads))
       ->type_name("N");
   sweep->add_option("--modes", wa.modes, "frequencies per pose (default: analysis.modal or 3)")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1, kMaxModes))
       ->type_name("K");
   sweep->add_flag("--resume", wa.resume,
                   "continue an interrupted sweep from DIR/NAME.partial.csv (same file, grid and "
@@ -242,5 +282,6 @@ int main(int argc, char** argv) {
     StopSignals signals;
     compute();
   };
+  install_cleanup_handlers();
   return run_reporting_errors(args);
 }

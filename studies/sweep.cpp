@@ -105,7 +105,8 @@ struct Worker {
       pt.frequencies_hz = VecX::Zero(1);
     } else {
       pt.status = Status::failed;
-      pt.message = "modal: " + mr.message;
+      // The eigensolver's message may already name the analysis.
+      pt.message = mr.message.rfind("modal:", 0) == 0 ? mr.message : "modal: " + mr.message;
     }
   }
 };

@@ -2,6 +2,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -15,6 +16,68 @@
 namespace pkmfe {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// The names of the temporaries being written, for remove_own_temporaries() (a signal
+/// handler): a slot is claimed with `busy`, its name written, then published with `live`.
+constexpr int kTempSlots = 16;
+constexpr std::size_t kTempNameMax = 4096;
+struct TempSlot {
+  std::atomic<bool> busy{false};
+  std::atomic<bool> live{false};
+  char name[kTempNameMax] = {};
+};
+TempSlot g_temp_slots[kTempSlots];
+
+/// Tracks one temporary (if a slot is free and the name fits) for its lifetime.
+class TrackedTemp {
+ public:
+  explicit TrackedTemp(const char* name) {
+    const std::size_t n = std::strlen(name);
+    if (n >= kTempNameMax) return;
+    for (int i = 0; i < kTempSlots; ++i) {
+      bool expected = false;
+      if (!g_temp_slots[i].busy.compare_exchange_strong(expected, true)) continue;
+      std::memcpy(g_temp_slots[i].name, name, n + 1);
+      g_temp_slots[i].live.store(true);
+      slot_ = i;
+      return;
+    }
+  }
+  ~TrackedTemp() {
+    if (slot_ < 0) return;
+    g_temp_slots[slot_].live.store(false);
+    g_temp_slots[slot_].busy.store(false);
+  }
+  TrackedTemp(const TrackedTemp&) = delete;
+  TrackedTemp& operator=(const TrackedTemp&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+}  // namespace
+
+void remove_own_temporaries() noexcept {
+  for (TempSlot& s : g_temp_slots)
+    if (s.live.load()) ::unlink(s.name);
+}
+
+int remove_series(const std::string& dir, const std::string& prefix, const std::string& suffix) {
+  int removed = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() < prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+      continue;
+    if (it->is_symlink(ec) || !it->is_regular_file(ec)) continue;
+    std::error_code rm;
+    if (fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
+}
 
 void prepare_output_dir(const std::string& dir) {
   if (dir.empty()) throw InputError("output directory: empty path");
@@ -47,6 +110,7 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());
   if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
+  const TrackedTemp tracked(name.data());
   const char* data = contents.data();
   std::size_t left = contents.size();
   while (left > 0) {

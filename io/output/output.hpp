@@ -15,6 +15,15 @@ void prepare_output_dir(const std::string& dir);
 /// Throws InputError("PATH: cannot write: reason") on failure (the temporary is removed).
 void write_file_atomic(const std::string& path, const std::string& contents);
 
+/// Unlinks the temporaries of write_file_atomic() that this process is writing right now. For
+/// a signal handler (async-signal-safe: only unlink(2) on names kept in static storage), so
+/// that SIGINT/SIGTERM leaves no hidden .tmp file; up to 16 concurrent writers are tracked.
+void remove_own_temporaries() noexcept;
+
+/// Removes DIR/PREFIX*SUFFIX (regular files only), e.g. the mode_*.vtu of an earlier run before
+/// this run writes its own series. Returns how many were removed.
+int remove_series(const std::string& dir, const std::string& prefix, const std::string& suffix);
+
 /// Escapes & < > " ' for XML text and attribute values (VTK files, SVG maps).
 std::string xml_escape(const std::string& s);
 

@@ -188,6 +188,10 @@ std::string sweep_json(const Family& family, const SweepResult& result) {
           {"omega_k", finite_or_null(global_index_kmin(result))},
           {"max_f1", result.max_f1},
           {"max_kmin", result.max_kmin},
+          {"computed", result.computed},
+          {"reachable", result.reachable},
+          {"failed", result.failed},
+          {"singular", result.singular},
           {"summary", result.summary()},
           {"points", points}};
   return j.dump(1) + "\n";
@@ -498,13 +502,16 @@ std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::str
   });
 }
 
-std::vector<std::string> write_sweep(const std::string& dir, const std::string& stem,
+std::vector<std::string> write_sweep(const std::string& dir, const std::string& name,
                                      const Family& family, const SweepResult& result,
                                      SweepImages images) {
   prepare_output_dir(dir);
+  const std::string stem = file_safe_name(name);  // never a path: every file inside dir
   std::vector<std::string> paths{dir + "/" + stem + ".csv", dir + "/" + stem + ".json"};
   write_sweep_csv(paths[0], result);
   write_sweep_json(paths[1], family, result);
+  remove_series(dir, stem + "_z", ".svg");  // the maps of an earlier run (another grid)
+  remove_series(dir, stem + "_z", ".png");
   if (images != SweepImages::png)
     for (const std::string& p : write_sweep_svgs(dir, stem, result)) paths.push_back(p);
   if (images != SweepImages::svg)

@@ -88,9 +88,10 @@ std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::str
 /// Which heat maps write_sweep() writes.
 enum class SweepImages { svg, png, both };
 
-/// Writes DIR/STEM.csv, DIR/STEM.json and the SVG and/or PNG maps; returns all paths written
-/// (csv, json, then the SVGs, then the PNGs).
-std::vector<std::string> write_sweep(const std::string& dir, const std::string& stem,
+/// Writes DIR/STEM.csv, DIR/STEM.json and the SVG and/or PNG maps, STEM = file_safe_name(name)
+/// (never a path: every file is inside dir); the heat maps of an earlier run (STEM_z*.svg,
+/// .png) are removed first. Returns all paths written (csv, json, then the SVGs, then the PNGs).
+std::vector<std::string> write_sweep(const std::string& dir, const std::string& name,
                                      const Family& family, const SweepResult& result,
                                      SweepImages images = SweepImages::both);
 

@@ -385,6 +385,7 @@ std::vector<std::string> write_transient(const Model& model, const SolveReport& 
     // The robot moving along the path: points at the rigid configuration of each time, the
     // elastic deflection as point data (ParaView's Warp By Vector magnifies it alone).
     const TrajectoryReport& t = *report.trajectory;
+    remove_series(dir, "trajectory_", ".vtu");  // an earlier, longer series
     std::vector<std::pair<double, std::string>> sets;
     for (std::size_t k = 0; k < t.snapshots.size(); ++k) {
       char name[40];
@@ -409,6 +410,7 @@ std::vector<std::string> write_transient(const Model& model, const SolveReport& 
     }
   }
   if (vtk && !r.snapshots.empty()) {
+    remove_series(dir, "transient_", ".vtu");  // an earlier, longer series
     std::vector<std::pair<double, std::string>> sets;
     for (std::size_t k = 0; k < r.snapshots.size(); ++k) {
       char name[40];

@@ -157,6 +157,9 @@ std::vector<std::string> write_vtk(const Model& model, const SolveReport& report
     write_file_atomic(path, text);
     paths.push_back(path);
   };
+  // The series of an earlier run (e.g. more modes) must not stay beside this run's.
+  if (report.modal && !report.modal->shapes.empty()) remove_series(dir, "mode_", ".vtu");
+  if (!report.statics.empty()) remove_series(dir, "static_", ".vtu");
   if (report.modal && !report.modal->shapes.empty()) {
     std::vector<std::pair<double, std::string>> sets;
     for (std::size_t k = 0; k < report.modal->shapes.size(); ++k) {

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <ostream>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/output_lock.hpp>
 #include <pkmfe/io/output/results_json.hpp>
 #include <pkmfe/io/output/transient_output.hpp>
 #include <pkmfe/io/pipelines/simulate.hpp>
@@ -519,7 +521,8 @@ CommandOutcome simulate_command(const SimulateCommand& a, const Console& c) {
   const ModelFile file = read_model_file(a.model);
   const double read_s = seconds_since(t0);
   c.warn(file.warnings);
-  if (!a.out.empty()) prepare_output_dir(a.out);
+  std::optional<OutputLock> lock;  // one run at a time in a.out
+  if (!a.out.empty()) lock.emplace(a.out);
 
   SimulateOptions so = simulate_options(a);
   // Fails early (before building anything) for a missing t_end or a bad --dt-out.

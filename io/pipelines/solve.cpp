@@ -1,9 +1,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/elements/joint.hpp>
 #include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/output_lock.hpp>
 #include <pkmfe/io/output/results_csv.hpp>
 #include <pkmfe/io/output/results_json.hpp>
 #include <pkmfe/io/output/vtk.hpp>
@@ -152,7 +154,8 @@ StaticCaseReport static_case(const ModelFile& file, System& sys, const std::stri
     throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
   const LoadCase& lc = model.load_cases()[*idx];
   const StaticResult r = solve_static(sys, lc);
-  if (!r.ok()) throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
+  if (!r.ok())
+    throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
   StaticCaseReport c;
   c.name = name;
   c.strain_energy = r.strain_energy;
@@ -452,7 +455,8 @@ CommandOutcome solve_command(const SolveCommand& a, const Console& c) {
   c.note("read " + std::to_string(file.model.nodes().size()) + " nodes, " +
          std::to_string(file.model.beams().size()) + " beam elements in " + std::to_string(read_s) +
          " s");
-  if (!a.out.empty()) prepare_output_dir(a.out);
+  std::optional<OutputLock> lock;  // one run at a time in a.out
+  if (!a.out.empty()) lock.emplace(a.out);
 
   RunOptions ro;
   ro.modes = a.modes;

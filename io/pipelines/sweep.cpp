@@ -3,9 +3,11 @@
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/output_lock.hpp>
 #include <pkmfe/io/output/sweep_output.hpp>
 #include <pkmfe/io/pipelines/sweep.hpp>
 #include <pkmfe/io/pipelines/sweep_partial.hpp>
+#include <pkmfe/solver/system.hpp>
 #include <pkmfe/studies/sweep.hpp>
 #include <system_error>
 #include <utility>
@@ -40,6 +42,32 @@ SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
   so.system.mass = file.analysis.mass;
   so.system.beam = file.analysis.beam;
   return so;
+}
+
+/// The file-name stem of the sweep's files: a file-safe form of the model's name (letters,
+/// digits, '-', '_'), "sweep" if nothing of it is left; never a path.
+std::string sweep_stem(const std::string& name) {
+  const std::string safe = file_safe_name(name);
+  return safe.find_first_not_of('_') == std::string::npos ? std::string("sweep") : safe;
+}
+
+/// Throws InputError when the sweep asks for as many frequencies as the structure has
+/// independent dofs or more (the same at every pose: checked once on the file's Model, as
+/// `pkmfe solve` does, before any pose is computed).
+void check_sweep_modes(const SweepCommand& a, const ModelFile& file, const SweepOptions& so) {
+  int dofs = 0;
+  try {
+    dofs = System(file.model, so.system).reduced_dofs();
+  } catch (const std::exception&) {
+    return;  // the poses will report why the structure cannot be built
+  }
+  if (so.modes <= dofs) return;
+  const std::string where = a.modes > 0 || file.analysis.modes_where.empty()
+                                ? file.source + ": --modes"
+                                : file.analysis.modes_where;
+  throw InputError(where + ": " + std::to_string(so.modes) +
+                   " modes requested but the model has only " + std::to_string(dofs) +
+                   " independent dofs (modes must be at most the number of independent dofs)");
 }
 
 SweepImages sweep_images(const std::string& images) {
@@ -157,6 +185,8 @@ void print_sweep_summary(const SweepCommand& a, const Console& c, const SweepRes
                          int earlier, std::size_t files) {
   if (c.quiet) return;
   c.out << result.summary() << "\n";
+  if (result.failed > 0)
+    c.out << "failed: " << result.failed << " reachable poses (see the reason column)\n";
   if (earlier > 0)
     c.out << "resumed: " << earlier << " poses from the partial file, " << result.computed - earlier
           << " computed now\n";
@@ -165,17 +195,38 @@ void print_sweep_summary(const SweepCommand& a, const Console& c, const SweepRes
   c.out << "results in " << a.out << "/ (" << files << " files)\n";
 }
 
+/// A sweep without one valid pose is no answer: every reachable pose failed (NumericalError,
+/// with the first failure's message) or no pose was reachable (InputError: the grid lies
+/// outside the workspace). The files are written first, for the per-pose reasons.
+void check_some_pose_succeeded(const SweepCommand& a, const SweepResult& result) {
+  for (const SweepPoint& p : result.points)
+    if (p.valid()) return;
+  if (result.reachable == 0)
+    throw InputError(a.model + ": sweep: no pose of the grid is reachable (" +
+                     std::to_string(result.computed) + " poses; see " + a.out + ")");
+  std::string first;
+  for (const SweepPoint& p : result.points)
+    if (!p.skipped && p.reachable && !p.ok()) {
+      first = p.message;
+      break;
+    }
+  throw NumericalError(a.model + ": sweep: all " + std::to_string(result.failed) +
+                       " reachable poses failed (first: " + first + "; see " + a.out + ")");
+}
+
 }  // namespace
 
 CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
   const ModelFile file = read_family_file(a, c);
   const FamilySpec& spec = *file.family;
   SweepOptions so = sweep_options(a, file);
+  so.validate();
+  check_sweep_modes(a, file, so);
   const int total = spec.sweep.size();
-  const std::string stem = file.model.name;
+  const std::string stem = sweep_stem(file.model.name);
 
   // The partial file: what this run computes, and the rows of an earlier run to resume.
-  prepare_output_dir(a.out);
+  const OutputLock lock(a.out);  // one run at a time in a.out
   const std::string partial_path = a.out + "/" + stem + ".partial.csv";
   const SweepPartialHeader header = partial_header(a, file, so.modes);
   const std::vector<SweepPoint> earlier = earlier_points(a, c, partial_path, spec.sweep, header);
@@ -209,6 +260,7 @@ CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
   std::filesystem::remove(partial_path, ec);  // every result is in the final files now
   for (const auto& p : written) c.note("wrote " + p);
   print_sweep_summary(a, c, result, n_earlier, written.size());
+  check_some_pose_succeeded(a, result);
   return CommandOutcome::done;
 }
 
