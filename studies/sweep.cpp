@@ -27,11 +27,19 @@ void check_range(const SweepRange& r, const char* name) {
     throw InputError(std::string("sweep grid ") + name + ": too many values");
 }
 
-/// Computes one pose on the thread's model/system (created on first use or after a failure).
+/// Computes one pose on the thread's model/system. The System is always built at the same
+/// canonical pose (SweepOptions-independent: the family's home pose, or the grid's first
+/// reachable pose) and refilled at the pose to compute, so that a pose's result is a function
+/// of the pose alone, not of the poses the thread computed before: the elimination tape
+/// (pivot choices) depends on the pose it was built at. A refill that had to rebuild the tape
+/// (a pivot vanished at this pose) computes the pose on the rebuilt System, which is then
+/// discarded, as is a System whose refill threw.
 struct Worker {
-  Worker(const Family& f, const SweepOptions& o) : family(f), options(o) {}
+  Worker(const Family& f, const SweepOptions& o, const Pose& c)
+      : family(f), options(o), canonical(c) {}
   const Family& family;
   const SweepOptions& options;
+  const Pose canonical;
   std::unique_ptr<Model> model;
   std::unique_ptr<System> system;
   int platform = -1;
@@ -46,6 +54,18 @@ struct Worker {
 
   int rebuilds() const { return rebuilds_done + (system ? system->rebuilds() : 0); }
 
+  /// The Model and System at the canonical pose, moved to `pose`.
+  void place(const Pose& pose) {
+    if (!system) {
+      model = std::make_unique<Model>(family.build(canonical));
+      system = std::make_unique<System>(*model, options.system);
+      platform = family.platform_body(*model);
+      ++systems_built;
+    }
+    family.update(*model, pose);
+    system->refill(*model);
+  }
+
   void compute(SweepPoint& pt) {
     const IkResult ik = family.inverse_kinematics(pt.pose);
     pt.reachable = ik.reachable;
@@ -56,15 +76,7 @@ struct Worker {
       return;
     }
     try {
-      if (!system) {
-        model = std::make_unique<Model>(family.build(pt.pose));
-        system = std::make_unique<System>(*model, options.system);
-        platform = family.platform_body(*model);
-        ++systems_built;
-      } else {
-        family.update(*model, pt.pose);
-        system->refill(*model);
-      }
+      place(pt.pose);
     } catch (const std::exception& e) {
       discard();  // the model may be half-updated: start afresh at the next pose
       pt.status = Status::failed;
@@ -79,6 +91,7 @@ struct Worker {
       pt.status = Status::failed;
       pt.message = e.what();
     }
+    if (system && system->rebuilds() > 0) discard();  // its tape is this pose's, not canonical
   }
 
   /// Cartesian stiffness and natural frequencies on the refilled system.
@@ -203,6 +216,18 @@ std::vector<int> init_points(SweepResult& res, const SweepGrid& grid, const Swee
   return todo;
 }
 
+/// The pose every worker builds its System at: the family's home pose if reachable, else the
+/// grid's first reachable pose (else the home pose: nothing will be built anyway).
+Pose canonical_pose(const Family& family, const SweepGrid& grid) {
+  const Pose home = family.home_pose();
+  if (family.inverse_kinematics(home).reachable) return home;
+  for (int i = 0, n = grid.size(); i < n; ++i) {
+    const Pose p = grid.pose(i);
+    if (family.inverse_kinematics(p).reachable) return p;
+  }
+  return home;
+}
+
 /// The worker threads: as requested (0: the hardware's), at least 1, at most one per pose.
 int thread_count(int requested, int limit) {
   int threads = requested;
@@ -238,6 +263,7 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
   const int limit = options.max_poses > 0 ? std::min(total, options.max_poses) : total;
   const int threads = thread_count(options.threads, limit);
   res.threads = threads;
+  const Pose canonical = canonical_pose(family, grid);
 
   std::atomic<int> next{0};       // next position in todo to hand out
   std::atomic<bool> stop{false};  // cancelled: hand out no more poses
@@ -250,7 +276,7 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
   };
 
   auto work = [&] {
-    Worker w(family, options);
+    Worker w(family, options, canonical);
     try {
       for (;;) {
         if (!stop.load() && options.cancel && options.cancel()) stop.store(true);

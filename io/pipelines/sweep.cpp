@@ -1,3 +1,5 @@
+#include <sys/stat.h>
+
 #include <csignal>
 #include <filesystem>
 #include <pkmfe/elements/error.hpp>
@@ -9,6 +11,7 @@
 #include <pkmfe/io/pipelines/sweep_partial.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/studies/sweep.hpp>
+#include <pkmfe/version.hpp>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -79,8 +82,12 @@ SweepImages sweep_images(const std::string& images) {
 /// What this run computes, as recorded in (and checked against) the partial file.
 SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, int modes) {
   SweepPartialHeader header;
+  header.version = version_string;
   header.input = a.model;
   header.input_sha256 = file.sha256;
+  for (const FamilyParameter& p : file.family->family->parameters())
+    header.parameters +=
+        (header.parameters.empty() ? "" : " ") + p.name + "=" + format_exact(p.value);
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
   header.formulation = formulation_name(file.analysis.formulation);
@@ -94,15 +101,19 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
 std::vector<SweepPoint> earlier_points(const SweepCommand& a, const Console& c,
                                        const std::string& partial_path, const SweepGrid& grid,
                                        const SweepPartialHeader& header) {
-  std::error_code ec;
-  const bool have_partial = std::filesystem::exists(partial_path, ec);
+  struct stat st {};
+  const bool have_partial = ::lstat(partial_path.c_str(), &st) == 0;  // a dangling link too
   if (have_partial && !a.resume)
     throw InputError(partial_path +
                      ": an interrupted sweep is kept here: add --resume to continue it, "
                      "or delete the file to start again");
   if (a.resume && have_partial) {
-    SweepPartial partial = read_sweep_partial(partial_path, grid);
+    SweepPartial partial = read_sweep_partial(partial_path, grid, header.modes);
     check_sweep_partial_header(partial_path, partial.header, header);
+    if (partial.bad_rows > 0)
+      c.warn({partial_path + ": " + std::to_string(partial.bad_rows) +
+              " bad rows skipped, their poses are computed again (first: " + partial.first_bad +
+              ")"});
     if (partial.truncated_tail)
       c.note(partial_path + ": ignored an incomplete last row (the run was killed while writing)");
     if (!c.quiet)
@@ -248,6 +259,8 @@ CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
     compute();
   writer.close();
   bar.finish();
+  c.note("systems built: " + std::to_string(result.systems_built) +
+         ", tape rebuilds: " + std::to_string(result.rebuilds));
 
   if (result.stopped) {
     report_stopped(a, c, result, n_earlier, total, partial_path);

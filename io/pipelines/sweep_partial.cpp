@@ -1,12 +1,15 @@
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <pkmfe/elements/error.hpp>
@@ -20,7 +23,32 @@ namespace pkmfe {
 namespace {
 
 constexpr const char* kMagic =
-    "# pkmfe sweep partial file 1: one row per computed pose, appended while the sweep runs";
+    "# pkmfe sweep partial file 2: one row per computed pose, appended while the sweep runs; "
+    "the last field of a row is the CRC-32 of the row before it";
+constexpr const char* kMagicV1 = "# pkmfe sweep partial file 1:";
+
+/// CRC-32 (IEEE 802.3, the polynomial of zlib and PNG) of `s`.
+std::uint32_t crc32_of(const std::string& s) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char ch : s) c = table[(c ^ ch) & 0xffu] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+/// Eight lower-case hex digits.
+std::string hex8(std::uint32_t v) {
+  char buf[9];
+  std::snprintf(buf, sizeof buf, "%08x", v);
+  return buf;
+}
 
 /// Exact digits; a missing (non-finite) value is an empty field.
 std::string num(double v) { return std::isfinite(v) ? format_exact(v) : std::string(); }
@@ -28,7 +56,7 @@ std::string num(double v) { return std::isfinite(v) ? format_exact(v) : std::str
 std::string column_header(int modes) {
   std::string h = "index,x,y,z,rot_z,reachable,ok,singular";
   for (int k = 1; k <= modes; ++k) h += ",f" + std::to_string(k);
-  return h + ",kmin,reason,message";
+  return h + ",kmin,reason,message,crc32";
 }
 
 double now_s() {
@@ -96,9 +124,14 @@ void check_sweep_partial_header(const std::string& path, const SweepPartialHeade
                      a + ", this run has " + field + " = " + b + " (" + hint +
                      "; delete the partial file to start again)");
   };
+  if (found.version != expected.version)
+    refuse("pkmfe_version", found.version, expected.version,
+           "another pkmfe version, whose numbers may differ in the last digits");
   if (found.input_sha256 != expected.input_sha256)
     refuse("input_sha256", found.input_sha256, expected.input_sha256,
            "the model file changed since '" + found.input + "' was swept");
+  if (found.parameters != expected.parameters)
+    refuse("parameters", found.parameters, expected.parameters, "other family parameters");
   if (found.grid != expected.grid) refuse("grid", found.grid, expected.grid, "another sweep grid");
   if (found.modes != expected.modes)
     refuse("modes", std::to_string(found.modes), std::to_string(expected.modes),
@@ -116,8 +149,8 @@ std::string sweep_partial_row(const SweepPoint& p, int modes) {
                     (p.ok() ? '1' : '0') + ',' + (p.singular ? '1' : '0');
   for (int k = 0; k < modes; ++k)
     row += ',' + (k < p.frequencies_hz.size() ? num(p.frequencies_hz(k)) : std::string());
-  row += ',' + num(p.kmin) + ',' + csv_quote(p.reason) + ',' + csv_quote(p.message) + '\n';
-  return row;
+  row += ',' + num(p.kmin) + ',' + csv_quote(p.reason) + ',' + csv_quote(p.message);
+  return row + ',' + hex8(crc32_of(row)) + '\n';
 }
 
 namespace {
@@ -154,8 +187,13 @@ class PartialLines {
 /// column header (checked against the modes).
 void read_partial_header(PartialLines& lines, SweepPartialHeader& h, std::string& line) {
   const std::string& path = lines.path();
-  if (!lines.next(line) || line != kMagic)
+  if (!lines.next(line) || line != kMagic) {
+    if (line.rfind(kMagicV1, 0) == 0)
+      throw InputError(path +
+                       ":1: a partial file of an older pkmfe (format 1, without row checksums): "
+                       "cannot resume it; delete the file to start again");
     throw InputError(path + ":1: not a pkmfe sweep partial file (bad first line)");
+  }
   std::map<std::string, std::string> keys;
   for (;;) {
     if (!lines.next(line)) throw InputError(lines.where() + "partial file ends inside its header");
@@ -166,10 +204,13 @@ void read_partial_header(PartialLines& lines, SweepPartialHeader& h, std::string
     keys[line.substr(2, colon - 2)] = line.substr(colon + 2);
   }
   const int header_line = lines.lineno();
-  for (const char* k : {"input_sha256", "grid", "modes", "formulation", "mass", "beam"})
+  for (const char* k : {"pkmfe_version", "input_sha256", "parameters", "grid", "modes",
+                        "formulation", "mass", "beam"})
     if (!keys.count(k))
       throw InputError(path + ":" + std::to_string(header_line) + ": header key '" + k +
                        "' missing");
+  h.version = keys["pkmfe_version"];
+  h.parameters = keys["parameters"];
   h.input = keys["input"];
   h.input_sha256 = keys["input_sha256"];
   h.grid = keys["grid"];
@@ -214,10 +255,12 @@ bool partial_flag(const std::string& where, const std::string& s, const char* wh
   return s == "1";
 }
 
-/// The point of a row's fields (8 + modes + 3 of them), its pose from the grid; throws
-/// InputError for an index outside the grid or seen before, or a pose not the grid's.
+/// The point of a row's fields (8 + modes + 4 of them, the checksum checked), its pose from
+/// the grid; throws InputError for an index outside the grid, a pose not the grid's, or a row
+/// that contradicts itself (frequencies at an unreachable or failed pose, none at a computed
+/// one).
 SweepPoint partial_point(const std::string& where, const std::vector<std::string>& f,
-                         const SweepGrid& grid, int modes, std::set<int>& seen) {
+                         const SweepGrid& grid, int modes) {
   const int n = grid.size();
   const double idx = partial_number(where, f[0], "index", false);
   if (idx != std::floor(idx) || idx < 0 || idx >= n)
@@ -225,7 +268,6 @@ SweepPoint partial_point(const std::string& where, const std::vector<std::string
                      " poses)");
   SweepPoint p;
   p.index = static_cast<int>(idx);
-  if (!seen.insert(p.index).second) throw InputError(where + "index " + f[0] + " appears twice");
   p.pose = grid.pose(p.index);
   p.rotation_z = grid.rotation_z(p.index);
   const double x[4] = {
@@ -247,17 +289,70 @@ SweepPoint partial_point(const std::string& where, const std::vector<std::string
   p.kmin = partial_number(where, f[8 + modes], "kmin", true);
   p.reason = f[9 + modes];
   p.message = f[10 + modes];
+  if (!p.reachable && (nf > 0 || !p.ok() || p.singular || !std::isnan(p.kmin)))
+    throw InputError(where + "an unreachable pose with results");
+  if (p.reachable && !p.ok() && nf > 0) throw InputError(where + "a failed pose with frequencies");
+  if (p.reachable && p.ok() && nf == 0) throw InputError(where + "a computed pose without f1");
   return p;
+}
+
+/// Opens a partial file for reading: a regular file (not a symbolic link, device, FIFO or
+/// directory) of at most `limit` bytes; its contents. Throws InputError.
+std::string read_bounded_regular_file(const std::string& path, std::uint64_t limit) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0)
+    throw InputError(path + ": cannot open sweep partial file: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    throw InputError(path + ": not a regular file (" +
+                     (S_ISLNK(st.st_mode)   ? "a symbolic link"
+                      : S_ISDIR(st.st_mode) ? "a directory"
+                                            : "a device, FIFO or socket") +
+                     "): refusing to resume from it; delete it to start again");
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": cannot open sweep partial file: " + std::strerror(errno));
+  std::string text;
+  try {
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode))
+      throw InputError(path + ": not a regular file: refusing to resume from it");
+    if (static_cast<std::uint64_t>(st.st_size) > limit)
+      throw InputError(path + ": " + std::to_string(st.st_size) +
+                       " bytes, more than a partial file of this grid can hold (" +
+                       std::to_string(limit) + "): refusing to resume from it");
+    text.resize(static_cast<std::size_t>(st.st_size));
+    std::size_t got = 0;
+    while (got < text.size()) {
+      const ssize_t r = ::read(fd, &text[got], text.size() - got);
+      if (r < 0 && errno == EINTR) continue;
+      if (r < 0) throw InputError(path + ": cannot read: " + std::strerror(errno));
+      if (r == 0) break;  // shrank meanwhile
+      got += static_cast<std::size_t>(r);
+    }
+    text.resize(got);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
+  ::close(fd);
+  return text;
+}
+
+/// Does the row's last field hold the CRC-32 of the text before it?
+bool row_checksum_ok(const std::string& line) {
+  const std::size_t comma = line.rfind(',');
+  if (comma == std::string::npos || line.size() - comma - 1 != 8) return false;
+  return line.compare(comma + 1, 8, hex8(crc32_of(line.substr(0, comma)))) == 0;
 }
 
 }  // namespace
 
-SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open sweep partial file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+std::uint64_t sweep_partial_size_limit(const SweepGrid& grid, int modes) {
+  return kPartialHeaderBytes + static_cast<std::uint64_t>(grid.size()) *
+                                   (kPartialRowBytes + 32u * static_cast<std::uint64_t>(modes));
+}
+
+SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid, int modes) {
+  const std::string text =
+      read_bounded_regular_file(path, sweep_partial_size_limit(grid, std::max(modes, 1)));
 
   SweepPartial out;
   std::size_t end = text.size();
@@ -270,15 +365,24 @@ SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid) 
   std::string line;
   read_partial_header(lines, out.header, line);
 
-  const int modes = out.header.modes;
-  const int ncols = 8 + modes + 3;
+  const int nmodes = out.header.modes;
+  const int ncols = 8 + nmodes + 4;
   std::set<int> seen;
   std::vector<std::string> f;
   while (lines.next(line)) {
     if (line.empty()) continue;
-    if (!split_csv(line, f) || static_cast<int>(f.size()) != ncols)
-      throw InputError(lines.where() + "bad row: expected " + std::to_string(ncols) + " fields");
-    out.points.push_back(partial_point(lines.where(), f, grid, modes, seen));
+    try {
+      if (!row_checksum_ok(line)) throw InputError(lines.where() + "bad checksum");
+      if (!split_csv(line, f) || static_cast<int>(f.size()) != ncols)
+        throw InputError(lines.where() + "bad row: expected " + std::to_string(ncols) + " fields");
+      SweepPoint p = partial_point(lines.where(), f, grid, nmodes);
+      if (!seen.insert(p.index).second)
+        throw InputError(lines.where() + "index " + f[0] + " appears twice");
+      out.points.push_back(std::move(p));
+    } catch (const InputError& e) {
+      if (out.bad_rows == 0) out.first_bad = e.what();
+      ++out.bad_rows;  // skipped: its pose is computed again
+    }
   }
   return out;
 }
@@ -287,8 +391,10 @@ SweepPartialWriter::SweepPartialWriter(const std::string& path, const SweepParti
                                        const std::vector<SweepPoint>& points)
     : path_(path), modes_(h.modes) {
   std::string text = std::string(kMagic) + "\n";
+  text += "# pkmfe_version: " + h.version + "\n";
   text += "# input: " + h.input + "\n";
   text += "# input_sha256: " + h.input_sha256 + "\n";
+  text += "# parameters: " + h.parameters + "\n";
   text += "# grid: " + h.grid + "\n";
   text += "# modes: " + std::to_string(h.modes) + "\n";
   text += "# formulation: " + h.formulation + "\n";

@@ -9,20 +9,25 @@
 ///
 /// Format (text, '\n' line ends):
 ///
-///     # pkmfe sweep partial file 1: one row per computed pose, appended while the sweep runs
+///     # pkmfe sweep partial file 2: one row per computed pose, ...; the last field of a row
+///       is the CRC-32 of the row before it   (one line)
+///     # pkmfe_version: 0.9.0
 ///     # input: examples/schonflies_sweep.yaml
 ///     # input_sha256: 64 hex digits
+///     # parameters: name=value name=value ... (the family's resolved parameters)
 ///     # grid: x=[min,max,step] y=[...] z=[...] rotations_z=[...] orientation=[9 values]
 ///     # modes: 3
 ///     # formulation: exact
 ///     # mass: consistent
 ///     # beam: euler-bernoulli
-///     index,x,y,z,rot_z,reachable,ok,singular,f1,...,fK,kmin,reason,message
+///     index,x,y,z,rot_z,reachable,ok,singular,f1,...,fK,kmin,reason,message,crc32
 ///     ...
 ///
 /// Rows hold the points as computed (before the post-pass singularity flags: see
 /// finish_sweep()); numbers with 17 significant digits (exact round trip), empty when missing
-/// (kmin NaN, fewer than K frequencies), reason and message double-quoted.
+/// (kmin NaN, fewer than K frequencies), reason and message double-quoted, then the CRC-32
+/// (8 hex digits) of the row's text before its last comma.
+#include <cstdint>
 #include <pkmfe/studies/sweep.hpp>
 #include <string>
 #include <vector>
@@ -31,21 +36,24 @@ namespace pkmfe {
 
 /// What a partial file was computed for. A resume must match every field but `input`.
 struct SweepPartialHeader {
+  std::string version;       ///< pkmfe's version_string that wrote the file
   std::string input;         ///< the model file's path as given (informational)
   std::string input_sha256;  ///< SHA-256 of the model file's bytes
-  std::string grid;          ///< sweep_grid_signature() of the grid
-  int modes = 0;             ///< frequencies per pose
-  std::string formulation;   ///< "exact" | "seed"
-  std::string mass;          ///< "consistent" | ...
-  std::string beam;          ///< "euler-bernoulli" | "timoshenko"
+  /// The family's resolved parameters, "name=value" (17 digits) separated by spaces.
+  std::string parameters;
+  std::string grid;         ///< sweep_grid_signature() of the grid
+  int modes = 0;            ///< frequencies per pose
+  std::string formulation;  ///< "exact" | "seed"
+  std::string mass;         ///< "consistent" | ...
+  std::string beam;         ///< "euler-bernoulli" | "timoshenko"
 };
 
 /// One line describing the grid exactly (17 significant digits): equal signatures, equal grids.
 std::string sweep_grid_signature(const SweepGrid& grid);
 
 /// Throws InputError("PATH: cannot resume: the partial file was computed for FIELD = A, this
-/// run has FIELD = B; ...") for the first field (input_sha256, grid, modes, formulation, mass,
-/// beam) in which `found` (read from PATH) differs from `expected`.
+/// run has FIELD = B; ...") for the first field (pkmfe_version, input_sha256, parameters,
+/// grid, modes, formulation, mass, beam) in which `found` (read from PATH) differs from `expected`.
 void check_sweep_partial_header(const std::string& path, const SweepPartialHeader& found,
                                 const SweepPartialHeader& expected);
 
@@ -56,14 +64,27 @@ struct SweepPartial {
   /// The file did not end with a line end: its last, incomplete row (the process was killed
   /// while writing it) was ignored.
   bool truncated_tail = false;
+  /// Complete rows skipped as bad (checksum, fields, a pose not the grid's, a duplicate index,
+  /// results that contradict the row's flags): their poses are computed again.
+  int bad_rows = 0;
+  std::string first_bad;  ///< "PATH:LINE: why" of the first bad row
 };
 
+/// Bytes a partial file may have before the whole row content: the header lines.
+inline constexpr std::uint64_t kPartialHeaderBytes = 1u << 20;
+/// Bytes a row may have besides its frequencies (32 bytes each): numbers, reason, message.
+inline constexpr std::uint64_t kPartialRowBytes = 16u << 10;
+/// The largest partial file of a grid: kPartialHeaderBytes + poses (kPartialRowBytes + 32
+/// modes). A file larger than this was not written by a sweep of this grid.
+std::uint64_t sweep_partial_size_limit(const SweepGrid& grid, int modes);
+
 /// Reads a partial file; the points get their poses from `grid` (the grid the caller will
-/// resume; check the header first, or rely on the position check below). Throws
-/// InputError("PATH:LINE: ...") for a missing file, a bad or missing header key, a complete
-/// row that does not parse, an index outside the grid, a duplicate index, or a row whose
-/// x, y, z, rot_z are not the grid's at its index (1e-9 m, rad).
-SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid);
+/// resume; check the header first). Refused with InputError: a path that is not a regular file
+/// (a symbolic link, a device such as /dev/zero, a FIFO, a directory), a file larger than
+/// sweep_partial_size_limit(grid, modes), a file of format 1 (no checksums), a bad or missing
+/// header key ("PATH:LINE: ..."). A bad complete row is never fatal: it is skipped and counted
+/// (SweepPartial::bad_rows), so its pose is computed again.
+SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid, int modes = 16);
 
 /// Appends computed poses to a partial file.
 class SweepPartialWriter {
