@@ -253,6 +253,14 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
                    ${PKMFE_CLI_OUT}/sweep_resume)
   set_tests_properties(cli.sweep_resume PROPERTIES LABELS cli TIMEOUT 600)
+  # No wrong answer with exit 0, no lost work, no file outside --out (check_reliability.py).
+  foreach(case names no_success options lock partial temporaries schedule)
+    add_test(NAME cli.reliability.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reliability.py
+                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}
+                     ${PKMFE_CLI_OUT}/reliability_${case} ${case})
+    set_tests_properties(cli.reliability.${case} PROPERTIES LABELS cli TIMEOUT 600)
+  endforeach()
   # The JSON Schema accepts every example (skipped when python3 lacks jsonschema or yaml).
   add_test(NAME cli.schema
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
