@@ -160,7 +160,7 @@ TEST_F(SweepPartialTest, AnIncompleteLastRowIsIgnoredAndDroppedOnRewrite) {
   expect_equal(point(9), p.points.back());
 }
 
-TEST_F(SweepPartialTest, BadRowsAndForeignFilesAreInputErrorsWithTheLine) {
+TEST_F(SweepPartialTest, ForeignFilesAreInputErrorsWithTheLine) {
   auto expect_error = [this](const std::string& contents, const std::string& what) {
     std::ofstream(path_, std::ios::binary | std::ios::trunc) << contents;
     try {
@@ -172,24 +172,60 @@ TEST_F(SweepPartialTest, BadRowsAndForeignFilesAreInputErrorsWithTheLine) {
     }
   };
   { SweepPartialWriter w(path_, header(), {point(1)}); }
-  const std::string good = read_all();  // 9 header lines + 1 row
-  const std::string head = good.substr(0, good.find("\n1,") + 1);
-  expect_error(head + "1,2,3\n" + sweep_partial_row(point(2), 3), ":10: bad row");
-  expect_error(good + sweep_partial_row(point(1), 3), ":11: index 1 appears twice");
-  SweepPoint far = point(1);
-  far.index = 16;
-  expect_error(good + sweep_partial_row(far, 3), ":11: index '16' outside the grid");
-  SweepPoint moved = point(2);
-  moved.pose.position.x() += 0.05;
-  expect_error(good + sweep_partial_row(moved, 3), ":11: pose of index 2 is not the grid's");
-  std::string bad_flag = sweep_partial_row(point(2), 3);
-  bad_flag.replace(bad_flag.find(",1,1,0,"), 7, ",1,7,0,");
-  expect_error(good + bad_flag, ":11: ok: expected 0 or 1");
+  const std::string good = read_all();
   expect_error("index,x,y\n", ":1: not a pkmfe sweep partial file");
+  expect_error("# pkmfe sweep partial file 1: one row per computed pose\n", "format 1");
   std::string no_modes = good;
   no_modes.erase(no_modes.find("# modes: 3\n"), 11);
   expect_error(no_modes, "header key 'modes' missing");
   EXPECT_THROW(read_sweep_partial((dir_ / "none.csv").string(), grid()), InputError);
+}
+
+TEST_F(SweepPartialTest, BadRowsAreSkippedAndCountedNeverFatal) {
+  { SweepPartialWriter w(path_, header(), {point(1)}); }
+  const std::string good = read_all();  // 11 header lines + 1 row
+  const std::string head = good.substr(0, good.find("\n1,") + 1);
+  auto expect_skipped = [this](const std::string& contents, const std::string& what,
+                               std::size_t kept) {
+    std::ofstream(path_, std::ios::binary | std::ios::trunc) << contents;
+    const SweepPartial p = read_sweep_partial(path_, grid());
+    EXPECT_EQ(p.bad_rows, 1) << what;
+    EXPECT_EQ(p.points.size(), kept) << what;
+    EXPECT_NE(p.first_bad.find(what), std::string::npos) << p.first_bad;
+  };
+  expect_skipped(head + "1,2,3\n" + sweep_partial_row(point(2), 3), ":12: bad checksum", 1);
+  expect_skipped(good + sweep_partial_row(point(1), 3), ":13: index 1 appears twice", 1);
+  SweepPoint far = point(1);
+  far.index = 16;
+  expect_skipped(good + sweep_partial_row(far, 3), ":13: index '16' outside the grid", 1);
+  SweepPoint moved = point(2);
+  moved.pose.position.x() += 0.05;
+  expect_skipped(good + sweep_partial_row(moved, 3), ":13: pose of index 2 is not the grid's", 1);
+  std::string digit = sweep_partial_row(point(2), 3);
+  digit.replace(digit.find(",1,1,0,") + 7, 1, "9");  // a changed digit of f1
+  expect_skipped(good + digit, ":13: bad checksum", 1);
+  SweepPoint contradiction = point(2);
+  contradiction.reachable = false;  // unreachable, with frequencies
+  expect_skipped(good + sweep_partial_row(contradiction, 3), "unreachable pose with results", 1);
+  const std::string row = sweep_partial_row(point(2), 3);
+  expect_skipped(good + row.substr(0, row.size() / 2) + "\n" + sweep_partial_row(point(3), 3),
+                 ":13: bad checksum", 2);  // a torn row, then a good one
+}
+
+TEST_F(SweepPartialTest, NonRegularAndOversizedFilesAreRefusedAtOnce) {
+  const std::string link = (dir_ / "zero.partial.csv").string();
+  fs::create_symlink("/dev/zero", link);
+  EXPECT_THROW(read_sweep_partial(link, grid()), InputError);
+  EXPECT_THROW(read_sweep_partial(dir_.string(), grid()), InputError);
+  { SweepPartialWriter w(path_, header(), {point(1)}); }
+  fs::resize_file(path_, sweep_partial_size_limit(grid(), 16) + 1);
+  try {
+    read_sweep_partial(path_, grid());
+    ADD_FAILURE() << "an oversized file was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a partial file"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(SweepPartialTest, AHeaderFromAnotherInputGridOrOptionsIsRefusedNamingTheField) {
@@ -225,6 +261,12 @@ TEST_F(SweepPartialTest, AHeaderFromAnotherInputGridOrOptionsIsRefusedNamingTheF
   o = h;
   o.beam = "timoshenko";
   refused(o, "beam");
+  o = h;
+  o.version = "0.0.1";
+  refused(o, "pkmfe_version");
+  o = h;
+  o.parameters = "arm_length=0.5";
+  refused(o, "parameters");
   o = h;
   o.input = "elsewhere/x.yaml";  // the same bytes under another path: fine
   EXPECT_NO_THROW(check_sweep_partial_header(path_, o, h));
@@ -272,7 +314,7 @@ TEST_F(SweepPartialTest, SigkillOfAWriterLeavesEveryCompletedRow) {
       ++header_lines;
     else if (!line.empty())
       ++rows;
-  EXPECT_EQ(header_lines, 9);
+  EXPECT_EQ(header_lines, 11);
   // Every reported append is in the file; at most one more row (written, not yet reported).
   EXPECT_GE(rows - (tail ? 1 : 0), completed);
   EXPECT_LE(rows, completed + 1);
