@@ -7,7 +7,8 @@ CASE is one of:
   names        a family file named "../../x" (and one with a line break) sweeps into --out only;
                solve --vtk and simulate with hostile load case / output names likewise
   no_success   a sweep whose every pose would fail (--modes beyond the dofs) exits 2 before any
-               pose, with one "modal:" prefix at most; the summary and the JSON count failures
+               pose, with one "modal:" prefix at most; a grid without a reachable pose exits 2;
+               the summary and the JSON count failures
   options      absurd option values (--modes 1e9, --threads 1e5, --t-end nan/inf, ...) exit 2
                at once, without reading or computing anything
   lock         two runs on one --out: the second fails at once with exit 2 naming the lock file
@@ -119,6 +120,15 @@ def case_no_success(pkmfe, examples, work):
         fail("a partial file was written before the check")
     if time.time() - t0 > 20:
         fail("the modes check took too long (the sweep ran?)")
+    # A grid entirely outside the workspace gives no answer: an input error, not exit 0.
+    far = os.path.join(work, "far.yaml")
+    with open(os.path.join(examples, "schonflies_sweep.yaml")) as f:
+        text = f.read()
+    with open(far, "w") as f:
+        f.write(re.sub(r"z: \[[^]]*\]", "z: [5.0, 5.1, 0.05]", text))
+    p = run([pkmfe, "-q", "sweep", far, "--out", os.path.join(work, "far")], 2)
+    if "no pose of the grid is reachable" not in p.stderr:
+        fail("an all-unreachable sweep not reported as such")
     # Every summary counts the failed poses.
     out = os.path.join(work, "ok")
     p = run([pkmfe, "sweep", family, "--out", out, "--threads", "1"], 0)
