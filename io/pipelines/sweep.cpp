@@ -54,9 +54,9 @@ std::string sweep_stem(const std::string& name) {
   return safe.find_first_not_of('_') == std::string::npos ? std::string("sweep") : safe;
 }
 
-/// Throws InputError when the sweep asks for as many frequencies as the structure has
-/// independent dofs or more (the same at every pose: checked once on the file's Model, as
-/// `pkmfe solve` does, before any pose is computed).
+/// Throws InputError when the sweep asks for more frequencies than the structure has
+/// independent dofs (the same at every pose: checked once on the file's Model, as `pkmfe
+/// solve` does, before any pose is computed).
 void check_sweep_modes(const SweepCommand& a, const ModelFile& file, const SweepOptions& so) {
   int dofs = 0;
   try {

@@ -121,6 +121,39 @@ TEST(SweepRun, OneAndTwoThreadsGiveTheSameResults) {
             << "\n[ sweep    ] 2 threads: " << b.summary() << "\n";
 }
 
+TEST(SweepRun, ResultsAreAFunctionOfThePoseAloneBitForBit) {
+  // The grid of examples/schonflies_sweep.yaml: its refills rebuild the elimination at some
+  // poses, which made a pose's last digits depend on the poses its thread computed before.
+  SweepGrid g;
+  g.x = {-0.15, 0.15, 0.05};
+  g.y = {-0.15, 0.15, 0.05};
+  g.z = {-0.80, -0.60, 0.05};
+  SweepOptions o;
+  o.threads = 1;
+  const SweepResult one = run_sweep(*family(), g, o);
+  o.threads = 2;
+  const SweepResult two = run_sweep(*family(), g, o);
+  o.threads = 1;
+  for (int i = 0; i < g.size(); ++i)
+    if (i % 7 != 3) o.skip.insert(i);  // every 7th pose alone, with other neighbours
+  const SweepResult sparse = run_sweep(*family(), g, o);
+  ASSERT_EQ(one.points.size(), two.points.size());
+  for (std::size_t i = 0; i < one.points.size(); ++i) {
+    const SweepPoint& p = one.points[i];
+    for (const SweepPoint* q : {&two.points[i], &sparse.points[i]}) {
+      if (q->skipped) continue;
+      ASSERT_EQ(p.frequencies_hz.size(), q->frequencies_hz.size()) << i;
+      for (int k = 0; k < p.frequencies_hz.size(); ++k)
+        EXPECT_EQ(p.frequencies_hz(k), q->frequencies_hz(k)) << i << " f" << k;  // bit for bit
+      if (!std::isnan(p.kmin)) {
+        EXPECT_EQ(p.kmin, q->kmin) << i;
+      }
+    }
+  }
+  std::cout << "[ sweep    ] " << one.summary() << ", " << one.systems_built << " systems built, "
+            << one.rebuilds << " rebuilds\n";
+}
+
 TEST(SweepRun, GlobalIndexOfAUniformGridIsTheMean) {
   const SweepResult& r = sweep_with(1);
   double s1 = 0, sk = 0;
