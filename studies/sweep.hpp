@@ -1,10 +1,13 @@
 #pragma once
 /// \file sweep.hpp
 /// Workspace maps: natural frequencies and translational stiffness of a family's
-/// platform over a grid of poses, computed in parallel with one Model + one System per thread
-/// (built at the first reachable pose the thread handles, then moved with Family::update() and
-/// System::refill(), so the symbolic work is done once per thread), and the global indices of
-/// Ch.5 eq 51.
+/// platform over a grid of poses, computed in parallel with one Model + one System per thread,
+/// and the global indices of Ch.5 eq 51. Every thread builds its System at the same canonical
+/// pose (the family's home pose if reachable, else the grid's first reachable pose) and moves
+/// it to each pose with Family::update() and System::refill(); a refill that had to rebuild
+/// the elimination (a pivot vanished at that pose) computes the pose and is then discarded.
+/// So a pose's result is a function of the pose alone, bit for bit, whatever the number of
+/// threads, the schedule, or the poses skipped by a resume.
 #include <functional>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/solver/status.hpp>
