@@ -218,4 +218,39 @@ Vec12 beam_end_forces_local(const Mat12& K_local, const Mat3& R, const Vec12& u_
   return K_local * u_local;
 }
 
+const char* to_string(BeamTheory theory) {
+  switch (theory) {
+    case BeamTheory::euler_bernoulli:
+      return "euler-bernoulli";
+    case BeamTheory::timoshenko:
+      return "timoshenko";
+  }
+  return "?";
+}
+
+std::optional<BeamTheory> parse_beam_theory(const std::string& name) {
+  for (const BeamTheory b : {BeamTheory::euler_bernoulli, BeamTheory::timoshenko})
+    if (name == to_string(b)) return b;
+  return std::nullopt;
+}
+
+const char* to_string(MassModel mass) {
+  switch (mass) {
+    case MassModel::consistent:
+      return "consistent";
+    case MassModel::lumped:
+      return "lumped";
+    case MassModel::lumped_translational:
+      return "lumped_translational";
+  }
+  return "?";
+}
+
+std::optional<MassModel> parse_mass_model(const std::string& name) {
+  for (const MassModel m :
+       {MassModel::consistent, MassModel::lumped, MassModel::lumped_translational})
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
+
 }  // namespace pkmfe

@@ -16,14 +16,26 @@
 /// Timoshenko: eq 11.53 with the shear terms), or lumped (Ch.5 eqs 35-36: half the mass to each end
 /// node, with the rotary inertia of each half-beam about its own centre of mass), or lumped
 /// translational (half the mass, massless rotations).
+#include <optional>
 #include <pkmfe/elements/material.hpp>
 #include <pkmfe/elements/section.hpp>
 #include <pkmfe/elements/types.hpp>
+#include <string>
 
 namespace pkmfe {
 
 enum class BeamTheory { euler_bernoulli, timoshenko };
 enum class MassModel { consistent, lumped, lumped_translational };
+
+/// Model-file spelling (analysis.beam): "euler-bernoulli", "timoshenko".
+const char* to_string(BeamTheory theory);
+/// The BeamTheory spelled `name` (to_string's inverse); empty for an unknown name.
+std::optional<BeamTheory> parse_beam_theory(const std::string& name);
+
+/// Model-file spelling (analysis.mass): "consistent", "lumped", "lumped_translational".
+const char* to_string(MassModel mass);
+/// The MassModel spelled `name` (to_string's inverse); empty for an unknown name.
+std::optional<MassModel> parse_mass_model(const std::string& name);
 
 /// Orientation of the local y/z axes. If `up` is non-zero, local z is the component of `up`
 /// normal to the beam axis (local y = z x x). If `up` is zero, the default reference is global Z,

@@ -40,14 +40,10 @@ const char* to_string(JointType type) {
   return "unknown";
 }
 
-bool joint_type_from_string(const std::string& name, JointType& type) {
-  for (const auto& tn : kNames) {
-    if (name == tn.name) {
-      type = tn.type;
-      return true;
-    }
-  }
-  return false;
+std::optional<JointType> parse_joint_type(const std::string& name) {
+  for (const auto& tn : kNames)
+    if (name == tn.name) return tn.type;
+  return std::nullopt;
 }
 
 int joint_axis_count(JointType type) {

@@ -5,6 +5,7 @@
 /// H is 6 x m, m the number of free joint coordinates theta. Columns are unit twists at the
 /// joint point (translation part first): a revolute about n is [0; n], a prismatic along n is
 /// [n; 0]. All axes are in global coordinates.
+#include <optional>
 #include <pkmfe/elements/types.hpp>
 #include <string>
 #include <vector>
@@ -24,8 +25,8 @@ enum class JointType {
 
 /// Name used in model files ("revolute", ...).
 const char* to_string(JointType type);
-/// Parses a model-file name; returns false if unknown.
-bool joint_type_from_string(const std::string& name, JointType& type);
+/// The JointType named `name` in model files (to_string's inverse); empty for an unknown name.
+std::optional<JointType> parse_joint_type(const std::string& name);
 
 /// Number of axes a joint type needs in its definition: revolute, prismatic, cylindrical,
 /// flexure (ideal) and planar (its normal) 1; universal 2; fixed and spherical 0.

@@ -277,4 +277,22 @@ void Model::validate() const {
   }
 }
 
+const char* to_string(Actuation actuation) {
+  switch (actuation) {
+    case Actuation::passive:
+      return "passive";
+    case Actuation::locked:
+      return "locked";
+    case Actuation::elastic:
+      return "elastic";
+  }
+  return "?";
+}
+
+std::optional<Actuation> parse_actuation(const std::string& name) {
+  for (const Actuation a : {Actuation::passive, Actuation::locked, Actuation::elastic})
+    if (name == to_string(a)) return a;
+  return std::nullopt;
+}
+
 }  // namespace pkmfe

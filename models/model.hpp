@@ -54,6 +54,12 @@ enum class Actuation {
   elastic   ///< stiffness k along the coordinate (actuator / transmission)
 };
 
+/// "passive", "locked", "elastic" (the model file writes an elastic coordinate as
+/// {stiffness: k}; reports use "elastic").
+const char* to_string(Actuation actuation);
+/// The Actuation named `name` (to_string's inverse); empty for an unknown name.
+std::optional<Actuation> parse_actuation(const std::string& name);
+
 /// Mass and inertia of one half of a joint, lumped at that side's node (Ch.5 eqs 43-44).
 struct JointMass {
   double m = 0.0;

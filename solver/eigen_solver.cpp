@@ -13,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <random>
 #include <sstream>
@@ -76,6 +77,16 @@ bool all_finite(const SparseMat& A) {
   return true;
 }
 
+/// EigenOptions::validate()'s message, empty when the options are valid.
+std::string option_error(const EigenOptions& o) {
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
 /// Checks sizes, options and entries; returns false with r.status (invalid_input or
 /// non_finite) and r.message set when they cannot be solved.
 bool validate(const SparseMat& K, const SparseMat& M, const EigenOptions& o, EigenResult& r) {
@@ -90,19 +101,13 @@ bool validate(const SparseMat& K, const SparseMat& M, const EigenOptions& o, Eig
       << M.cols();
   } else if (K.rows() < 1) {
     s << "the problem has n = " << K.rows() << " dofs; need n >= 1";
-  } else if (o.modes < 1 || o.modes > K.rows()) {
+  } else if (const std::string bad = option_error(o); !bad.empty()) {
+    s << bad;
+  } else if (o.modes > K.rows()) {
     s << "modes = " << o.modes << " must satisfy 1 <= modes <= n = " << K.rows();
-  } else if (o.ncv != 0 && (o.ncv <= o.modes || o.ncv > K.rows())) {
+  } else if (o.ncv > K.rows()) {
     s << "ncv = " << o.ncv << " must be 0 or satisfy modes = " << o.modes
       << " < ncv <= n = " << K.rows();
-  } else if (!std::isfinite(o.shift)) {
-    s << "shift is not finite";
-  } else if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance)) {
-    s << "tolerance = " << o.tolerance << " must be positive";
-  } else if (o.max_iterations < 1) {
-    s << "max_iterations = " << o.max_iterations << " must be >= 1";
-  } else if (o.force_dense && o.force_sparse) {
-    s << "force_dense and force_sparse are both set";
   } else if (!all_finite(K)) {
     s << "K has a non-finite entry";
     status = Status::non_finite;
@@ -413,6 +418,23 @@ EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
     r.message = std::string("eigensolver failed: ") + e.what();
     return r;
   }
+}
+
+void EigenOptions::validate() const {
+  auto reject = [](const char* key, const std::string& what, auto value) {
+    std::ostringstream s;
+    s << key << ": " << what << " (got " << value << ")";
+    throw InputError(s.str());
+  };
+  if (modes < 1) reject("modes", "must be >= 1", modes);
+  if (ncv != 0 && ncv <= modes)
+    reject("ncv", "must be 0 or > modes = " + std::to_string(modes), ncv);
+  if (!std::isfinite(shift)) reject("shift", "must be finite", shift);
+  if (!(tolerance > 0.0) || !std::isfinite(tolerance))
+    reject("tolerance", "must be positive and finite", tolerance);
+  if (max_iterations < 1) reject("max_iterations", "must be >= 1", max_iterations);
+  if (force_dense && force_sparse)
+    reject("force_dense", "must not be set together with force_sparse", "both set");
 }
 
 }  // namespace pkmfe

@@ -32,6 +32,12 @@ struct EigenOptions {
   /// can miss copies of a repeated eigenvalue (symmetric structures, identical legs); this
   /// pass catches them at the cost of about one short extra Lanczos run.
   bool check_missing_modes = true;
+
+  /// Throws InputError("<key>: <what is wrong> (got <value>)") for settings no problem can take:
+  /// modes < 1, ncv neither 0 nor > modes, a shift that is not finite, a tolerance that is not
+  /// positive and finite, max_iterations < 1, force_dense with force_sparse. The bounds that depend
+  /// on the problem's size n (modes <= n, ncv <= n) are checked by solve_generalized_eigs.
+  void validate() const;
 };
 
 struct EigenResult {

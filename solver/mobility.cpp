@@ -8,6 +8,7 @@
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <pkmfe/solver/mobility.hpp>
+#include <sstream>
 
 namespace pkmfe {
 
@@ -177,7 +178,18 @@ std::string MobilityResult::summary() const {
   return s;
 }
 
+void MobilityOptions::validate() const {
+  if (!(zero_tolerance > 0.0 && zero_tolerance < 1.0)) {
+    std::ostringstream s;
+    s << "zero_tolerance: must be in (0, 1) (got " << zero_tolerance << ")";
+    throw InputError(s.str());
+  }
+  if (max_modes < 0)
+    throw InputError("max_modes: must be >= 0 (got " + std::to_string(max_modes) + ")");
+}
+
 MobilityResult analyse_mobility(System& system, const MobilityOptions& options) {
+  options.validate();
   MobilityResult result;
   const int n = system.exact_dofs();  // exact unknowns, whatever the formulation
   if (n == 0) return result;

@@ -25,10 +25,15 @@ struct MobilityOptions {
   /// physical ones near 1/(4 n^2) for a member cut into n elements (2.5e-9 at n = 10,000).
   double zero_tolerance = 1e-11;
   int max_modes = 24;  ///< the largest mobility reported
+
+  /// Throws InputError("<field>: <what is wrong> (got <value>)") for a zero_tolerance outside
+  /// (0, 1) or a negative max_modes.
+  void validate() const;
 };
 
-/// Counts and names the zero-stiffness modes of K_z. Throws NumericalError if the sparse
-/// eigensolver of a large Gram matrix fails.
+/// Counts and names the zero-stiffness modes of K_z. Throws InputError for invalid options
+/// (MobilityOptions::validate), NumericalError if the sparse eigensolver of a large Gram matrix
+/// fails.
 MobilityResult analyse_mobility(System& system, const MobilityOptions& options = {});
 
 }  // namespace pkmfe

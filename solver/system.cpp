@@ -11,13 +11,6 @@ namespace detail {
 
 namespace {
 
-void validate_options(const SystemOptions& o) {
-  if (!(o.rank_tolerance > 0.0 && o.rank_tolerance < 1e-3))
-    throw InputError("SystemOptions: rank_tolerance must be in (0, 1e-3)");
-  if (!(o.pivot_threshold > 0.0 && o.pivot_threshold <= 1.0))
-    throw InputError("SystemOptions: pivot_threshold must be in (0, 1]");
-}
-
 /// Throws InputError unless `model` has the structure of `old` (same counts of every kind of
 /// item, same joint types, ends and actuation).
 void require_same_structure(const Model& model, const Model& old) {
@@ -60,7 +53,7 @@ void SystemImpl::fill_numeric() {
 }
 
 void SystemImpl::build_all() {
-  validate_options(options);
+  options.validate();
   model->validate();
   check_conditioning();
   dofs.build(*model);

@@ -14,6 +14,7 @@
 /// Build once per structure; refill() for new numbers (a new pose, new section properties) with
 /// the same topology reuses the DOF map, the pivot sequence, the patterns and the scatter map.
 #include <memory>
+#include <optional>
 #include <pkmfe/elements/beam.hpp>
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
@@ -33,6 +34,13 @@ struct SystemImpl;
 /// same maps carry the mass (a static, Guyan-type condensation; see solver/seed.cpp).
 enum class Formulation { exact, seed };
 
+/// Model-file spelling (analysis.formulation): "exact", "seed".
+const char* to_string(Formulation formulation);
+/// The Formulation spelled `name` (to_string's inverse); empty for an unknown name.
+std::optional<Formulation> parse_formulation(const std::string& name);
+
+/// How a System is built: the formulation, the element models and the elimination's
+/// tolerances.
 struct SystemOptions {
   Formulation formulation = Formulation::exact;
   MassModel mass = MassModel::consistent;
@@ -43,6 +51,10 @@ struct SystemOptions {
   /// Threshold partial pivoting: a pivot candidate must be at least this fraction of the row's
   /// largest coefficient (preferring node dofs over body dofs over joint coordinates).
   double pivot_threshold = 0.5;
+
+  /// Throws InputError("<field>: <what is wrong> (got <value>)") for a rank_tolerance outside
+  /// (0, 1e-3) or a pivot_threshold outside (0, 1].
+  void validate() const;
 };
 
 /// What an independent or eliminated unknown is.

@@ -63,6 +63,63 @@ const char* to_string(TransientMethod m) {
   return "?";
 }
 
+std::optional<TransientMethod> parse_transient_method(const std::string& name) {
+  for (const TransientMethod m :
+       {TransientMethod::ida, TransientMethod::cvode, TransientMethod::modal})
+    if (name == to_string(m)) return m;
+  return std::nullopt;
+}
+
+const char* to_string(Damping::Kind kind) {
+  switch (kind) {
+    case Damping::Kind::none:
+      return "none";
+    case Damping::Kind::rayleigh:
+      return "rayleigh";
+    case Damping::Kind::modal:
+      return "modal";
+  }
+  return "?";
+}
+
+std::optional<Damping::Kind> parse_damping_kind(const std::string& name) {
+  for (const Damping::Kind k : {Damping::Kind::none, Damping::Kind::rayleigh, Damping::Kind::modal})
+    if (name == to_string(k)) return k;
+  return std::nullopt;
+}
+
+namespace {
+
+[[noreturn]] void reject(const std::string& key, const std::string& what,
+                         const std::string& value) {
+  throw InputError(key + ": " + what + " (got " + value + ")");
+}
+
+}  // namespace
+
+void TransientOptions::validate() const {
+  if (!(t_end > 0.0) || !std::isfinite(t_end)) reject("t_end", "must be > 0 s", fmt(t_end));
+  if (!(dt_out > 0.0) || !(dt_out <= t_end * (1.0 + 1e-12)))
+    reject("dt_out", "must be > 0 and <= t_end (" + fmt(t_end) + " s)", fmt(dt_out));
+  if (t_end / dt_out > 1e7)
+    reject("dt_out", "more than 10 million output times: raise dt_out", fmt(dt_out));
+  if (!(rtol > 0.0)) reject("rtol", "must be > 0", fmt(rtol));
+  if (!(atol > 0.0)) reject("atol", "must be > 0", fmt(atol));
+  if (max_step < 0.0) reject("max_step", "must be >= 0", fmt(max_step));
+  if (max_steps < 1) reject("max_steps", "must be >= 1", std::to_string(max_steps));
+  if (snapshot_every < 0) reject("snapshot_every", "must be >= 0", std::to_string(snapshot_every));
+  if (!(refactor_ratio >= 0.0)) reject("refactor_ratio", "must be >= 0", fmt(refactor_ratio));
+  const Damping& d = damping;
+  if (d.kind == Damping::Kind::rayleigh &&
+      (!(d.alpha >= 0.0) || !(d.beta >= 0.0) || !std::isfinite(d.alpha + d.beta)))
+    reject("damping.rayleigh", "alpha and beta must be >= 0",
+           "[" + fmt(d.alpha) + ", " + fmt(d.beta) + "]");
+  if (d.kind == Damping::Kind::modal && (!(d.ratio >= 0.0) || !std::isfinite(d.ratio)))
+    reject("damping.modal", "the damping ratio must be >= 0", fmt(d.ratio));
+  const bool need_modes = method == TransientMethod::modal || d.kind == Damping::Kind::modal;
+  if (need_modes && modes < 1) reject("modes", "must be >= 1", std::to_string(modes));
+}
+
 namespace {
 
 using detail::LinearDynamics;
@@ -70,27 +127,16 @@ using detail::Recorder;
 using detail::SegmentLoad;
 using Clock = std::chrono::steady_clock;
 
-/// Throws InputError("transient: ...") for invalid options, loads or initial state sizes.
+/// Throws InputError("transient: ...") for invalid options (TransientOptions::validate), loads
+/// or initial state sizes.
 void check_inputs(const System& system, const std::vector<TransientLoad>& loads,
                   const TransientOptions& o, const TransientInitial& initial) {
   auto bad = [](const std::string& what) { throw InputError("transient: " + what); };
-  if (!(o.t_end > 0.0) || !std::isfinite(o.t_end)) bad("t_end must be > 0 s");
-  if (!(o.dt_out > 0.0) || !(o.dt_out <= o.t_end * (1.0 + 1e-12)))
-    bad("dt_out must be > 0 and <= t_end (" + fmt(o.t_end) + " s), got " + fmt(o.dt_out));
-  if (o.t_end / o.dt_out > 1e7) bad("more than 10 million output times: raise dt_out");
-  if (!(o.rtol > 0.0) || !(o.atol > 0.0)) bad("rtol and atol must be > 0");
-  if (o.max_step < 0.0) bad("max_step must be >= 0");
-  if (o.max_steps < 1) bad("max_steps must be >= 1");
-  if (o.snapshot_every < 0) bad("snapshot_every must be >= 0");
-  if (!(o.refactor_ratio >= 0.0)) bad("refactor_ratio must be >= 0");
-  const Damping& d = o.damping;
-  if (d.kind == Damping::Kind::rayleigh &&
-      (!(d.alpha >= 0.0) || !(d.beta >= 0.0) || !std::isfinite(d.alpha + d.beta)))
-    bad("rayleigh alpha and beta must be >= 0");
-  if (d.kind == Damping::Kind::modal && (!(d.ratio >= 0.0) || !std::isfinite(d.ratio)))
-    bad("modal damping ratio must be >= 0");
-  const bool need_modes = o.method == TransientMethod::modal || d.kind == Damping::Kind::modal;
-  if (need_modes && o.modes < 1) bad("modes must be >= 1");
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    bad(e.what());
+  }
   const int nfull = system.full_dofs();
   const int n = system.reduced_dofs();
   for (const int r : o.record)

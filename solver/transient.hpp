@@ -26,6 +26,7 @@
 /// solver, the modal superposition, the frozen-configuration matrices, the segment-wise load and
 /// the output recorder) are private, in solver/detail/.
 #include <functional>
+#include <optional>
 #include <pkmfe/elements/types.hpp>
 #include <pkmfe/models/load_history.hpp>
 #include <pkmfe/solver/status.hpp>
@@ -38,8 +39,14 @@ class System;
 
 enum class TransientMethod { ida, cvode, modal };
 
+/// Model-file spelling (analysis.transient.method): "ida", "cvode", "modal".
+const char* to_string(TransientMethod method);
+/// The TransientMethod spelled `name` (to_string's inverse); empty for an unknown name.
+std::optional<TransientMethod> parse_transient_method(const std::string& name);
+
 struct Damping {
-  enum class Kind { none, rayleigh, modal } kind = Kind::none;
+  enum class Kind { none, rayleigh, modal };
+  Kind kind = Kind::none;
   double alpha = 0.0;  ///< Rayleigh mass factor, 1/s
   double beta = 0.0;   ///< Rayleigh stiffness factor, s
   double ratio = 0.0;  ///< modal damping ratio of every mode (Kind::modal), -
@@ -47,6 +54,12 @@ struct Damping {
   double zeta(double omega) const;
   std::string describe() const;
 };
+
+/// Model-file spelling of a damping kind (analysis.transient.damping): "none", "rayleigh",
+/// "modal".
+const char* to_string(Damping::Kind kind);
+/// The Damping::Kind spelled `name` (to_string's inverse); empty for an unknown name.
+std::optional<Damping::Kind> parse_damping_kind(const std::string& name);
 
 struct TransientOptions {
   TransientMethod method = TransientMethod::ida;
@@ -76,6 +89,13 @@ struct TransientOptions {
   int snapshot_every = 0;
   /// Called after every output time with (t, t_end); may be empty.
   std::function<void(double, double)> progress;
+
+  /// Throws InputError("<key>: <what is wrong> (got <value>)"), the key as analysis.transient
+  /// spells it (t_end, dt_out, rtol, atol, max_step, modes, snapshot_every,
+  /// damping.rayleigh, damping.modal; max_steps and refactor_ratio by their names here), for
+  /// a setting solve_transient cannot take. The record indices and the loads are checked
+  /// against the System by solve_transient.
+  void validate() const;
 };
 
 struct TransientStats {
@@ -120,7 +140,5 @@ struct TransientInitial {
 TransientResult solve_transient(System& system, const std::vector<TransientLoad>& loads,
                                 const TransientOptions& options,
                                 const TransientInitial& initial = {});
-
-const char* to_string(TransientMethod m);
 
 }  // namespace pkmfe

@@ -124,17 +124,47 @@ VecX rigid_motion_load(const Family& family, const Trajectory& trajectory, const
 
 namespace {
 
-/// Checks the options (InputError naming the option); returns the end time, s.
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+void TrajectoryResponseOptions::validate() const {
+  auto reject = [](const char* key, const std::string& what, const std::string& value) {
+    throw InputError(std::string(key) + ": " + what + " (got " + value + ")");
+  };
+  if (method == TransientMethod::modal)
+    reject("method", "modal is not available along a trajectory (K and M change): use ida or cvode",
+           to_string(method));
+  if (!(dt_out > 0.0)) reject("dt_out", "must be > 0 s", number_text(dt_out));
+  if (!(settle_window >= 0.0))
+    reject("settle_window", "must be >= 0 s", number_text(settle_window));
+  if (!(update_interval >= 0.0))
+    reject("update_interval", "must be >= 0 s", number_text(update_interval));
+  if (!(fd_step > 0.0)) reject("fd_step", "must be > 0 s", number_text(fd_step));
+  if (!(settle_tolerance > 0.0))
+    reject("settle_tolerance", "must be > 0 m", number_text(settle_tolerance));
+  if (!gravity.allFinite())
+    reject("gravity", "must be finite",
+           "[" + number_text(gravity.x()) + ", " + number_text(gravity.y()) + ", " +
+               number_text(gravity.z()) + "]");
+  if (snapshot_every < 0) reject("snapshot_every", "must be >= 0", std::to_string(snapshot_every));
+}
+
+namespace {
+
+/// Checks the options (TrajectoryResponseOptions::validate, InputError naming the option);
+/// returns the end time, s.
 double checked_end_time(const Trajectory& trajectory, const TrajectoryResponseOptions& o) {
   auto bad = [](const std::string& w) { throw InputError("trajectory response: " + w); };
-  if (o.method == TransientMethod::modal)
-    bad("method modal is not available along a trajectory (K and M change): use ida or cvode");
-  if (!(o.dt_out > 0.0)) bad("dt_out must be > 0 s");
-  if (!(o.settle_window >= 0.0)) bad("settle_window must be >= 0 s");
-  if (!(o.update_interval >= 0.0)) bad("update_interval must be >= 0 s");
-  if (!(o.fd_step > 0.0)) bad("fd_step must be > 0 s");
-  if (!(o.settle_tolerance > 0.0)) bad("settle_tolerance must be > 0 m");
-  if (!o.gravity.allFinite()) bad("gravity must be finite");
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    bad(e.what());
+  }
   const double T = trajectory.duration();
   const double t_end = T + o.settle_window;
   if (!(t_end > 0.0)) bad("the trajectory has zero duration and settle_window is 0");
@@ -159,7 +189,6 @@ std::vector<double> update_times(double T, double t_end, double ui) {
 /// The options of the interval runs: the platform body's 6 unknowns recorded.
 TransientOptions interval_options(const TrajectoryResponseOptions& o, const System& sys, int pb,
                                   double t_end) {
-  auto bad = [](const std::string& w) { throw InputError("trajectory response: " + w); };
   TransientOptions to;
   to.method = o.method;
   to.t_end = t_end;
@@ -172,7 +201,6 @@ TransientOptions interval_options(const TrajectoryResponseOptions& o, const Syst
   to.refactor_ratio = o.refactor_ratio;
   for (int d = 0; d < 6; ++d) to.record.push_back(sys.dof(DofOwner::body(pb), d));
   to.progress = o.progress;
-  if (o.snapshot_every < 0) bad("snapshot_every must be >= 0");
   to.snapshot_every = o.snapshot_every;
   return to;
 }

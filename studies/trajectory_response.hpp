@@ -55,6 +55,12 @@ struct TrajectoryResponseOptions {
   int snapshot_every = 0;
   /// Called after every output time with (t, t_end); may be empty.
   std::function<void(double, double)> progress;
+
+  /// Throws InputError("<key>: <what is wrong> (got <value>)"), the key as
+  /// analysis.transient spells it (method, dt_out, settle_window, update_interval,
+  /// settle_tolerance, gravity, snapshot_every; fd_step by its name here), for a setting the
+  /// response cannot take. The integrator's tolerances are checked by solve_transient.
+  void validate() const;
 };
 
 struct TrajectoryResponseResult {

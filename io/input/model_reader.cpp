@@ -1,6 +1,6 @@
 /// \file model_reader.cpp
-/// The facade of the model reader: the model-file spellings of the enums, the YAML parse,
-/// the root of the file, and read_model_file / read_model_string. The reader's parts are in
+/// The facade of the model reader: the YAML parse, the root of the file, and read_model_file /
+/// read_model_string. The reader's parts are in
 /// detail/reader.hpp.
 #include <yaml-cpp/yaml.h>
 
@@ -15,34 +15,6 @@
 #include <utility>
 
 namespace pkmfe {
-
-const char* formulation_name(Formulation f) { return f == Formulation::seed ? "seed" : "exact"; }
-
-const char* mass_model_name(MassModel m) {
-  switch (m) {
-    case MassModel::lumped:
-      return "lumped";
-    case MassModel::lumped_translational:
-      return "lumped_translational";
-    default:
-      return "consistent";
-  }
-}
-
-const char* beam_theory_name(BeamTheory b) {
-  return b == BeamTheory::timoshenko ? "timoshenko" : "euler-bernoulli";
-}
-
-const char* transient_method_name(TransientMethod m) {
-  switch (m) {
-    case TransientMethod::cvode:
-      return "cvode";
-    case TransientMethod::modal:
-      return "modal";
-    default:
-      return "ida";
-  }
-}
 
 namespace detail {
 

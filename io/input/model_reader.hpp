@@ -24,14 +24,6 @@
 
 namespace pkmfe {
 
-/// Model-file spellings: "exact", "consistent", "euler-bernoulli", ...
-const char* formulation_name(Formulation f);
-const char* mass_model_name(MassModel m);
-const char* beam_theory_name(BeamTheory b);
-
-/// Model-file spelling of a transient method: "ida", "cvode", "modal".
-const char* transient_method_name(TransientMethod m);
-
 /// One entry of analysis.transient.loads: a load case scaled by a history.
 struct TransientLoadSpec {
   std::string load;     ///< load case name

@@ -20,19 +20,12 @@ void Reader::read_analysis(const YAML::Node& a) {
 void Reader::read_analysis_models(const YAML::Node& a, const std::string& p) {
   AnalysisSettings& s = out_.analysis;
   if (const YAML::Node f = a["formulation"]; f.IsDefined())
-    s.formulation = choice(f, p + ".formulation", {"exact", "seed"}) == "seed" ? Formulation::seed
-                                                                               : Formulation::exact;
-  if (const YAML::Node m = a["mass"]; m.IsDefined()) {
-    const std::string v = choice(m, p + ".mass", {"consistent", "lumped", "lumped_translational"});
-    s.mass = v == "consistent" ? MassModel::consistent
-             : v == "lumped"   ? MassModel::lumped
-                               : MassModel::lumped_translational;
-  }
-  if (const YAML::Node b = a["beam"]; b.IsDefined()) {
-    s.beam = choice(b, p + ".beam", {"euler-bernoulli", "timoshenko"}) == "timoshenko"
-                 ? BeamTheory::timoshenko
-                 : BeamTheory::euler_bernoulli;
-  }
+    s.formulation = *parse_formulation(choice(f, p + ".formulation", {"exact", "seed"}));
+  if (const YAML::Node m = a["mass"]; m.IsDefined())
+    s.mass =
+        *parse_mass_model(choice(m, p + ".mass", {"consistent", "lumped", "lumped_translational"}));
+  if (const YAML::Node b = a["beam"]; b.IsDefined())
+    s.beam = *parse_beam_theory(choice(b, p + ".beam", {"euler-bernoulli", "timoshenko"}));
 }
 
 /// `static: {loads: [case, ...]}` (all load cases without `loads`).

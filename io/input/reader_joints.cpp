@@ -45,7 +45,7 @@ Joint Reader::joint_ends(const YAML::Node& j, const std::string& p, const Names&
   if (contains(joint_names, joint.name))
     fail(j["name"], p + ".name", "duplicate joint name '" + joint.name + "'");
   const YAML::Node tn = required(j, "type", p);
-  joint_type_from_string(choice(tn, p + ".type", type_names), joint.type);
+  joint.type = *parse_joint_type(choice(tn, p + ".type", type_names));
   if (const YAML::Node r = j["real"]; r.IsDefined()) {
     if (joint.type != JointType::flexure) fail(r, p + ".real", "only flexure joints take 'real'");
     joint.flexure_real = boolean(r, p + ".real");
@@ -180,8 +180,7 @@ Actuation Reader::actuation_value(const YAML::Node& n, const std::string& key, d
     return Actuation::elastic;
   }
   if (!n.IsScalar()) fail(n, key, "expected passive, locked or {stiffness: k}, got " + describe(n));
-  const std::string s = choice(n, key, {"passive", "locked"});
-  return s == "locked" ? Actuation::locked : Actuation::passive;
+  return *parse_actuation(choice(n, key, {"passive", "locked"}));
 }
 
 /// `mass: {left: {m, J}, right: {m, J}}`: the masses of the joint's two halves.

@@ -54,10 +54,7 @@ void Reader::read_transient_method(const YAML::Node& t, const std::string& p,
                                    TransientSettings& s) const {
   const YAML::Node m = t["method"];
   if (!m.IsDefined()) return;
-  const std::string v = choice(m, p + ".method", {"ida", "cvode", "modal"});
-  s.method = v == "cvode"   ? TransientMethod::cvode
-             : v == "modal" ? TransientMethod::modal
-                            : TransientMethod::ida;
+  s.method = *parse_transient_method(choice(m, p + ".method", {"ida", "cvode", "modal"}));
   if (has_trajectory_ && s.method == TransientMethod::modal)
     fail(m, p + ".method",
          "'modal' is not available along a trajectory (K and M change along the path): use "

@@ -512,4 +512,22 @@ std::vector<std::string> write_sweep(const std::string& dir, const std::string& 
   return paths;
 }
 
+const char* to_string(SweepImages images) {
+  switch (images) {
+    case SweepImages::svg:
+      return "svg";
+    case SweepImages::png:
+      return "png";
+    case SweepImages::both:
+      return "both";
+  }
+  return "?";
+}
+
+std::optional<SweepImages> parse_sweep_images(const std::string& name) {
+  for (const SweepImages i : {SweepImages::svg, SweepImages::png, SweepImages::both})
+    if (name == to_string(i)) return i;
+  return std::nullopt;
+}
+
 }  // namespace pkmfe

@@ -4,6 +4,7 @@
 /// family, parameters, points, global indices) and SVG and PNG heat maps of f1 per z-slice
 /// (like Fig. 13 of Ch.5), all written atomically (write_file_atomic); and a CSV index reader.
 /// (Resuming an interrupted sweep uses the partial file of io/sweep_partial.hpp.)
+#include <optional>
 #include <pkmfe/io/output/png.hpp>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/studies/sweep.hpp>
@@ -87,6 +88,11 @@ std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::str
 
 /// Which heat maps write_sweep() writes.
 enum class SweepImages { svg, png, both };
+
+/// The spelling of `pkmfe sweep --images`: "svg", "png", "both".
+const char* to_string(SweepImages images);
+/// The SweepImages spelled `name` (to_string's inverse); empty for an unknown name.
+std::optional<SweepImages> parse_sweep_images(const std::string& name);
 
 /// Writes DIR/STEM.csv, DIR/STEM.json and the SVG and/or PNG maps; returns all paths written
 /// (csv, json, then the SVGs, then the PNGs).

@@ -209,7 +209,7 @@ TrajectoryReport trajectory_report(const ModelFile& file, const TransientSetting
   const FamilySpec& spec = *file.family;
   TrajectoryReport r;
   r.description = spec.trajectory->describe();
-  r.method = transient_method_name(ts.method);
+  r.method = to_string(ts.method);
   r.damping = ts.damping.describe();
   r.move_end = res.move_end;
   r.settle_window = ts.settle_window;
@@ -378,7 +378,7 @@ TransientReport::Output output_history(const std::string& name, bool body, int r
 TransientReport transient_report(const TransientSettings& ts, const Model& model, const System& sys,
                                  const std::vector<int>& owner_first, const TransientResult& res) {
   TransientReport tr;
-  tr.method = transient_method_name(ts.method);
+  tr.method = to_string(ts.method);
   tr.damping = ts.damping.describe();
   tr.initial = ts.initial_static.empty() ? "rest" : "static " + ts.initial_static;
   tr.t_end = ts.t_end;
@@ -458,12 +458,12 @@ SimulateOptions simulate_options(const SimulateCommand& a) {
 /// The --verbose line saying what will be simulated.
 std::string simulating_note(const TransientSettings& ts) {
   if (ts.trajectory)
-    return std::string("simulating ") + transient_method_name(ts.method) +
-           " along the trajectory: the move (" + std::to_string(ts.move_duration) + " s) and " +
-           std::to_string(ts.settle_window) + " s after the stop";
-  return std::string("simulating ") + transient_method_name(ts.method) +
-         " to t = " + std::to_string(ts.t_end) + " s, " + std::to_string(ts.loads.size()) +
-         " loads, " + std::to_string(ts.outputs.size()) + " outputs";
+    return std::string("simulating ") + to_string(ts.method) + " along the trajectory: the move (" +
+           std::to_string(ts.move_duration) + " s) and " + std::to_string(ts.settle_window) +
+           " s after the stop";
+  return std::string("simulating ") + to_string(ts.method) + " to t = " + std::to_string(ts.t_end) +
+         " s, " + std::to_string(ts.loads.size()) + " loads, " + std::to_string(ts.outputs.size()) +
+         " outputs";
 }
 
 /// The progress bar of `pkmfe simulate` on a stream: "\rpkmfe simulate [###...] t = T / END s",

@@ -29,17 +29,6 @@ std::string fmt3(const Vec3& v, const char* f = "%.4g") {
   return "[" + fmt(v.x(), f) + ", " + fmt(v.y(), f) + ", " + fmt(v.z(), f) + "]";
 }
 
-const char* actuation_name(Actuation a) {
-  switch (a) {
-    case Actuation::locked:
-      return "locked";
-    case Actuation::elastic:
-      return "elastic";
-    default:
-      return "passive";
-  }
-}
-
 }  // namespace
 
 ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityResult& mob) {
@@ -82,7 +71,7 @@ ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityR
     const auto names = joint_coordinate_names(m.joint_matrix(j));
     for (std::size_t k = 0; k < names.size(); ++k) {
       const Actuation a = k < jt.actuation.size() ? jt.actuation[k] : Actuation::passive;
-      std::string c = names[k] + " " + actuation_name(a);
+      std::string c = names[k] + " " + to_string(a);
       if (a == Actuation::elastic && k < jt.actuator_stiffness.size())
         c += " " + fmt(jt.actuator_stiffness[k]);
       jl.coordinates.push_back(c);
@@ -110,9 +99,9 @@ SolveReport report_of(const ModelFile& file) {
   const AnalysisSettings& a = file.analysis;
   SolveReport rep;
   rep.version = version_string;
-  rep.formulation = formulation_name(a.formulation);
-  rep.mass = mass_model_name(a.mass);
-  rep.beam = beam_theory_name(a.beam);
+  rep.formulation = to_string(a.formulation);
+  rep.mass = to_string(a.mass);
+  rep.beam = to_string(a.beam);
   rep.sha256 = file.sha256;
   rep.warnings = file.warnings;
   for (const auto& n : file.model.nodes()) rep.node_names.push_back(n.name);
@@ -152,7 +141,8 @@ StaticCaseReport static_case(const ModelFile& file, System& sys, const std::stri
     throw InputError(file.source + ": analysis.static.loads: unknown load case '" + name + "'");
   const LoadCase& lc = model.load_cases()[*idx];
   const StaticResult r = solve_static(sys, lc);
-  if (!r.ok()) throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
+  if (!r.ok())
+    throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
   StaticCaseReport c;
   c.name = name;
   c.strain_energy = r.strain_energy;
@@ -395,8 +385,8 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
     for (std::size_t k = 0; k < j.coordinates.size(); ++k) s += (k ? ", " : " ") + j.coordinates[k];
     s += "\n";
   }
-  s += "  analyses: formulation " + std::string(formulation_name(a.formulation)) + ", mass " +
-       mass_model_name(a.mass) + ", beam " + beam_theory_name(a.beam);
+  s += "  analyses: formulation " + std::string(to_string(a.formulation)) + ", mass " +
+       to_string(a.mass) + ", beam " + to_string(a.beam);
   if (a.run_static) {
     s += "; static [";
     for (std::size_t k = 0; k < a.static_loads.size(); ++k)
@@ -407,12 +397,11 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
   if (a.run_cartesian) s += "; cartesian stiffness at " + a.cartesian_target;
   if (a.transient.trajectory) {
     const TransientSettings& t = a.transient;
-    s += "; trajectory " + std::string(transient_method_name(t.method)) + ", move " +
-         fmt(t.move_duration) + " s + settle window " + fmt(t.settle_window) +
-         " s (pkmfe simulate)";
+    s += "; trajectory " + std::string(to_string(t.method)) + ", move " + fmt(t.move_duration) +
+         " s + settle window " + fmt(t.settle_window) + " s (pkmfe simulate)";
   } else if (a.has_transient) {
     const TransientSettings& t = a.transient;
-    s += "; transient " + std::string(transient_method_name(t.method)) +
+    s += "; transient " + std::string(to_string(t.method)) +
          (t.t_end > 0.0 ? " to " + fmt(t.t_end) + " s, " : " (t_end: --t-end), ") +
          std::to_string(t.loads.size()) + " loads, " + std::to_string(t.outputs.size()) +
          " outputs (pkmfe simulate)";

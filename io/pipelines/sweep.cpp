@@ -43,9 +43,7 @@ SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
 }
 
 SweepImages sweep_images(const std::string& images) {
-  return images == "svg"   ? SweepImages::svg
-         : images == "png" ? SweepImages::png
-                           : SweepImages::both;
+  return parse_sweep_images(images).value_or(SweepImages::both);
 }
 
 /// What this run computes, as recorded in (and checked against) the partial file.
@@ -55,9 +53,9 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
   header.input_sha256 = file.sha256;
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
-  header.formulation = formulation_name(file.analysis.formulation);
-  header.mass = mass_model_name(file.analysis.mass);
-  header.beam = beam_theory_name(file.analysis.beam);
+  header.formulation = to_string(file.analysis.formulation);
+  header.mass = to_string(file.analysis.mass);
+  header.beam = to_string(file.analysis.beam);
   return header;
 }
 

@@ -126,7 +126,7 @@ TEST(TransientReaderTest, EveryKey) {
   EXPECT_EQ(t.output_owners[1], DofOwner::node(*f.model.find_node("beam.2")));
   EXPECT_EQ(t.where, "test.yaml:20: analysis.transient");
   EXPECT_EQ(t.modes_where, "test.yaml:27: analysis.transient.modes");
-  EXPECT_EQ(std::string(transient_method_name(t.method)), "cvode");
+  EXPECT_EQ(std::string(to_string(t.method)), "cvode");
 }
 
 TEST(TransientReaderTest, Defaults) {
