@@ -72,9 +72,9 @@ inline constexpr long kMaxTransientRecordedValues = 5000000;
 
 /// The `analysis` section of a model file.
 struct AnalysisSettings {
-  Formulation formulation = Formulation::exact;  ///< solver/system.hpp
-  MassModel mass = MassModel::consistent;
-  BeamTheory beam = BeamTheory::euler_bernoulli;
+  /// analysis.formulation, analysis.mass and analysis.beam: how the System is built (the
+  /// elimination's tolerances at their defaults).
+  SystemOptions system;
 
   /// analysis.static: solve these load cases (all of the model's cases when `loads` is omitted).
   bool run_static = false;

@@ -18,7 +18,7 @@ void Reader::read_analysis(const YAML::Node& a) {
 
 /// formulation, mass and beam: the choices of the element models.
 void Reader::read_analysis_models(const YAML::Node& a, const std::string& p) {
-  AnalysisSettings& s = out_.analysis;
+  SystemOptions& s = out_.analysis.system;
   if (const YAML::Node f = a["formulation"]; f.IsDefined())
     s.formulation = *parse_formulation(choice(f, p + ".formulation", {"exact", "seed"}));
   if (const YAML::Node m = a["mass"]; m.IsDefined())

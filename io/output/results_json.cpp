@@ -213,9 +213,9 @@ ojson trajectory_json(const TrajectoryReport& t) {
 ojson meta_json(const SolveReport& r) {
   ojson meta;
   meta["version"] = r.version;
-  meta["formulation"] = r.formulation;
-  meta["mass"] = r.mass;
-  meta["beam"] = r.beam;
+  meta["formulation"] = to_string(r.system.formulation);
+  meta["mass"] = to_string(r.system.mass);
+  meta["beam"] = to_string(r.system.beam);
   meta["input"] = r.model.source;
   meta["input_sha256"] = r.sha256;
   meta["threads"] = r.threads;

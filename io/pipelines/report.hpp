@@ -8,6 +8,7 @@
 #include <optional>
 #include <pkmfe/elements/types.hpp>
 #include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/system.hpp>
 #include <pkmfe/solver/transient.hpp>
 #include <string>
 #include <utility>
@@ -142,7 +143,7 @@ struct ModelSummary {
 struct SolveReport {
   ModelSummary model;
   std::string version;
-  std::string formulation, mass, beam;
+  SystemOptions system;  ///< what the System was built with (formulation, mass, beam)
   std::string sha256;
   int threads = 1;
   std::vector<std::string> node_names;  ///< Model::nodes() order (mode shapes are in it)

@@ -152,7 +152,7 @@ double res_end_time(const FamilySpec& spec, const TransientSettings& ts) {
 System build_structure(const ModelFile& file, SolveReport& rep, const std::string& where,
                        const std::string& hint) {
   auto t = Clock::now();
-  System sys(file.model, system_options(file.analysis));
+  System sys(file.model, file.analysis.system);
   rep.timings_s.emplace_back("build", seconds_since(t));
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
   t = Clock::now();
@@ -260,8 +260,7 @@ void run_trajectory(const ModelFile& file, const TransientSettings& ts,
   auto t = Clock::now();
   TrajectoryResponseResult res;
   try {
-    res =
-        solve_trajectory_response(*spec.family, *spec.trajectory, system_options(file.analysis), o);
+    res = solve_trajectory_response(*spec.family, *spec.trajectory, file.analysis.system, o);
   } catch (const InputError& e) {
     // An unreachable pose on the way ("trajectory response: at t = ... s: ..."), bad options.
     throw InputError(spec.trajectory_where + ": " + e.what());

@@ -81,16 +81,8 @@ ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityR
   return s;
 }
 
-SystemOptions system_options(const AnalysisSettings& a) {
-  SystemOptions so;
-  so.formulation = a.formulation;
-  so.mass = a.mass;
-  so.beam = a.beam;
-  return so;
-}
-
 ModelSummary inspect_model(const ModelFile& file) {
-  System sys(file.model, system_options(file.analysis));
+  System sys(file.model, file.analysis.system);
   const MobilityResult mob = analyse_mobility(sys);
   return summarize(file, sys, mob);
 }
@@ -99,9 +91,7 @@ SolveReport report_of(const ModelFile& file) {
   const AnalysisSettings& a = file.analysis;
   SolveReport rep;
   rep.version = version_string;
-  rep.formulation = to_string(a.formulation);
-  rep.mass = to_string(a.mass);
-  rep.beam = to_string(a.beam);
+  rep.system = a.system;
   rep.sha256 = file.sha256;
   rep.warnings = file.warnings;
   for (const auto& n : file.model.nodes()) rep.node_names.push_back(n.name);
@@ -217,7 +207,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   rep.threads = options.threads;
 
   auto t = Clock::now();
-  System sys(file.model, system_options(a));
+  System sys(file.model, a.system);
   rep.timings_s.emplace_back("build", seconds_since(t));
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
 
@@ -385,8 +375,8 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
     for (std::size_t k = 0; k < j.coordinates.size(); ++k) s += (k ? ", " : " ") + j.coordinates[k];
     s += "\n";
   }
-  s += "  analyses: formulation " + std::string(to_string(a.formulation)) + ", mass " +
-       to_string(a.mass) + ", beam " + to_string(a.beam);
+  s += "  analyses: formulation " + std::string(to_string(a.system.formulation)) + ", mass " +
+       to_string(a.system.mass) + ", beam " + to_string(a.system.beam);
   if (a.run_static) {
     s += "; static [";
     for (std::size_t k = 0; k < a.static_loads.size(); ++k)

@@ -30,9 +30,6 @@ struct RunOptions {
 
 struct MobilityResult;
 
-/// The System options of a file's analysis settings (formulation, mass, beam theory).
-SystemOptions system_options(const AnalysisSettings& analysis);
-
 /// Counts and structure of a built System.
 ModelSummary summarize(const ModelFile& file, const System& system, const MobilityResult& mob);
 

@@ -36,9 +36,7 @@ SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
   so.threads = a.threads;
   so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modes : 3);
   so.max_poses = a.max_poses;
-  so.system.formulation = file.analysis.formulation;
-  so.system.mass = file.analysis.mass;
-  so.system.beam = file.analysis.beam;
+  so.system = file.analysis.system;
   return so;
 }
 
@@ -53,9 +51,9 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
   header.input_sha256 = file.sha256;
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
-  header.formulation = to_string(file.analysis.formulation);
-  header.mass = to_string(file.analysis.mass);
-  header.beam = to_string(file.analysis.beam);
+  header.formulation = to_string(file.analysis.system.formulation);
+  header.mass = to_string(file.analysis.system.mass);
+  header.beam = to_string(file.analysis.system.beam);
   return header;
 }
 

@@ -221,8 +221,8 @@ analysis:
   EXPECT_EQ(tip.gravity, Vec3(0, 0, -9.81));
 
   const AnalysisSettings& a = f.analysis;
-  EXPECT_EQ(a.mass, MassModel::lumped);
-  EXPECT_EQ(a.beam, BeamTheory::timoshenko);
+  EXPECT_EQ(a.system.mass, MassModel::lumped);
+  EXPECT_EQ(a.system.beam, BeamTheory::timoshenko);
   EXPECT_EQ(a.static_loads, (std::vector<std::string>{"tip", "other"}));  // all by default
   EXPECT_EQ(a.modes, 7);
   EXPECT_TRUE(a.has_shift);
@@ -234,7 +234,7 @@ analysis:
 
 TEST(ReaderTest, LumpedTranslationalAndNoAnalysis) {
   ModelFile f = read_model_string(with_line(17, "  mass: lumped_translational"), "t.yaml");
-  EXPECT_EQ(f.analysis.mass, MassModel::lumped_translational);
+  EXPECT_EQ(f.analysis.system.mass, MassModel::lumped_translational);
   EXPECT_FALSE(f.analysis.run_static);
   const std::string base = kBase;
   f = read_model_string(base.substr(0, base.find("analysis:")), "t");
@@ -305,7 +305,7 @@ TEST(ReaderErrorTest, FamilyKeysAndNotImplementedYet) {
                      "nothing would move");
   expect_input_error(with_extra("  formulation: sead\n"), 19, "analysis.formulation",
                      "unknown value 'sead' (did you mean 'seed'?)");
-  EXPECT_EQ(read_model_string(with_extra("  formulation: seed\n"), "t").analysis.formulation,
+  EXPECT_EQ(read_model_string(with_extra("  formulation: seed\n"), "t").analysis.system.formulation,
             Formulation::seed);
 }
 

@@ -22,8 +22,8 @@ TEST(SeedExamples, StaticsEqualAndFrequenciesBoundTheExactOnes) {
     }
     const Model& m = mf.model;
     SystemOptions so;
-    so.mass = mf.analysis.mass;
-    so.beam = mf.analysis.beam;
+    so.mass = mf.analysis.system.mass;
+    so.beam = mf.analysis.system.beam;
     System exact(m, so);
     if (analyse_mobility(exact).mobility != 0) continue;
     so.formulation = Formulation::seed;

@@ -36,9 +36,7 @@ SolveReport sample_report() {
   r.model.members = 1;
   r.model.beam_elements = 2;
   r.version = "9.9.9";
-  r.formulation = "exact";
-  r.mass = "consistent";
-  r.beam = "euler-bernoulli";
+  r.system = SystemOptions{};  // exact, consistent, euler-bernoulli
   r.sha256 = std::string(64, 'a');
   r.threads = 2;
   r.node_names = {"a", "b", "beam,1"};

@@ -56,7 +56,7 @@ TEST(RunTest, CantileverAgainstBeamTheory) {
   ASSERT_TRUE(r.cartesian.has_value());
   EXPECT_NEAR(r.cartesian->C(2, 2), L * L * L / (3 * E * I), 1e-9);
   EXPECT_EQ(r.sha256.size(), 64u);
-  EXPECT_EQ(r.formulation, "exact");
+  EXPECT_EQ(r.system.formulation, Formulation::exact);
 
   const std::string s = format_summary(r);
   EXPECT_NE(s.find("mobility 0"), std::string::npos) << s;
@@ -82,9 +82,9 @@ TEST(RunTest, SeedFormulationMatchesExactStatics) {
     SCOPED_TRACE(name);
     ModelFile f = read_model_file(example(name));
     const SolveReport exact = run_analyses(f);
-    f.analysis.formulation = Formulation::seed;
+    f.analysis.system.formulation = Formulation::seed;
     const SolveReport seed = run_analyses(f);
-    EXPECT_EQ(seed.formulation, "seed");
+    EXPECT_EQ(seed.system.formulation, Formulation::seed);
     ASSERT_EQ(seed.statics.size(), exact.statics.size());
     for (std::size_t c = 0; c < exact.statics.size(); ++c) {
       double scale = 0.0;
