@@ -24,14 +24,6 @@
 
 namespace pkmfe {
 
-/// Model-file spellings: "exact", "consistent", "euler-bernoulli", ...
-const char* formulation_name(Formulation f);
-const char* mass_model_name(MassModel m);
-const char* beam_theory_name(BeamTheory b);
-
-/// Model-file spelling of a transient method: "ida", "cvode", "modal".
-const char* transient_method_name(TransientMethod m);
-
 /// One entry of analysis.transient.loads: a load case scaled by a history.
 struct TransientLoadSpec {
   std::string load;     ///< load case name
@@ -80,9 +72,9 @@ inline constexpr long kMaxTransientRecordedValues = 5000000;
 
 /// The `analysis` section of a model file.
 struct AnalysisSettings {
-  Formulation formulation = Formulation::exact;  ///< solver/system.hpp
-  MassModel mass = MassModel::consistent;
-  BeamTheory beam = BeamTheory::euler_bernoulli;
+  /// analysis.formulation, analysis.mass and analysis.beam: how the System is built (the
+  /// elimination's tolerances at their defaults).
+  SystemOptions system;
 
   /// analysis.static: solve these load cases (all of the model's cases when `loads` is omitted).
   bool run_static = false;

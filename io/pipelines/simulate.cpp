@@ -154,7 +154,7 @@ double res_end_time(const FamilySpec& spec, const TransientSettings& ts) {
 System build_structure(const ModelFile& file, SolveReport& rep, const std::string& where,
                        const std::string& hint) {
   auto t = Clock::now();
-  System sys(file.model, system_options(file.analysis));
+  System sys(file.model, file.analysis.system);
   rep.timings_s.emplace_back("build", seconds_since(t));
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
   t = Clock::now();
@@ -211,7 +211,7 @@ TrajectoryReport trajectory_report(const ModelFile& file, const TransientSetting
   const FamilySpec& spec = *file.family;
   TrajectoryReport r;
   r.description = spec.trajectory->describe();
-  r.method = transient_method_name(ts.method);
+  r.method = to_string(ts.method);
   r.damping = ts.damping.describe();
   r.move_end = res.move_end;
   r.settle_window = ts.settle_window;
@@ -262,8 +262,7 @@ void run_trajectory(const ModelFile& file, const TransientSettings& ts,
   auto t = Clock::now();
   TrajectoryResponseResult res;
   try {
-    res =
-        solve_trajectory_response(*spec.family, *spec.trajectory, system_options(file.analysis), o);
+    res = solve_trajectory_response(*spec.family, *spec.trajectory, file.analysis.system, o);
   } catch (const InputError& e) {
     // An unreachable pose on the way ("trajectory response: at t = ... s: ..."), bad options.
     throw InputError(spec.trajectory_where + ": " + e.what());
@@ -380,7 +379,7 @@ TransientReport::Output output_history(const std::string& name, bool body, int r
 TransientReport transient_report(const TransientSettings& ts, const Model& model, const System& sys,
                                  const std::vector<int>& owner_first, const TransientResult& res) {
   TransientReport tr;
-  tr.method = transient_method_name(ts.method);
+  tr.method = to_string(ts.method);
   tr.damping = ts.damping.describe();
   tr.initial = ts.initial_static.empty() ? "rest" : "static " + ts.initial_static;
   tr.t_end = ts.t_end;
@@ -460,12 +459,12 @@ SimulateOptions simulate_options(const SimulateCommand& a) {
 /// The --verbose line saying what will be simulated.
 std::string simulating_note(const TransientSettings& ts) {
   if (ts.trajectory)
-    return std::string("simulating ") + transient_method_name(ts.method) +
-           " along the trajectory: the move (" + std::to_string(ts.move_duration) + " s) and " +
-           std::to_string(ts.settle_window) + " s after the stop";
-  return std::string("simulating ") + transient_method_name(ts.method) +
-         " to t = " + std::to_string(ts.t_end) + " s, " + std::to_string(ts.loads.size()) +
-         " loads, " + std::to_string(ts.outputs.size()) + " outputs";
+    return std::string("simulating ") + to_string(ts.method) + " along the trajectory: the move (" +
+           std::to_string(ts.move_duration) + " s) and " + std::to_string(ts.settle_window) +
+           " s after the stop";
+  return std::string("simulating ") + to_string(ts.method) + " to t = " + std::to_string(ts.t_end) +
+         " s, " + std::to_string(ts.loads.size()) + " loads, " + std::to_string(ts.outputs.size()) +
+         " outputs";
 }
 
 /// The progress bar of `pkmfe simulate` on a stream: "\rpkmfe simulate [###...] t = T / END s",

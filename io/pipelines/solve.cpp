@@ -31,17 +31,6 @@ std::string fmt3(const Vec3& v, const char* f = "%.4g") {
   return "[" + fmt(v.x(), f) + ", " + fmt(v.y(), f) + ", " + fmt(v.z(), f) + "]";
 }
 
-const char* actuation_name(Actuation a) {
-  switch (a) {
-    case Actuation::locked:
-      return "locked";
-    case Actuation::elastic:
-      return "elastic";
-    default:
-      return "passive";
-  }
-}
-
 }  // namespace
 
 ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityResult& mob) {
@@ -84,7 +73,7 @@ ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityR
     const auto names = joint_coordinate_names(m.joint_matrix(j));
     for (std::size_t k = 0; k < names.size(); ++k) {
       const Actuation a = k < jt.actuation.size() ? jt.actuation[k] : Actuation::passive;
-      std::string c = names[k] + " " + actuation_name(a);
+      std::string c = names[k] + " " + to_string(a);
       if (a == Actuation::elastic && k < jt.actuator_stiffness.size())
         c += " " + fmt(jt.actuator_stiffness[k]);
       jl.coordinates.push_back(c);
@@ -94,16 +83,8 @@ ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityR
   return s;
 }
 
-SystemOptions system_options(const AnalysisSettings& a) {
-  SystemOptions so;
-  so.formulation = a.formulation;
-  so.mass = a.mass;
-  so.beam = a.beam;
-  return so;
-}
-
 ModelSummary inspect_model(const ModelFile& file) {
-  System sys(file.model, system_options(file.analysis));
+  System sys(file.model, file.analysis.system);
   const MobilityResult mob = analyse_mobility(sys);
   return summarize(file, sys, mob);
 }
@@ -112,9 +93,7 @@ SolveReport report_of(const ModelFile& file) {
   const AnalysisSettings& a = file.analysis;
   SolveReport rep;
   rep.version = version_string;
-  rep.formulation = formulation_name(a.formulation);
-  rep.mass = mass_model_name(a.mass);
-  rep.beam = beam_theory_name(a.beam);
+  rep.system = a.system;
   rep.sha256 = file.sha256;
   rep.warnings = file.warnings;
   for (const auto& n : file.model.nodes()) rep.node_names.push_back(n.name);
@@ -230,7 +209,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   rep.threads = options.threads;
 
   auto t = Clock::now();
-  System sys(file.model, system_options(a));
+  System sys(file.model, a.system);
   rep.timings_s.emplace_back("build", seconds_since(t));
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
 
@@ -398,8 +377,8 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
     for (std::size_t k = 0; k < j.coordinates.size(); ++k) s += (k ? ", " : " ") + j.coordinates[k];
     s += "\n";
   }
-  s += "  analyses: formulation " + std::string(formulation_name(a.formulation)) + ", mass " +
-       mass_model_name(a.mass) + ", beam " + beam_theory_name(a.beam);
+  s += "  analyses: formulation " + std::string(to_string(a.system.formulation)) + ", mass " +
+       to_string(a.system.mass) + ", beam " + to_string(a.system.beam);
   if (a.run_static) {
     s += "; static [";
     for (std::size_t k = 0; k < a.static_loads.size(); ++k)
@@ -410,12 +389,11 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
   if (a.run_cartesian) s += "; cartesian stiffness at " + a.cartesian_target;
   if (a.transient.trajectory) {
     const TransientSettings& t = a.transient;
-    s += "; trajectory " + std::string(transient_method_name(t.method)) + ", move " +
-         fmt(t.move_duration) + " s + settle window " + fmt(t.settle_window) +
-         " s (pkmfe simulate)";
+    s += "; trajectory " + std::string(to_string(t.method)) + ", move " + fmt(t.move_duration) +
+         " s + settle window " + fmt(t.settle_window) + " s (pkmfe simulate)";
   } else if (a.has_transient) {
     const TransientSettings& t = a.transient;
-    s += "; transient " + std::string(transient_method_name(t.method)) +
+    s += "; transient " + std::string(to_string(t.method)) +
          (t.t_end > 0.0 ? " to " + fmt(t.t_end) + " s, " : " (t_end: --t-end), ") +
          std::to_string(t.loads.size()) + " loads, " + std::to_string(t.outputs.size()) +
          " outputs (pkmfe simulate)";

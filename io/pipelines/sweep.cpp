@@ -41,9 +41,7 @@ SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
   so.threads = a.threads;
   so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modes : 3);
   so.max_poses = a.max_poses;
-  so.system.formulation = file.analysis.formulation;
-  so.system.mass = file.analysis.mass;
-  so.system.beam = file.analysis.beam;
+  so.system = file.analysis.system;
   return so;
 }
 
@@ -74,9 +72,7 @@ void check_sweep_modes(const SweepCommand& a, const ModelFile& file, const Sweep
 }
 
 SweepImages sweep_images(const std::string& images) {
-  return images == "svg"   ? SweepImages::svg
-         : images == "png" ? SweepImages::png
-                           : SweepImages::both;
+  return parse_sweep_images(images).value_or(SweepImages::both);
 }
 
 /// What this run computes, as recorded in (and checked against) the partial file.
@@ -90,9 +86,9 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
         (header.parameters.empty() ? "" : " ") + p.name + "=" + format_exact(p.value);
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
-  header.formulation = formulation_name(file.analysis.formulation);
-  header.mass = mass_model_name(file.analysis.mass);
-  header.beam = beam_theory_name(file.analysis.beam);
+  header.formulation = to_string(file.analysis.system.formulation);
+  header.mass = to_string(file.analysis.system.mass);
+  header.beam = to_string(file.analysis.system.beam);
   return header;
 }
 
