@@ -95,20 +95,46 @@ ModelFile read_model_string(const std::string& yaml, const std::string& name_for
   return reader.read(yaml);
 }
 
-ModelFile read_model_file(const std::string& path) {
+namespace {
+
+[[noreturn]] void too_large(const std::string& path, std::uintmax_t bytes) {
+  throw InputError(path + ": " + std::to_string(bytes) + " bytes, larger than the " +
+                   std::to_string(kMaxModelFileBytes >> 20) + " MiB (" +
+                   std::to_string(kMaxModelFileBytes) + " bytes) limit for model files");
+}
+
+/// The bytes of a regular file of at most kMaxModelFileBytes (a file that grows while it is
+/// read is cut at the limit and refused).
+std::string read_bounded(const std::string& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": cannot read model file: it is a directory");
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw InputError(path + ": cannot read model file: it is a directory");
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(path + ": cannot read model file: not a regular file");
+  if (fs::is_regular_file(st)) {
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size > static_cast<std::uintmax_t>(kMaxModelFileBytes)) too_large(path, size);
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw InputError(path + ": cannot read model file: " + std::strerror(errno));
   std::string data;
   char buffer[65536];
   std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) data.append(buffer, n);
+  while (data.size() <= static_cast<std::size_t>(kMaxModelFileBytes) &&
+         (n = std::fread(buffer, 1, sizeof buffer, f)) > 0)
+    data.append(buffer, n);
   const bool bad = std::ferror(f) != 0;
   std::fclose(f);
   if (bad) throw InputError(path + ": cannot read model file: read error");
-  return read_model_string(data, path);
+  if (data.size() > static_cast<std::size_t>(kMaxModelFileBytes)) too_large(path, data.size());
+  return data;
+}
+
+}  // namespace
+
+ModelFile read_model_file(const std::string& path) {
+  return read_model_string(read_bounded(path), path);
 }
 
 }  // namespace pkmfe

@@ -9,6 +9,7 @@
 /// mean" suggestion. A load history's CSV table (analysis.transient.loads[].history.table) is
 /// read with the model, relative to the model file's directory; its errors name the model key
 /// and "TABLE:LINE".
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <pkmfe/elements/beam.hpp>
@@ -77,6 +78,17 @@ struct TransientSettings {
 /// (6 x outputs x output times).
 inline constexpr long kMaxTransientOutputTimes = 1000000;
 inline constexpr long kMaxTransientRecordedValues = 5000000;
+/// Longest simulated time, s (1e6 s, about 11.6 days). The integrators follow the structure's
+/// vibration periods (milliseconds for a machine), so a longer span is a units mistake or weeks
+/// of computing; IDA and CVODE also fail on such spans with misleading messages ("tolerances
+/// too tight").
+inline constexpr double kMaxTransientEndTime = 1e6;
+/// The number of output times of a transient analysis, floor(t_end / dt_out) + 1, as a double
+/// (it may be far beyond any integer type): compare it with kMaxTransientOutputTimes before
+/// converting it.
+inline double transient_output_times(double t_end, double dt_out) {
+  return std::floor(t_end / dt_out * (1.0 + 1e-12)) + 1.0;
+}
 
 /// The `analysis` section of a model file.
 struct AnalysisSettings {
@@ -135,6 +147,11 @@ struct ModelFile {
 /// Limits that keep a hostile or mistyped file from exhausting memory.
 inline constexpr int kMaxElementsPerBeam = 10000;
 inline constexpr long kMaxElementsTotal = 1000000;
+/// Largest model file read, bytes (4 MiB): the YAML parser keeps about 250 bytes per byte of a
+/// file of short scalars ("0,0,0,..."), so 4 MiB stays near 1 GB at worst; real model files
+/// are a few kB (a generated one with 50,000 nodes and beams fits). Only regular files are
+/// read (not /dev/zero, pipes or sockets).
+inline constexpr long kMaxModelFileBytes = 4L << 20;
 
 /// Reads and validates a model file. Throws InputError (one line, "FILE:LINE: KEY: ...") for
 /// any problem, including a file that does not exist or cannot be read ("FILE: cannot read").

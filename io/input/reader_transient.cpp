@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <pkmfe/io/input/detail/reader.hpp>
 #include <pkmfe/io/input/detail/tables.hpp>
@@ -99,11 +100,19 @@ void Reader::read_transient_times(const YAML::Node& t, const std::string& p,
   }
   if (s.t_end > 0.0) {
     const double dt = s.dt_out > 0.0 ? s.dt_out : s.t_end / 1000.0;
-    const double count = std::floor(s.t_end / dt * (1.0 + 1e-12)) + 1.0;
-    if (count > static_cast<double>(kMaxTransientOutputTimes))
+    const double count = transient_output_times(s.t_end, dt);
+    if (!(count <= static_cast<double>(kMaxTransientOutputTimes)))
       fail(t["dt_out"].IsDefined() ? t["dt_out"] : t, p + ".dt_out",
-           "t_end / dt_out gives " + std::to_string(static_cast<long long>(count)) +
-               " output times (at most " + std::to_string(kMaxTransientOutputTimes) + ")");
+           "t_end / dt_out = " + short_number(s.t_end) + " s / " + short_number(dt) + " s gives " +
+               short_number(count) + " output times (at most " +
+               std::to_string(kMaxTransientOutputTimes) + ")");
+  }
+  if (s.t_end > kMaxTransientEndTime) {
+    const char* k = t["t_end"].IsDefined() ? "t_end" : "settle_window";
+    fail(t[k].IsDefined() ? t[k] : t, p + "." + k,
+         "the simulated time " + short_number(s.t_end) + " s is longer than the maximum of " +
+             short_number(kMaxTransientEndTime) +
+             " s (the integrator follows the structure's vibration periods; check the units: s)");
   }
 }
 
@@ -218,13 +227,14 @@ void Reader::check_recorded_values(const YAML::Node& t, const std::string& p,
                                    const TransientSettings& s) const {
   if (!(s.t_end > 0.0)) return;
   const double dt = s.dt_out > 0.0 ? s.dt_out : s.t_end / 1000.0;
-  const double times = std::floor(s.t_end / dt * (1.0 + 1e-12)) + 1.0;
+  const double times = transient_output_times(s.t_end, dt);
   const double values = 6.0 * static_cast<double>(s.outputs.size()) * times;
   if (values > static_cast<double>(kMaxTransientRecordedValues))
     fail(t["outputs"].IsDefined() ? t["outputs"] : t, p + ".outputs",
          std::to_string(s.outputs.size()) + " outputs at " +
-             std::to_string(static_cast<long long>(times)) + " output times are " +
-             short_number(values) + " recorded values (at most " +
+             std::to_string(static_cast<long long>(
+                 std::min(times, static_cast<double>(kMaxTransientOutputTimes)))) +
+             " output times are " + short_number(values) + " recorded values (at most " +
              std::to_string(kMaxTransientRecordedValues) + "; fewer outputs or a larger dt_out)");
 }
 

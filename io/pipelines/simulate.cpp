@@ -26,8 +26,12 @@ std::string num(double v) {
   return buf;
 }
 
+/// floor(t_end / dt_out) + 1, for settings that effective_transient() has checked (at most
+/// kMaxTransientOutputTimes; the bound keeps the conversion defined).
 long output_times(double t_end, double dt_out) {
-  return static_cast<long>(std::floor(t_end / dt_out * (1.0 + 1e-12))) + 1;
+  const double n = transient_output_times(t_end, dt_out);
+  return n >= 1.0 ? static_cast<long>(std::min(n, static_cast<double>(kMaxTransientOutputTimes)))
+                  : 1L;
 }
 
 }  // namespace
@@ -124,10 +128,17 @@ TransientSettings effective_transient(const ModelFile& file, const SimulateOptio
   if (s.dt_out > s.t_end)
     throw InputError(dt_where + ": must not exceed t_end (" + num(s.t_end) + " s), got " +
                      num(s.dt_out));
+  const double count = transient_output_times(s.t_end, s.dt_out);
+  if (!(count <= static_cast<double>(kMaxTransientOutputTimes)))
+    throw InputError(dt_where + ": t_end / dt_out = " + num(s.t_end) + " s / " + num(s.dt_out) +
+                     " s gives " + num(count) + " output times (at most " +
+                     std::to_string(kMaxTransientOutputTimes) + ")");
+  if (!(s.t_end <= kMaxTransientEndTime))
+    throw InputError(t_where + ": the simulated time " + num(s.t_end) +
+                     " s is longer than the maximum of " + num(kMaxTransientEndTime) +
+                     " s (the integrator follows the structure's vibration periods; check the "
+                     "units: s)");
   const long times = output_times(s.t_end, s.dt_out);
-  if (times > kMaxTransientOutputTimes || times < 0)
-    throw InputError(dt_where + ": t_end / dt_out gives " + num(static_cast<double>(times)) +
-                     " output times (at most " + std::to_string(kMaxTransientOutputTimes) + ")");
   const double values = 6.0 * static_cast<double>(s.outputs.size()) * static_cast<double>(times);
   if (values > static_cast<double>(kMaxTransientRecordedValues))
     throw InputError(dt_where + ": " + std::to_string(s.outputs.size()) + " outputs at " +

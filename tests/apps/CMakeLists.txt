@@ -260,3 +260,38 @@ if(Python3_Interpreter_FOUND)
                    ${PKMFE_EXAMPLES} ${PKMFE_BAD})
   set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endif()
+
+# ---- input reliability: bounded, range-checked input (docs/reliability-input.md) -------------
+# Only regular files of at most 4 MiB are read as model files.
+pkmfe_cli_test(input.not_regular 2 ARGS "info|/dev/zero"
+               STDERR "/dev/zero: cannot read model file: not a regular file" ONE_LINE)
+set(PKMFE_TOO_LARGE ${CMAKE_CURRENT_BINARY_DIR}/too_large.yaml)
+if(NOT EXISTS ${PKMFE_TOO_LARGE})
+  string(REPEAT "# padding padding padding padding padding padding padding padding padding\n"
+         70000 padding)
+  file(WRITE ${PKMFE_TOO_LARGE} "pkmfe: 1\n${padding}")
+endif()
+pkmfe_cli_test(input.too_large 2 ARGS "info|${PKMFE_TOO_LARGE}"
+               STDERR "too_large.yaml: 5180009 bytes, larger than the 4 MiB (4194304 bytes) limit for model files"
+               ONE_LINE)
+# Counts computed from doubles are compared with their limits before any conversion.
+pkmfe_cli_test(input.output_count_option 2
+               ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--t-end|1e12|--dt-out|1e-9"
+               STDERR "cantilever_step.yaml: --dt-out: t_end / dt_out = 1e+12 s / 1e-09 s gives 1e+21 output times (at most 1000000)"
+               ONE_LINE)
+pkmfe_cli_test(input.t_end_option 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml|--t-end|1e12"
+               STDERR "cantilever.yaml: --t-end: the simulated time 1e+12 s is longer than the maximum of 1e+06 s"
+               ONE_LINE)
+set(PKMFE_INPUT_CASES
+    "transient_output_count|simulate|19|analysis.transient.dt_out|t_end / dt_out = 1e+300 s / 1e-300 s gives inf output times (at most 1000000)"
+    "transient_t_end_max|simulate|18|analysis.transient.t_end|the simulated time 1e+12 s is longer than the maximum of 1e+06 s")
+foreach(case IN LISTS PKMFE_INPUT_CASES)
+  string(REPLACE "|" ";" f "${case}")
+  list(GET f 0 name)
+  list(GET f 1 command)
+  list(GET f 2 line)
+  list(GET f 3 key)
+  list(GET f 4 what)
+  pkmfe_cli_test(input.${name} 2 ARGS "${command}|${PKMFE_BAD}/${name}.yaml"
+                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
+endforeach()
