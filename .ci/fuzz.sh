@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Builds the model-reader fuzzer (tests/fuzz/model_reader_fuzz.cpp) with clang++ and
-# -fsanitize=fuzzer,address,undefined, compiling the library sources it needs directly, and
+# -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all (clang 14's
+# `undefined` group includes float-cast-overflow, GCC's does not: it is named explicitly so the
+# check stays whatever the group holds), compiling the library sources it needs directly, and
 # runs it for a fixed time (PKMFE_FUZZ_SECONDS, default 60) on a seed corpus made of the
 # examples and the bad-input files. Exits non-zero on a crash, hang (timeout), leak, sanitizer
 # report or an exception other than pkmfe::InputError.
@@ -38,8 +40,9 @@ version=$(sed -n 's/^project(pkmfe VERSION \([0-9.]*\).*/\1/p' CMakeLists.txt)
 sed "s/@PROJECT_VERSION@/$version/g" cmake/version.hpp.in > "$out/generated/pkmfe/version.hpp.new"
 cmp -s "$out/generated/pkmfe/version.hpp.new" "$out/generated/pkmfe/version.hpp" ||
   mv "$out/generated/pkmfe/version.hpp.new" "$out/generated/pkmfe/version.hpp"
-flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
-       -fno-sanitize-recover=undefined -I"$out/include" -I"$out/generated" -isystem /usr/include/eigen3
+sanitize=address,undefined,float-cast-overflow
+flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,$sanitize
+       -fno-sanitize-recover=all -I"$out/include" -I"$out/generated" -isystem /usr/include/eigen3
        -isystem /usr/include/suitesparse)
 # The reader builds family models and validates sweep grids: it needs the whole library.
 sources=(io/input/*.cpp models/*.cpp elements/*.cpp solver/*.cpp studies/*.cpp
@@ -58,7 +61,7 @@ for src in "${sources[@]}"; do
   fi
 done
 for p in "${pids[@]}"; do wait "$p"; done
-"$cxx" -fsanitize=fuzzer,address,undefined "${objects[@]}" -lyaml-cpp -lcholmod \
+"$cxx" -fsanitize=fuzzer,$sanitize -fno-sanitize-recover=all "${objects[@]}" -lyaml-cpp -lcholmod \
   -lsundials_ida -lsundials_cvode -lsundials_nvecserial -lcrypto -lpthread \
   -o "$out/model_reader_fuzz"
 

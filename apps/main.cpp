@@ -3,7 +3,9 @@
 // failure, 2 bad input, 130 a sweep stopped with poses left.
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -26,6 +28,27 @@ constexpr int kExitStopped = 130;  ///< a sweep stopped with poses left (signal 
 /// Set by SIGINT/SIGTERM during a sweep; polled by the workers (SweepCommand::stop_signal).
 std::atomic<int> g_stop_signal{0};
 static_assert(std::atomic<int>::is_always_lock_free, "used from a signal handler");
+
+/// A CLI11 check of a number option: a finite decimal number, > 0 (or >= 0 with `zero_ok`),
+/// its message short ("must be positive, got -1"), the user's text cut after 40 characters.
+CLI::Validator number_check(bool zero_ok) {
+  return CLI::Validator(
+      [zero_ok](std::string& s) -> std::string {
+        const std::string shown = "'" + s.substr(0, 40) + (s.size() > 40 ? "...'" : "'");
+        char* end = nullptr;
+        const double v = std::strtod(s.c_str(), &end);
+        if (s.empty() || end != s.c_str() + s.size() || s.find_first_of("xX") != s.npos ||
+            !std::isfinite(v))
+          return "expected a finite decimal number, got " + shown;
+        if (zero_ok ? !(v >= 0.0) : !(v > 0.0))
+          return std::string(zero_ok ? "must not be negative" : "must be positive") + ", got " +
+                 shown;
+        return std::string();
+      },
+      zero_ok ? "NONNEGATIVE" : "POSITIVE");
+}
+const CLI::Validator kPositive = number_check(false);
+const CLI::Validator kNonNegative = number_check(true);
 
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 
@@ -105,10 +128,10 @@ CLI::App* add_solve(CLI::App& app, pkmfe::SolveCommand& sa) {
   solve->add_flag("--mode-shapes", sa.mode_shapes, "include the mode shapes in results.json")
       ->needs(out);
   solve->add_option("--modes", sa.modes, "compute the K lowest modes (overrides the file)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("K");
   solve->add_option("--threads", sa.threads, "threads (recorded; the solve is single-threaded)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("N");
 
   return solve;
@@ -134,13 +157,13 @@ CLI::App* add_simulate(CLI::App& app, pkmfe::SimulateCommand& ma) {
       ->check(CLI::IsMember({"ida", "cvode", "modal"}))
       ->type_name("ida|cvode|modal");
   simulate->add_option("--t-end", ma.t_end, "end time in s (overrides t_end)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("T");
   simulate->add_option("--dt-out", ma.dt_out, "output interval in s (overrides dt_out)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("DT");
   simulate->add_option("--modes", ma.modes, "modes for modal superposition or modal damping")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("K");
   simulate->add_flag("--vtk", ma.vtk, "also write the deformed shape over time (transient.pvd)")
       ->needs(sim_out);
@@ -164,10 +187,10 @@ CLI::App* add_sweep(CLI::App& app, pkmfe::SweepCommand& wa) {
   sweep->add_option("-o,--out", wa.out, "output directory (CSV, JSON, heat maps, the partial file)")
       ->type_name("DIR");
   sweep->add_option("--threads", wa.threads, "worker threads (default: all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(kNonNegative)
       ->type_name("N");
   sweep->add_option("--modes", wa.modes, "frequencies per pose (default: analysis.modal or 3)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("K");
   sweep->add_flag("--resume", wa.resume,
                   "continue an interrupted sweep from DIR/NAME.partial.csv (same file, grid and "
@@ -176,7 +199,7 @@ CLI::App* add_sweep(CLI::App& app, pkmfe::SweepCommand& wa) {
       ->add_option("--max-poses", wa.max_poses,
                    "compute at most N new poses, then stop as if interrupted (exit 130; for "
                    "time-sliced batch jobs, with --resume)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositive)
       ->type_name("N");
   sweep->add_option("--images", wa.images, "heat maps of f1 per z-slice: svg, png or both")
       ->check(CLI::IsMember({"svg", "png", "both"}))

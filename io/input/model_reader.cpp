@@ -2,6 +2,7 @@
 /// The facade of the model reader: the model-file spellings of the enums, the YAML parse,
 /// the root of the file, and read_model_file / read_model_string. The reader's parts are in
 /// detail/reader.hpp.
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -50,6 +51,13 @@ ModelFile Reader::read(const std::string& text) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
+    throw InputError(file() + ":" + std::to_string(line) +
+                     ": yaml: the nesting is too deep: lists and maps more than " +
+                     std::to_string(kMaxYamlDepth) +
+                     " levels inside each other (the parser's limit; a model file needs fewer "
+                     "than 10)");
   } catch (const YAML::Exception& e) {
     const int line = e.mark.line >= 0 ? e.mark.line + 1 : 1;
     const std::string col =

@@ -152,6 +152,13 @@ inline constexpr long kMaxElementsTotal = 1000000;
 /// are a few kB (a generated one with 50,000 nodes and beams fits). Only regular files are
 /// read (not /dev/zero, pipes or sockets).
 inline constexpr long kMaxModelFileBytes = 4L << 20;
+/// Deepest nesting of YAML lists and maps (yaml-cpp's own limit, reported as such).
+inline constexpr int kMaxYamlDepth = 500;
+/// Largest |coordinate| of a node, m: beyond it the geometry is a units or typing mistake
+/// (and lengths, their squares and products lose all precision). Coordinates of 1000 m and
+/// more give a warning (millimetres given as metres).
+inline constexpr double kMaxCoordinate = 1e6;
+inline constexpr double kWarnCoordinate = 1000.0;
 
 /// Reads and validates a model file. Throws InputError (one line, "FILE:LINE: KEY: ...") for
 /// any problem, including a file that does not exist or cannot be read ("FILE: cannot read").

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <pkmfe/elements/rigid_body.hpp>
 #include <pkmfe/io/input/detail/reader_checks.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
@@ -173,6 +174,10 @@ double Checks::number(const YAML::Node& n, const std::string& key) const {
     fail(n, key, "must be a finite number, got '" + s + "'");
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0])))
     fail(n, key, "expected a number, got " + describe(n));
+  if (low.find('x') != std::string::npos)
+    fail(n, key,
+         "expected a decimal number, got " + describe(n) +
+             " (hexadecimal numbers are not accepted)");
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
@@ -184,6 +189,11 @@ double Checks::number(const YAML::Node& n, const std::string& key) const {
 double Checks::positive(const YAML::Node& n, const std::string& key) const {
   const double v = number(n, key);
   if (!(v > 0.0)) fail(n, key, "must be positive, got " + n.Scalar());
+  if (v < std::numeric_limits<double>::min())
+    fail(n, key,
+         "is too small: " + n.Scalar() + " is a subnormal number (below " +
+             short_number(std::numeric_limits<double>::min()) +
+             "), which no computation with it survives; check the units (SI)");
   return v;
 }
 

@@ -30,7 +30,13 @@ void Reader::read_structure_file(const YAML::Node& root) {
   if (const YAML::Node n = root["supports"]; n.IsDefined()) read_supports(n);
   if (const YAML::Node n = root["masses"]; n.IsDefined()) read_masses(n);
   if (const YAML::Node n = root["loads"]; n.IsDefined()) read_loads(n);
-  if (const YAML::Node n = root["analysis"]; n.IsDefined()) read_analysis(n);
+  if (const YAML::Node n = root["analysis"]; n.IsDefined()) {
+    read_analysis(n);
+  } else {
+    warn(root, "analysis",
+         "nothing to solve: the file has no analysis block (pkmfe solve computes nothing; add "
+         "'analysis: {static: ..., modal: ...}', or give pkmfe simulate --t-end)");
+  }
   guarded(root, "model", [&] { model().validate(); });
 }
 
@@ -55,6 +61,7 @@ void Reader::read_materials(const YAML::Node& map) {
                    check_keys(m, p, {"E", "G", "nu", "rho"});
                    const double E = positive(required(m, "E", p), p + ".E");
                    const double rho = positive(required(m, "rho", p), p + ".rho");
+                   warn_about_units(m, p, E, rho);
                    const YAML::Node G = m["G"], nu = m["nu"];
                    if (G.IsDefined() && nu.IsDefined())
                      fail(nu, p + ".nu", "give either G or nu, not both");
@@ -125,10 +132,34 @@ void Reader::read_nodes(const YAML::Node& map) {
   for_each_named(map, "nodes", "node",
                  [&](const std::string& name, const YAML::Node& key, const YAML::Node& x) {
                    const std::string p = "nodes." + name;
-                   const Vec3 pos = vec3(x, p);
+                   const Vec3 pos = node_position(x, p);
                    guarded(key, p, [&] { return model().add_node(name, pos); });
                    out_.user_nodes.push_back(name);
                  });
+}
+
+Vec3 Reader::node_position(const YAML::Node& x, const std::string& p) {
+  const Vec3 pos = vec3(x, p);
+  for (int i = 0; i < 3; ++i) {
+    const double c = pos[i];
+    if (std::abs(c) > kMaxCoordinate)
+      fail(x[i], item(p, static_cast<std::size_t>(i)),
+           "coordinate " + short_number(c) + " m is out of range: coordinates must be within " +
+               short_number(kMaxCoordinate) + " m of the origin (SI units: m)");
+    if (std::abs(c) >= kWarnCoordinate && !warned_coordinates_) {
+      warned_coordinates_ = true;
+      warn(x[i], item(p, static_cast<std::size_t>(i)),
+           "coordinate " + short_number(c) + " m: did you give mm? SI units are m");
+    }
+  }
+  return pos;
+}
+
+void Reader::warn_about_units(const YAML::Node& m, const std::string& p, double E, double rho) {
+  if (E < 1e6 && rho > 1000.0)
+    warn(m["E"], p + ".E",
+         "E = " + m["E"].Scalar() + " Pa with rho = " + m["rho"].Scalar() +
+             " kg/m^3: did you give MPa? SI units are Pa (steel: E = 210e9 Pa)");
 }
 
 void Reader::read_beams(const YAML::Node& list) {

@@ -18,9 +18,11 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-/// A whole field as a finite number.
+bool hexadecimal(const std::string& s) { return s.find_first_of("xX") != std::string::npos; }
+
+/// A whole field as a finite decimal number.
 bool parse(const std::string& s, double& out) {
-  if (s.empty()) return false;
+  if (s.empty() || hexadecimal(s)) return false;
   char* end = nullptr;
   out = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size() && std::isfinite(out);
@@ -53,7 +55,8 @@ std::string read_bytes(const Checks& checks, const YAML::Node& at, const std::st
 /// The rows "t, factor" of `data` appended to h.table_t and h.table_g.
 void parse_rows(const Checks& checks, const YAML::Node& at, const std::string& key,
                 const std::string& shown, const std::string& data, LoadHistory& h) {
-  std::size_t pos = 0;
+  // A UTF-8 byte order mark (spreadsheets write one) is not part of the first row.
+  std::size_t pos = data.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line = 0;
   bool header_allowed = true;
   while (pos <= data.size()) {
@@ -81,10 +84,15 @@ void parse_rows(const Checks& checks, const YAML::Node& at, const std::string& k
     header_allowed = false;
     if (comma == std::string::npos || b.find(',') != std::string::npos)
       checks.fail(at, key, at_line + "expected two values 't, factor', got " + quoted_excerpt(l));
+    const std::string hex = " (hexadecimal numbers are not accepted)";
     if (!first_ok)
-      checks.fail(at, key, at_line + "expected a finite time, got " + quoted_excerpt(a));
+      checks.fail(at, key,
+                  at_line + "expected a finite time, got " + quoted_excerpt(a) +
+                      (hexadecimal(a) ? hex : ""));
     if (!parse(b, g))
-      checks.fail(at, key, at_line + "expected a finite factor, got " + quoted_excerpt(b));
+      checks.fail(at, key,
+                  at_line + "expected a finite factor, got " + quoted_excerpt(b) +
+                      (hexadecimal(b) ? hex : ""));
     if (!h.table_t.empty() && !(t > h.table_t.back()))
       checks.fail(at, key,
                   at_line + "times must increase strictly (" + short_number(t) + " after " +

@@ -295,3 +295,37 @@ foreach(case IN LISTS PKMFE_INPUT_CASES)
   pkmfe_cli_test(input.${name} 2 ARGS "${command}|${PKMFE_BAD}/${name}.yaml"
                  STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
 endforeach()
+# Clear messages: too deep a nesting, a coordinate or a number out of range, hexadecimal numbers.
+set(PKMFE_INPUT_MESSAGES
+    "deep_nesting|3|yaml|the nesting is too deep: lists and maps more than 500 levels inside each other"
+    "node_out_of_range|8|nodes.b[0]|coordinate 1e+308 m is out of range: coordinates must be within 1e+06 m of the origin"
+    "subnormal_E|3|materials.steel.E|is too small: 1e-310 is a subnormal number"
+    "hex_number|3|materials.steel.E|expected a decimal number, got '0x1p40' (hexadecimal numbers are not accepted)"
+    "transient_table_hex|20|analysis.transient.loads[0].history.table|transient_hex.csv:3: expected a finite time, got '0x1p-4' (hexadecimal numbers are not accepted)")
+foreach(case IN LISTS PKMFE_INPUT_MESSAGES)
+  string(REPLACE "|" ";" f "${case}")
+  list(GET f 0 name)
+  list(GET f 1 line)
+  list(GET f 2 key)
+  list(GET f 3 what)
+  pkmfe_cli_test(input.${name} 2 ARGS "info|${PKMFE_BAD}/${name}.yaml"
+                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
+endforeach()
+# A UTF-8 byte order mark at the start of a table is skipped.
+pkmfe_cli_test(input.table_bom 0 ARGS "info|${PKMFE_BAD}/transient_table_bom.yaml"
+               STDOUT "transient ida to 0.5 s, 1 loads")
+# Warnings, exit 0: nothing to solve; E in MPa; coordinates in mm.
+pkmfe_cli_test(input.no_analysis 0 ARGS "solve|${PKMFE_BAD}/no_analysis.yaml"
+               STDERR "no_analysis.yaml:1: analysis: nothing to solve: the file has no analysis block")
+pkmfe_cli_test(input.units_mpa 0 ARGS "info|${PKMFE_BAD}/units_mpa.yaml"
+               STDERR "units_mpa.yaml:3: materials.steel.E: E = 210000 Pa with rho = 7850 kg/m^3: did you give MPa? SI units are Pa")
+pkmfe_cli_test(input.units_mm 0 ARGS "info|${PKMFE_BAD}/units_mm.yaml"
+               STDERR "units_mm.yaml:8: nodes.b[0]: coordinate 1000 m: did you give mm? SI units are m")
+# Number options: a short message (not DBL_MAX's 309 digits), no NaN taken as "not given".
+pkmfe_cli_test(input.option_negative 2
+               ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--t-end|-1"
+               STDERR "--t-end: must be positive, got '-1'")
+pkmfe_cli_test(input.option_nan 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--t-end|nan"
+               STDERR "--t-end: expected a finite decimal number, got 'nan'")
+pkmfe_cli_test(input.option_threads 2 ARGS "sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--threads|-1"
+               STDERR "--threads: must not be negative, got '-1'")

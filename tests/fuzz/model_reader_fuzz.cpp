@@ -1,5 +1,6 @@
 // libFuzzer target of the model-file reader (io/model_reader.hpp). Built and run by
-// .ci/fuzz.sh with clang++ -fsanitize=fuzzer,address,undefined.
+// .ci/fuzz.sh with clang++ -fsanitize=fuzzer,address,undefined,float-cast-overflow
+// -fno-sanitize-recover=all.
 //
 // Properties checked beyond "no crash, hang, leak or undefined behaviour":
 // - the reader throws nothing but pkmfe::InputError (anything else escapes and is reported);

@@ -31,8 +31,9 @@ class Reader : public Checks {
   std::map<std::string, Section> sections_;
   Names material_names_, section_names_, body_names_, load_names_;
   long total_elements_ = 0;
-  bool has_trajectory_ = false;  ///< a family file's `trajectory` was read (before `analysis`)
-  double move_duration_ = 0.0;   ///< its duration, s
+  bool has_trajectory_ = false;      ///< a family file's `trajectory` was read (before `analysis`)
+  double move_duration_ = 0.0;       ///< its duration, s
+  bool warned_coordinates_ = false;  ///< the "did you give mm?" warning was given
 
   Model& model() { return out_.model; }
 
@@ -49,6 +50,11 @@ class Reader : public Checks {
   void read_materials(const YAML::Node& map);
   void read_sections(const YAML::Node& map);
   void read_nodes(const YAML::Node& map);
+  /// A node's position: every coordinate within kMaxCoordinate m (a warning from
+  /// kWarnCoordinate m on, once per file).
+  Vec3 node_position(const YAML::Node& x, const std::string& p);
+  /// A warning for E below 1 MPa with a solid's density (MPa or GPa given as Pa).
+  void warn_about_units(const YAML::Node& m, const std::string& p, double E, double rho);
   void read_beams(const YAML::Node& list);
   void read_bodies(const YAML::Node& list);
   void read_supports(const YAML::Node& map);

@@ -91,8 +91,10 @@ class Checks {
   YAML::Node required(const YAML::Node& map, const std::string& key, const std::string& path) const;
 
   // ---- scalars ------------------------------------------------------------------------------
-  /// A finite number (no .nan/.inf, no leading blanks, the whole scalar).
+  /// A finite decimal number (no .nan/.inf, no hexadecimal, no leading blanks, the whole
+  /// scalar).
   double number(const YAML::Node& n, const std::string& key) const;
+  /// A number > 0 and not subnormal (>= DBL_MIN, about 2.2e-308).
   double positive(const YAML::Node& n, const std::string& key) const;
   double non_negative(const YAML::Node& n, const std::string& key) const;
   /// A decimal integer in [-1e9, 1e9].

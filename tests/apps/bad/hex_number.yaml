@@ -1,0 +1,18 @@
+pkmfe: 1
+materials:
+  steel: {E: 0x1p40, G: 80e9, rho: 7850}
+sections:
+  rod: {shape: circle, d: 0.02}
+nodes:
+  a: [0, 0, 0]
+  b: [1, 0, 0]
+beams:
+  - {name: beam, nodes: [a, b], section: rod, material: steel, elements: 2}
+supports:
+  a: fixed
+loads:
+  - name: tip
+    forces: [{node: b, F: [0, 0, -100]}]
+analysis:
+  static: {loads: [tip]}
+  modal: {modes: 3}
