@@ -60,10 +60,11 @@ void parse_rows(const Checks& checks, const YAML::Node& at, const std::string& k
   int line = 0;
   bool header_allowed = true;
   while (pos <= data.size()) {
-    std::size_t nl = data.find('\n', pos);
+    // Lines end with \n, \r\n or a lone \r: an error quotes its own line only.
+    std::size_t nl = data.find_first_of("\r\n", pos);
     if (nl == std::string::npos) nl = data.size();
     std::string l = data.substr(pos, nl - pos);
-    pos = nl + 1;
+    pos = nl + (data.compare(nl, 2, "\r\n") == 0 ? 2 : 1);
     ++line;
     if (const auto c = l.find('#'); c != std::string::npos) l.erase(c);
     l = trim(l);

@@ -329,3 +329,6 @@ pkmfe_cli_test(input.option_nan 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_st
                STDERR "--t-end: expected a finite decimal number, got 'nan'")
 pkmfe_cli_test(input.option_threads 2 ARGS "sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--threads|-1"
                STDERR "--threads: must not be negative, got '-1'")
+# A table with lone carriage returns as line ends: an error names and quotes its own line.
+pkmfe_cli_test(input.table_cr 2 ARGS "info|${PKMFE_BAD}/transient_table_cr.yaml"
+               STDERR "transient_cr.csv:4: expected a finite factor, got 'one'" ONE_LINE)
