@@ -174,7 +174,8 @@ double Checks::number(const YAML::Node& n, const std::string& key) const {
     fail(n, key, "must be a finite number, got '" + s + "'");
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0])))
     fail(n, key, "expected a number, got " + describe(n));
-  if (low.find('x') != std::string::npos)
+  const std::size_t digits = !low.empty() && (low[0] == '+' || low[0] == '-') ? 1 : 0;
+  if (low.compare(digits, 2, "0x") == 0)
     fail(n, key,
          "expected a decimal number, got " + describe(n) +
              " (hexadecimal numbers are not accepted)");

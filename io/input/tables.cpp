@@ -18,7 +18,11 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-bool hexadecimal(const std::string& s) { return s.find_first_of("xX") != std::string::npos; }
+/// "0x..." or "-0X...": what strtod reads as a hexadecimal number.
+bool hexadecimal(const std::string& s) {
+  const std::size_t i = !s.empty() && (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  return s.size() > i + 1 && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X');
+}
 
 /// A whole field as a finite decimal number.
 bool parse(const std::string& s, double& out) {

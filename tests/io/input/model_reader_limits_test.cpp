@@ -83,6 +83,9 @@ TEST(ReaderLimitsTest, HexadecimalAndSubnormalNumbers) {
   std::string msg = error_of(base("{E: 0x1p40, nu: 0.3, rho: 7850}", "[1, 0, 0]", kStatic));
   EXPECT_TRUE(has(msg, "t.yaml:3: materials.steel.E: expected a decimal number, got '0x1p40'"))
       << msg;
+  msg = error_of(base("{E: max, nu: 0.3, rho: 7850}", "[1, 0, 0]", kStatic));
+  EXPECT_TRUE(has(msg, "t.yaml:3: materials.steel.E: expected a number, got 'max'")) << msg;
+  EXPECT_FALSE(has(msg, "hexadecimal")) << msg;
   msg = error_of(base("{E: 1e-310, nu: 0.3, rho: 7850}", "[1, 0, 0]", kStatic));
   EXPECT_TRUE(has(msg, "t.yaml:3: materials.steel.E: is too small: 1e-310 is a subnormal")) << msg;
 }
