@@ -18,9 +18,15 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
-/// A whole field as a finite number.
+/// "0x..." or "-0X...": what strtod reads as a hexadecimal number.
+bool hexadecimal(const std::string& s) {
+  const std::size_t i = !s.empty() && (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  return s.size() > i + 1 && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X');
+}
+
+/// A whole field as a finite decimal number.
 bool parse(const std::string& s, double& out) {
-  if (s.empty()) return false;
+  if (s.empty() || hexadecimal(s)) return false;
   char* end = nullptr;
   out = std::strtod(s.c_str(), &end);
   return end == s.c_str() + s.size() && std::isfinite(out);
@@ -53,14 +59,16 @@ std::string read_bytes(const Checks& checks, const YAML::Node& at, const std::st
 /// The rows "t, factor" of `data` appended to h.table_t and h.table_g.
 void parse_rows(const Checks& checks, const YAML::Node& at, const std::string& key,
                 const std::string& shown, const std::string& data, LoadHistory& h) {
-  std::size_t pos = 0;
+  // A UTF-8 byte order mark (spreadsheets write one) is not part of the first row.
+  std::size_t pos = data.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   int line = 0;
   bool header_allowed = true;
   while (pos <= data.size()) {
-    std::size_t nl = data.find('\n', pos);
+    // Lines end with \n, \r\n or a lone \r: an error quotes its own line only.
+    std::size_t nl = data.find_first_of("\r\n", pos);
     if (nl == std::string::npos) nl = data.size();
     std::string l = data.substr(pos, nl - pos);
-    pos = nl + 1;
+    pos = nl + (data.compare(nl, 2, "\r\n") == 0 ? 2 : 1);
     ++line;
     if (const auto c = l.find('#'); c != std::string::npos) l.erase(c);
     l = trim(l);
@@ -81,10 +89,15 @@ void parse_rows(const Checks& checks, const YAML::Node& at, const std::string& k
     header_allowed = false;
     if (comma == std::string::npos || b.find(',') != std::string::npos)
       checks.fail(at, key, at_line + "expected two values 't, factor', got " + quoted_excerpt(l));
+    const std::string hex = " (hexadecimal numbers are not accepted)";
     if (!first_ok)
-      checks.fail(at, key, at_line + "expected a finite time, got " + quoted_excerpt(a));
+      checks.fail(at, key,
+                  at_line + "expected a finite time, got " + quoted_excerpt(a) +
+                      (hexadecimal(a) ? hex : ""));
     if (!parse(b, g))
-      checks.fail(at, key, at_line + "expected a finite factor, got " + quoted_excerpt(b));
+      checks.fail(at, key,
+                  at_line + "expected a finite factor, got " + quoted_excerpt(b) +
+                      (hexadecimal(b) ? hex : ""));
     if (!h.table_t.empty() && !(t > h.table_t.back()))
       checks.fail(at, key,
                   at_line + "times must increase strictly (" + short_number(t) + " after " +

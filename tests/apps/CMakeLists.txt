@@ -268,3 +268,75 @@ if(Python3_Interpreter_FOUND)
                    ${PKMFE_EXAMPLES} ${PKMFE_BAD})
   set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endif()
+
+# ---- input reliability: bounded, range-checked input (docs/reliability-input.md) -------------
+# Only regular files of at most 4 MiB are read as model files.
+pkmfe_cli_test(input.not_regular 2 ARGS "info|/dev/zero"
+               STDERR "/dev/zero: cannot read model file: not a regular file" ONE_LINE)
+set(PKMFE_TOO_LARGE ${CMAKE_CURRENT_BINARY_DIR}/too_large.yaml)
+if(NOT EXISTS ${PKMFE_TOO_LARGE})
+  string(REPEAT "# padding padding padding padding padding padding padding padding padding\n"
+         70000 padding)
+  file(WRITE ${PKMFE_TOO_LARGE} "pkmfe: 1\n${padding}")
+endif()
+pkmfe_cli_test(input.too_large 2 ARGS "info|${PKMFE_TOO_LARGE}"
+               STDERR "too_large.yaml: 5180009 bytes, larger than the 4 MiB (4194304 bytes) limit for model files"
+               ONE_LINE)
+# Counts computed from doubles are compared with their limits before any conversion.
+pkmfe_cli_test(input.output_count_option 2
+               ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--t-end|1e12|--dt-out|1e-9"
+               STDERR "cantilever_step.yaml: --dt-out: t_end / dt_out = 1e+12 s / 1e-09 s gives 1e+21 output times (at most 1000000)"
+               ONE_LINE)
+pkmfe_cli_test(input.t_end_option 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml|--t-end|1e12"
+               STDERR "cantilever.yaml: --t-end: the simulated time 1e+12 s is longer than the maximum of 1e+06 s"
+               ONE_LINE)
+set(PKMFE_INPUT_CASES
+    "transient_output_count|simulate|19|analysis.transient.dt_out|t_end / dt_out = 1e+300 s / 1e-300 s gives inf output times (at most 1000000)"
+    "transient_t_end_max|simulate|18|analysis.transient.t_end|the simulated time 1e+12 s is longer than the maximum of 1e+06 s")
+foreach(case IN LISTS PKMFE_INPUT_CASES)
+  string(REPLACE "|" ";" f "${case}")
+  list(GET f 0 name)
+  list(GET f 1 command)
+  list(GET f 2 line)
+  list(GET f 3 key)
+  list(GET f 4 what)
+  pkmfe_cli_test(input.${name} 2 ARGS "${command}|${PKMFE_BAD}/${name}.yaml"
+                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
+endforeach()
+# Clear messages: too deep a nesting, a coordinate or a number out of range, hexadecimal numbers.
+set(PKMFE_INPUT_MESSAGES
+    "deep_nesting|3|yaml|the nesting is too deep: lists and maps more than 500 levels inside each other"
+    "node_out_of_range|8|nodes.b[0]|coordinate 1e+308 m is out of range: coordinates must be within 1e+06 m of the origin"
+    "subnormal_E|3|materials.steel.E|is too small: 1e-310 is a subnormal number"
+    "hex_number|3|materials.steel.E|expected a decimal number, got '0x1p40' (hexadecimal numbers are not accepted)"
+    "transient_table_hex|20|analysis.transient.loads[0].history.table|transient_hex.csv:3: expected a finite time, got '0x1p-4' (hexadecimal numbers are not accepted)")
+foreach(case IN LISTS PKMFE_INPUT_MESSAGES)
+  string(REPLACE "|" ";" f "${case}")
+  list(GET f 0 name)
+  list(GET f 1 line)
+  list(GET f 2 key)
+  list(GET f 3 what)
+  pkmfe_cli_test(input.${name} 2 ARGS "info|${PKMFE_BAD}/${name}.yaml"
+                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
+endforeach()
+# A UTF-8 byte order mark at the start of a table is skipped.
+pkmfe_cli_test(input.table_bom 0 ARGS "info|${PKMFE_BAD}/transient_table_bom.yaml"
+               STDOUT "transient ida to 0.5 s, 1 loads")
+# Warnings, exit 0: nothing to solve; E in MPa; coordinates in mm.
+pkmfe_cli_test(input.no_analysis 0 ARGS "solve|${PKMFE_BAD}/no_analysis.yaml"
+               STDERR "no_analysis.yaml:1: analysis: nothing to solve: the file has no analysis block")
+pkmfe_cli_test(input.units_mpa 0 ARGS "info|${PKMFE_BAD}/units_mpa.yaml"
+               STDERR "units_mpa.yaml:3: materials.steel.E: E = 210000 Pa with rho = 7850 kg/m^3: did you give MPa? SI units are Pa")
+pkmfe_cli_test(input.units_mm 0 ARGS "info|${PKMFE_BAD}/units_mm.yaml"
+               STDERR "units_mm.yaml:8: nodes.b[0]: coordinate 1000 m: did you give mm? SI units are m")
+# Number options: a short message (not DBL_MAX's 309 digits), no NaN taken as "not given".
+pkmfe_cli_test(input.option_negative 2
+               ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--t-end|-1"
+               STDERR "--t-end: must be positive, got '-1'")
+pkmfe_cli_test(input.option_nan 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--t-end|nan"
+               STDERR "--t-end: expected a finite decimal number, got 'nan'")
+pkmfe_cli_test(input.option_threads 2 ARGS "sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--threads|-1"
+               STDERR "--threads: must not be negative, got '-1'")
+# A table with lone carriage returns as line ends: an error names and quotes its own line.
+pkmfe_cli_test(input.table_cr 2 ARGS "info|${PKMFE_BAD}/transient_table_cr.yaml"
+               STDERR "transient_cr.csv:4: expected a finite factor, got 'one'" ONE_LINE)
