@@ -71,25 +71,12 @@ void install_cleanup_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-/// A number in [lo, hi]; NaN and infinities are refused (CLI::Range lets NaN through).
-CLI::Validator finite_in(double lo, double hi) {
-  return CLI::Validator(
-      [lo, hi](std::string& in) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(in, v) || !std::isfinite(v) || v < lo || v > hi)
-          return "Value " + in + " not a finite number in [" + std::to_string(lo) + ", " +
-                 std::to_string(hi) + "]";
-        return std::string();
-      },
-      "FINITE");
-}
-
 /// Upper bounds of the options, checked before any work (each far above any sensible run, low
 /// enough that no buffer sized by it can exhaust memory).
-constexpr int kMaxModes = 100000;    ///< --modes
-constexpr int kMaxThreads = 1024;    ///< --threads
-constexpr double kMaxTime = 1e9;     ///< --t-end, s
-constexpr double kMinDtOut = 1e-12;  ///< --dt-out, s
+constexpr int kMaxModes = 100000;  ///< --modes
+constexpr int kMaxThreads = 1024;  ///< --threads
+// --t-end and --dt-out: positive finite numbers here; their ranges (the longest simulated time,
+// the most output times) are checked with the model file, before any work.
 
 /// Installs the SIGINT/SIGTERM handlers for the lifetime of the object. SA_RESETHAND: a second
 /// signal takes the default action (the partial file keeps every completed row anyway).
@@ -199,11 +186,9 @@ CLI::App* add_simulate(CLI::App& app, pkmfe::SimulateCommand& ma) {
       ->type_name("ida|cvode|modal");
   simulate->add_option("--t-end", ma.t_end, "end time in s (overrides t_end)")
       ->check(kPositive)
-      ->check(finite_in(std::numeric_limits<double>::min(), kMaxTime))
       ->type_name("T");
   simulate->add_option("--dt-out", ma.dt_out, "output interval in s (overrides dt_out)")
       ->check(kPositive)
-      ->check(finite_in(kMinDtOut, kMaxTime))
       ->type_name("DT");
   simulate->add_option("--modes", ma.modes, "modes for modal superposition or modal damping")
       ->check(kPositive)
