@@ -11,7 +11,10 @@ CartesianStiffnessResult cartesian_stiffness(System& system, const DofOwner& tar
   const detail::StiffnessCheck check = detail::check_stiffness(system);
   if (check.status != Status::ok) {
     res.status = check.status;
-    res.message = check.message;
+    res.message = check.status == Status::ill_conditioned
+                      ? "the Cartesian stiffness at " + system.model().owner_name(target) +
+                            " is not reliable: " + check.message
+                      : check.message;
     return res;
   }
   const int base = system.dof(target, 0);
@@ -36,6 +39,12 @@ CartesianStiffnessResult cartesian_stiffness(System& system, const DofOwner& tar
   }
   res.K = C.inverse();
   res.K = 0.5 * (res.K + res.K.transpose()).eval();
+  if (!res.K.allFinite()) {
+    res.status = Status::non_finite;
+    res.message =
+        "the Cartesian stiffness at " + system.model().owner_name(target) + " is not finite";
+    return res;
+  }
   res.status = Status::ok;
   return res;
 }

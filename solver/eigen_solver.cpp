@@ -13,6 +13,7 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <pkmfe/solver/detail/solve_accuracy.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <random>
 #include <sstream>
@@ -351,6 +352,18 @@ EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOpti
   if (!factor.compute(A)) {
     r.status = Status::not_positive_definite;
     r.message = not_pd_message(sigma, factor.failed_column(), factor.failed_dof());
+    return r;
+  }
+  // A-posteriori accuracy of the shift-invert solves (one extra solve): the eigenpairs are no
+  // better than them.
+  const double solve_error = probe_solve_error(factor, A, true);
+  if (!(solve_error <= kSolveErrorLimit)) {
+    std::ostringstream s;
+    s << "the modes are not reliable: K - sigma M (sigma " << sigma
+      << ") is ill-conditioned: the estimated relative error of its solves is " << solve_error
+      << " (limit " << kSolveErrorLimit << ")";
+    r.status = Status::ill_conditioned;
+    r.message = s.str();
     return r;
   }
 

@@ -24,6 +24,8 @@ ModalResult solve_modal(System& system, const EigenOptions& options) {
   if (!er.ok()) {
     res.status = er.status;
     res.message = er.message;
+    if (er.status == Status::ill_conditioned && !system.conditioning_hint().empty())
+      res.message += "; likely cause: " + system.conditioning_hint();
     return res;
   }
   res.eigenvalues = er.eigenvalues;
@@ -32,6 +34,11 @@ ModalResult solve_modal(System& system, const EigenOptions& options) {
   for (int k = 0; k < er.eigenvalues.size(); ++k)
     res.frequencies_hz(k) = std::sqrt(std::max(0.0, er.eigenvalues(k))) / (2.0 * kPi);
   res.modes = system.T() * er.eigenvectors;
+  if (!res.eigenvalues.allFinite() || !res.modes.allFinite()) {
+    res.status = Status::non_finite;
+    res.message = "the modes are not finite";
+    return res;
+  }
   res.status = Status::ok;
   return res;
 }

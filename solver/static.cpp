@@ -1,4 +1,5 @@
 #include <Eigen/SparseCholesky>
+#include <cmath>
 #include <pkmfe/solver/detail/constraint_rows.hpp>
 #include <pkmfe/solver/detail/stiffness_check.hpp>
 #include <pkmfe/solver/static.hpp>
@@ -80,6 +81,21 @@ std::vector<Vec12> beam_end_forces(const System& system, const VecX& x) {
   return forces;
 }
 
+/// The first non-finite part of a static result ("strain energy", "support reactions", ...),
+/// or nullptr when all are finite.
+const char* first_non_finite(const StaticResult& r) {
+  const auto finite = [](const auto& v) {
+    for (const auto& x : v)
+      if (!x.allFinite()) return false;
+    return true;
+  };
+  if (!std::isfinite(r.strain_energy)) return "strain energy";
+  if (!finite(r.support_reactions) || !finite(r.body_reactions)) return "support reactions";
+  if (!finite(r.joint_wrenches)) return "joint wrenches";
+  if (!finite(r.beam_end_forces)) return "beam end forces";
+  return nullptr;
+}
+
 }  // namespace
 
 Vec6 StaticResult::displacement(const System& s, const DofOwner& owner) const {
@@ -98,7 +114,9 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
   const detail::StiffnessCheck check = detail::check_stiffness(system);
   if (check.status != Status::ok) {
     res.status = check.status;
-    res.message = check.message;
+    res.message = check.status == Status::ill_conditioned
+                      ? "the static displacements are not reliable: " + check.message
+                      : check.message;
     return res;
   }
   const VecX f = system.load_vector(load_case);
@@ -120,6 +138,12 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
   }
   scatter_reactions(system.model(), constraint_rows, rows, lambda, res);
   res.beam_end_forces = beam_end_forces(system, res.x);
+  if (const char* what = first_non_finite(res)) {
+    res.status = Status::non_finite;
+    res.message =
+        std::string("the ") + what + " are not finite (the loads overflow double precision)";
+    return res;
+  }
   res.status = Status::ok;
   return res;
 }

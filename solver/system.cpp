@@ -1,6 +1,9 @@
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/solver/detail/solve_accuracy.hpp>
 #include <pkmfe/solver/detail/system_impl.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <string>
@@ -38,25 +41,103 @@ void require_same_structure(const Model& model, const Model& old) {
 
 }  // namespace
 
+namespace {
+
+/// Elements, length and shortest element of one user beam (member).
+struct MemberStats {
+  int elements = 0;
+  double length = 0.0;     ///< m, sum of its element lengths
+  double shortest = 0.0;   ///< m
+  int shortest_index = 0;  ///< index_in_member of the shortest element
+};
+
+/// The diagonal of the nodes' bounding box (m): the model's characteristic length.
+double characteristic_length(const Model& model) {
+  if (model.nodes().empty()) return 0.0;
+  Vec3 lo = model.nodes()[0].x, hi = lo;
+  for (const auto& n : model.nodes()) {
+    lo = lo.cwiseMin(n.x);
+    hi = hi.cwiseMax(n.x);
+  }
+  return (hi - lo).norm();
+}
+
+std::string fmt_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+}  // namespace
+
 void SystemImpl::check_conditioning() {
   // The condition number of an Euler beam's stiffness grows like (member length / element
   // length)^4 (measured: 2,000 elements on a 1 m cantilever lose 2e-4 on f1).
   warnings.clear();
-  std::map<std::string, int> per_member;
-  for (const auto& e : model->beams()) ++per_member[e.member];
-  for (const auto& [name, n] : per_member) {
-    const double loss = std::pow(static_cast<double>(n), 4) * 1.4e-17;
-    if (loss > 1e-5)
-      warnings.push_back("beam '" + name + "' is cut into " + std::to_string(n) +
-                         " elements: K's conditioning grows like n^4, expect a relative error "
-                         "of about " +
-                         std::to_string(loss) + " on the lowest frequencies");
+  conditioning_hint.clear();
+  std::map<std::string, MemberStats> per_member;
+  for (const auto& e : model->beams()) {
+    const double len = (model->nodes()[e.node_b].x - model->nodes()[e.node_a].x).norm();
+    MemberStats& m = per_member[e.member];
+    if (m.elements == 0 || len < m.shortest) {
+      m.shortest = len;
+      m.shortest_index = e.index_in_member;
+    }
+    ++m.elements;
+    m.length += len;
   }
+  // An element far shorter than the model: its stiffness (~ 1/l^3) is beyond what double
+  // precision resolves next to the rest, and it would show as a spurious mechanism.
+  const double lc = characteristic_length(*model);
+  for (const auto& [name, m] : per_member)
+    if (m.shortest < kMinElementLengthRatio * lc)
+      throw InputError("beam '" + name + "': element " + std::to_string(m.shortest_index) + " is " +
+                       fmt_g(m.shortest) + " m long, shorter than " +
+                       fmt_g(kMinElementLengthRatio) + " of the model's size (" + fmt_g(lc) +
+                       " m): its stiffness cannot be resolved in double precision next to "
+                       "the others (merge its nodes or join it rigidly)");
+  std::string worst;
+  double worst_ratio = 0.0;
+  std::string most;  // the member with the most elements
+  int over = 0;
+  for (const auto& [name, m] : per_member) {
+    if (most.empty() || m.elements > per_member.at(most).elements) most = name;
+    const double ratio = m.shortest > 0.0 ? m.length / m.shortest : 0.0;
+    if (ratio > worst_ratio) {
+      worst_ratio = ratio;
+      worst = name;
+    }
+    if (std::pow(static_cast<double>(m.elements), 4) * 1.4e-17 > 1e-5) ++over;
+  }
+  if (!worst.empty())
+    conditioning_hint = "beam '" + worst + "' (member length / shortest element length " +
+                        fmt_g(worst_ratio) + ", K's condition number grows like its 4th power)";
+  if (over == 0) return;
+  const MemberStats& w = per_member.at(most);
+  const double loss = std::pow(static_cast<double>(w.elements), 4) * 1.4e-17;
+  const std::string advice =
+      ": K's conditioning grows like n^4, expect a relative error of about " +
+      std::to_string(loss) + " on the lowest frequencies";
+  if (over == 1) {
+    for (const auto& [name, m] : per_member)
+      if (std::pow(static_cast<double>(m.elements), 4) * 1.4e-17 > 1e-5)
+        warnings.push_back("beam '" + name + "' is cut into " + std::to_string(m.elements) +
+                           " elements: K's conditioning grows like n^4, expect a relative "
+                           "error of about " +
+                           std::to_string(std::pow(static_cast<double>(m.elements), 4) * 1.4e-17) +
+                           " on the lowest frequencies");
+    return;
+  }
+  warnings.push_back(std::to_string(over) +
+                     " beams are cut into more elements than advised (worst: beam '" + most +
+                     "', " + std::to_string(w.elements) + " elements)" + advice +
+                     " (use fewer elements per beam)");
 }
 
 void SystemImpl::fill_numeric() {
   assembly.fill_numeric(*model, options, elim);
   factor_current = false;
+  factor_error = -1.0;
 }
 
 void SystemImpl::build_all() {
@@ -132,6 +213,12 @@ int System::joint_dof(int joint, int k) const { return impl_->dofs.joint_offset.
 int System::joint_dof_count(int joint) const { return impl_->dofs.joint_count.at(joint); }
 const DofInfo& System::dof_info(int i) const { return impl_->dofs.info.at(i); }
 std::string System::describe(int i) const { return impl_->dofs.describe(*impl_->model, i); }
+std::string System::describe_reduced(int j) const {
+  const Impl& s = *impl_;
+  if (j < 0 || j >= reduced_dofs()) return "";
+  const int exact = s.seed() ? s.condensation.retained.at(j) : j;
+  return describe(s.elim.x_of_z(exact));
+}
 const Model& System::model() const { return *impl_->model; }
 
 VecX System::load_vector(const LoadCase& lc) const {
@@ -173,9 +260,20 @@ CholmodFactor& System::stiffness_factor() {
     if (!s.factor.analyzed() || s.factor.rows() != K.rows()) s.factor.analyze(K);
     s.factor.factorize(K);
     s.factor_current = true;
+    s.factor_error = -1.0;
   }
   return s.factor;
 }
+
+double System::stiffness_solve_error() {
+  Impl& s = *impl_;
+  CholmodFactor& fac = stiffness_factor();
+  if (!fac.ok()) return std::numeric_limits<double>::infinity();
+  if (s.factor_error < 0.0) s.factor_error = detail::probe_solve_error(fac, s.active_K(), false);
+  return s.factor_error;
+}
+
+const std::string& System::conditioning_hint() const { return impl_->conditioning_hint; }
 
 int System::exact_dofs() const { return impl_->elim.n_reduced; }
 const SparseMat& System::exact_T() const { return impl_->elim.T; }

@@ -107,6 +107,9 @@ class System {
   const DofInfo& dof_info(int full_index) const;
   /// "node p1 uz", "body platform rx", "joint hinge rot1".
   std::string describe(int full_index) const;
+  /// describe() of the full unknown behind reduced unknown j (0 <= j < reduced_dofs(), K()'s
+  /// numbering, e.g. a CholmodFactor's failed_dof()); "" when j is out of range.
+  std::string describe_reduced(int j) const;
 
   /// Full load vector f (over x) of a load case: point loads plus gravity M_full g.
   VecX load_vector(const LoadCase& load_case) const;
@@ -125,6 +128,14 @@ class System {
   /// asked). Returns nullptr-equivalent state through ok() == false if K is not positive
   /// definite.
   CholmodFactor& stiffness_factor();
+  /// A-posteriori estimate of the relative forward error of solves with stiffness_factor():
+  /// ||K \ (K v) - v|| / ||v|| for a fixed pseudo-random v (one extra solve, computed once per
+  /// factorisation). +inf when K cannot be factorised. Above about 1e-6 the results computed
+  /// with this factor are unreliable (ill_conditioned).
+  double stiffness_solve_error();
+  /// The likely cause of an ill-conditioned K, for messages: "beam 'arm' (member length /
+  /// shortest element length 1e+04, ...)"; empty for a model without beams.
+  const std::string& conditioning_hint() const;
   /// Workspace factorisation of K - sigma M kept across modal solves (symbolic reuse).
   CholmodFactor& shifted_factor();
 

@@ -13,6 +13,10 @@
 
 namespace pkmfe::detail {
 
+/// A beam element shorter than this times the model's size (bounding-box diagonal) is an input
+/// error: its stiffness, ~ 1/l^3, is beyond what double precision resolves next to the rest.
+constexpr double kMinElementLengthRatio = 1e-6;
+
 struct SystemImpl {
   SystemImpl() = default;
   SystemImpl(const SystemImpl&) = delete;
@@ -32,6 +36,12 @@ struct SystemImpl {
   CholmodFactor factor{CholmodFactor::Kind::llt};
   CholmodFactor shifted{CholmodFactor::Kind::llt};  ///< K - sigma M, for the eigensolver
   bool factor_current = false;
+  /// Probe estimate of the relative forward error of solves with `factor` (< 0: not yet
+  /// computed for the current factorisation).
+  double factor_error = -1.0;
+  /// The likely cause of an ill-conditioned K: the member with the largest member length /
+  /// shortest element length ratio (empty without beams).
+  std::string conditioning_hint;
 
   bool seed() const { return options.formulation == Formulation::seed; }
   const SparseMat& active_K() const { return seed() ? condensation.Ks : assembly.K; }
