@@ -81,7 +81,7 @@ std::vector<Vec12> beam_end_forces(const System& system, const VecX& x) {
   return forces;
 }
 
-/// The first non-finite part of a static result ("strain energy", "support reactions", ...),
+/// The first non-finite part of a static result ("the strain energy is", ...),
 /// or nullptr when all are finite.
 const char* first_non_finite(const StaticResult& r) {
   const auto finite = [](const auto& v) {
@@ -89,10 +89,10 @@ const char* first_non_finite(const StaticResult& r) {
       if (!x.allFinite()) return false;
     return true;
   };
-  if (!std::isfinite(r.strain_energy)) return "strain energy";
-  if (!finite(r.support_reactions) || !finite(r.body_reactions)) return "support reactions";
-  if (!finite(r.joint_wrenches)) return "joint wrenches";
-  if (!finite(r.beam_end_forces)) return "beam end forces";
+  if (!std::isfinite(r.strain_energy)) return "the strain energy is";
+  if (!finite(r.support_reactions) || !finite(r.body_reactions)) return "the support reactions are";
+  if (!finite(r.joint_wrenches)) return "the joint wrenches are";
+  if (!finite(r.beam_end_forces)) return "the beam end forces are";
   return nullptr;
 }
 
@@ -140,8 +140,7 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
   res.beam_end_forces = beam_end_forces(system, res.x);
   if (const char* what = first_non_finite(res)) {
     res.status = Status::non_finite;
-    res.message =
-        std::string("the ") + what + " are not finite (the loads overflow double precision)";
+    res.message = std::string(what) + " not finite (the loads overflow double precision)";
     return res;
   }
   res.status = Status::ok;

@@ -260,3 +260,19 @@ if(Python3_Interpreter_FOUND)
                    ${PKMFE_EXAMPLES} ${PKMFE_BAD})
   set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endif()
+
+# ---- numerics: results that lost their digits are refused, never printed as fine ------------
+set(PKMFE_NUMERICS ${CMAKE_CURRENT_SOURCE_DIR}/numerics)
+# A 1 m cantilever in 5000 elements (tip deflection 2.7 % off): exit 1 naming the result,
+# the estimate and the over-refined beam.
+pkmfe_cli_test(numerics.ill_conditioned_refused 1
+               ARGS "solve|${PKMFE_NUMERICS}/cantilever_5000_elements.yaml"
+               STDERR "static load case 'tip_load': the static displacements are not reliable|estimated relative error|beam 'beam'")
+# A 1e-9 m element next to 1 m ones: an input error naming the beam and its length (exit 2).
+pkmfe_cli_test(numerics.nanometre_element 2 ARGS "solve|${PKMFE_NUMERICS}/nanometre_element.yaml"
+               STDERR "beam 'stub': element 0 is 1e-09 m long")
+pkmfe_cli_test(numerics.nanometre_element_info 2
+               ARGS "info|${PKMFE_NUMERICS}/nanometre_element.yaml" STDERR "beam 'stub'")
+# A 1e300 N load: non-finite results are an error (exit 1), not printed.
+pkmfe_cli_test(numerics.huge_load 1 ARGS "solve|${PKMFE_NUMERICS}/huge_load.yaml"
+               STDERR "static load case 'tip_load'|not finite")
