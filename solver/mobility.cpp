@@ -188,4 +188,12 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
   return result;
 }
 
+MobilityResult mobility_of(System& system, const MobilityOptions& options) {
+  if (system.options().formulation == Formulation::exact && system.reduced_dofs() > 0) {
+    const CholmodFactor& F = system.stiffness_factor();
+    if (F.ok() && F.rcond() >= 1e-13) return {};
+  }
+  return analyse_mobility(system, options);
+}
+
 }  // namespace pkmfe

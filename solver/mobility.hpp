@@ -31,4 +31,11 @@ struct MobilityOptions {
 /// eigensolver of a large Gram matrix fails.
 MobilityResult analyse_mobility(System& system, const MobilityOptions& options = {});
 
+/// The same count, cheaper for a structure: in the exact formulation, a positive definite
+/// L L' of K_z (System::stiffness_factor(), cached for the analyses that follow) whose
+/// reciprocal condition estimate is at least 1e-13 proves mobility 0, with no null-space
+/// analysis (whose memory grows with the model); otherwise (a failed or nearly singular
+/// factorisation, or the seed formulation) it is analyse_mobility().
+MobilityResult mobility_of(System& system, const MobilityOptions& options = {});
+
 }  // namespace pkmfe

@@ -102,7 +102,7 @@ SystemOptions system_options(const AnalysisSettings& a) {
 
 ModelSummary inspect_model(const ModelFile& file) {
   System sys(file.model, system_options(file.analysis));
-  const MobilityResult mob = analyse_mobility(sys);
+  const MobilityResult mob = mobility_of(sys);
   return summarize(file, sys, mob);
 }
 
@@ -232,7 +232,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
 
   t = Clock::now();
-  const MobilityResult mob = analyse_mobility(sys);
+  const MobilityResult mob = mobility_of(sys);
   rep.timings_s.emplace_back("mobility", seconds_since(t));
   rep.model = summarize(file, sys, mob);
 
