@@ -169,7 +169,7 @@ System build_structure(const ModelFile& file, SolveReport& rep, const std::strin
   rep.timings_s.emplace_back("build", seconds_since(t));
   for (const auto& w : sys.warnings()) rep.warnings.push_back(file.source + ": " + w);
   t = Clock::now();
-  const MobilityResult mob = analyse_mobility(sys);
+  const MobilityResult mob = mobility_of(sys);
   rep.timings_s.emplace_back("mobility", seconds_since(t));
   rep.model = summarize(file, sys, mob);
   if (mob.mobility > 0)
