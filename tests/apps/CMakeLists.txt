@@ -269,7 +269,7 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
 endif()
 
-# ---- input reliability: bounded, range-checked input (docs/reliability-input.md) -------------
+# ---- input reliability: bounded, range-checked input (docs/reliability.md) -------------
 # Only regular files of at most 4 MiB are read as model files.
 pkmfe_cli_test(input.not_regular 2 ARGS "info|/dev/zero"
                STDERR "/dev/zero: cannot read model file: not a regular file" ONE_LINE)

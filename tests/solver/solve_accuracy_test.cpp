@@ -21,7 +21,7 @@ using testing::test_section;
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Measured table (docs/reliability-numerics.md): the probe estimate against the analytic tip
+// Measured table (docs/reliability.md, "Numerics"): the probe estimate against the analytic tip
 // deflection P L^3 / (3 E I) and f1 = (1.8751^2 / 2 pi) sqrt(E I / (rho A L^4)).
 TEST(SolveAccuracy, ProbeEstimateTracksTheErrorOfAnOverRefinedCantilever) {
   const double L = 1.0, P = 10.0;
