@@ -2,7 +2,7 @@
 /// \file png.hpp
 /// A small RGB raster for result images: filled rectangles, lines, text in an embedded 5 x 7
 /// bitmap font (with 2 rows of descenders) (digits, letters and . , - + = : / _ ( ) [ ] % ' * ?),
-/// and PNG output through libpng, written atomically (temporary file + rename, io/output.hpp).
+/// and PNG output through libpng, written atomically (temporary file + rename, io/output/output.hpp).
 #include <cstdint>
 #include <string>
 #include <vector>

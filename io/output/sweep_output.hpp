@@ -1,9 +1,9 @@
 #pragma once
 /// \file sweep_output.hpp
-/// Writers for workspace maps (solver/sweep.hpp): CSV (one row per computed pose), JSON (grid,
+/// Writers for workspace maps (studies/sweep.hpp): CSV (one row per computed pose), JSON (grid,
 /// family, parameters, points, global indices) and SVG and PNG heat maps of f1 per z-slice
 /// (like Fig. 13 of Ch.5), all written atomically (write_file_atomic); and a CSV index reader.
-/// (Resuming an interrupted sweep uses the partial file of io/sweep_partial.hpp.)
+/// (Resuming an interrupted sweep uses the partial file of io/pipelines/sweep_partial.hpp.)
 #include <optional>
 #include <pkmfe/io/output/png.hpp>
 #include <pkmfe/models/family.hpp>

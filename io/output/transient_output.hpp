@@ -4,7 +4,7 @@
 /// all written atomically (write_file_atomic):
 ///   transient.csv        t, <name>_ux ... <name>_rz per output, kinetic, strain (s, m, rad, J)
 ///   transient_<name>.svg ux, uy, uz of one output against time (axes, ticks, labels, legend)
-///   transient_<name>.png the same plot as a PNG, when io/png.hpp is in the build
+///   transient_<name>.png the same plot as a PNG (io/output/png.hpp)
 ///   transient_NNNNN.vtu  deformed shape at each snapshot time, and transient.pvd (the time in s
 ///                        as the time step), for ParaView
 /// and along a family file's trajectory:
@@ -28,7 +28,7 @@ std::string transient_csv(const TransientReport& report);
 std::string transient_svg(const TransientReport& report, std::size_t index,
                           const std::string& title);
 
-/// The same plot as a PNG (io/png.hpp raster: 1-pixel lines, the embedded bitmap font).
+/// The same plot as a PNG (io/output/png.hpp raster: 1-pixel lines, the embedded bitmap font).
 std::string transient_png(const TransientReport& report, std::size_t index,
                           const std::string& title);
 

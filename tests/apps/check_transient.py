@@ -99,7 +99,7 @@ def main():
         for label in ["t (s)", "displacement (m)", "ux", "uy", "uz"]:
             if label not in texts:
                 fail(f"{path}: no text '{label}'")
-        png = path[:-4] + ".png"  # written when the build has the PNG module (io/png.hpp)
+        png = path[:-4] + ".png"  # written beside each SVG (io/output/png.hpp)
         if os.path.exists(png) and open(png, "rb").read(8) != b"\x89PNG\r\n\x1a\n":
             fail(f"{png}: not a PNG file")
 

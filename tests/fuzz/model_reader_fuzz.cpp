@@ -1,4 +1,4 @@
-// libFuzzer target of the model-file reader (io/model_reader.hpp). Built and run by
+// libFuzzer target of the model-file reader (io/input/model_reader.hpp). Built and run by
 // .ci/fuzz.sh with clang++ -fsanitize=fuzzer,address,undefined,float-cast-overflow
 // -fno-sanitize-recover=all.
 //

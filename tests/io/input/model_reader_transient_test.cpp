@@ -133,7 +133,7 @@ TEST(TransientReaderTest, Defaults) {
   const ModelFile f = read("    t_end: 0.1\n    loads: [{load: tip}]\n");
   const TransientSettings& t = f.analysis.transient;
   EXPECT_EQ(t.method, TransientMethod::ida);
-  EXPECT_EQ(t.dt_out, 0.0);  // t_end / 1000 when run (io/simulate.hpp)
+  EXPECT_EQ(t.dt_out, 0.0);  // t_end / 1000 when run (io/pipelines/simulate.hpp)
   EXPECT_EQ(t.rtol, 1e-8);
   EXPECT_EQ(t.atol, 1e-12);
   EXPECT_EQ(t.max_step, 0.0);

@@ -1,4 +1,4 @@
-/// The transient files (io/transient_output.hpp) from a hand-made report: the CSV's header and
+/// The transient files (io/output/transient_output.hpp) from a hand-made report: the CSV's header and
 /// numbers, the SVG's structure (three curves, ticks, labels, legend; long histories decimated).
 #include <gtest/gtest.h>
 
