@@ -3,6 +3,7 @@
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/pipelines/command.hpp>
 #include <pkmfe/io/pipelines/report.hpp>
+#include <pkmfe/io/pipelines/solve.hpp>
 
 namespace pkmfe {
 
@@ -29,6 +30,37 @@ void print_solver_notes(const Console& console, const ModelFile& file, const Sol
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+CommandOutcome finish_command(const Console& console, const ModelFile& file, SolveReport& report,
+                              double read_s,
+                              const std::function<std::vector<std::string>()>& write_files) {
+  report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
+  print_solver_notes(console, file, report);
+  if (write_files) {
+    const auto t1 = std::chrono::steady_clock::now();
+    for (const auto& p : write_files()) console.note("wrote " + p);
+    console.note("writing: " + std::to_string(seconds_since(t1)) + " s");
+  }
+  console.print(format_summary(report));
+  return CommandOutcome::done;
+}
+
+void ProgressLine::draw(double part, double whole, bool done,
+                        const std::function<std::string()>& tail) {
+  if (!done && seconds_since(last_) < 0.1) return;
+  last_ = std::chrono::steady_clock::now();
+  const int width = 40;
+  const int filled =
+      whole > 0.0 ? std::min(width, std::max(0, static_cast<int>(width * part / whole))) : width;
+  err_ << "\rpkmfe " << what_ << " [" << std::string(filled, '#')
+       << std::string(width - filled, '.') << tail() << (done ? "\n" : "") << std::flush;
+  open_ = !done;
+}
+
+void ProgressLine::finish() {
+  if (open_) err_ << "\n";
+  open_ = false;
 }
 
 }  // namespace pkmfe

@@ -5,8 +5,10 @@
 /// (InputError for bad input, NumericalError for a numerical failure); the caller maps
 /// outcomes and errors to exit codes.
 #include <chrono>
+#include <functional>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pkmfe {
@@ -42,5 +44,31 @@ void print_solver_notes(const Console& console, const ModelFile& file, const Sol
 
 /// Seconds elapsed since t0 on the steady clock.
 double seconds_since(std::chrono::steady_clock::time_point t0);
+
+/// The end of a solve or simulate command: the read time first in the timings, the solver's
+/// notes, the files written by `write_files` (when it is set; each noted, with the time it
+/// took), then the summary of the report.
+CommandOutcome finish_command(const Console& console, const ModelFile& file, SolveReport& report,
+                              double read_s,
+                              const std::function<std::vector<std::string>()>& write_files);
+
+/// A progress line on a stream: "\rpkmfe WHAT [####....]TAIL", redrawn at most ten times a
+/// second (always when done); the line is ended when done or by finish().
+class ProgressLine {
+ public:
+  ProgressLine(std::ostream& err, std::string what) : err_(err), what_(std::move(what)) {}
+  /// Draws the bar filled to part / whole (full when whole <= 0) followed by `tail`, unless
+  /// the last draw was under 0.1 s ago and this one is not `done`. `tail` is called only when
+  /// drawing.
+  void draw(double part, double whole, bool done, const std::function<std::string()>& tail);
+  /// Ends a line left open (the run stopped early).
+  void finish();
+
+ private:
+  std::ostream& err_;
+  std::string what_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  bool open_ = false;  ///< a progress line without its '\n'
+};
 
 }  // namespace pkmfe

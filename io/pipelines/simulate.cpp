@@ -478,34 +478,21 @@ std::string simulating_note(const TransientSettings& ts) {
          " outputs";
 }
 
-/// The progress bar of `pkmfe simulate` on a stream: "\rpkmfe simulate [###...] t = T / END s",
-/// at most ten updates a second; the line is ended when t reaches t_end or by finish().
+/// The progress bar of `pkmfe simulate`: "\rpkmfe simulate [###...] t = T / END s".
 class SimulateProgressBar {
  public:
-  explicit SimulateProgressBar(std::ostream& err) : err_(err) {}
+  explicit SimulateProgressBar(std::ostream& err) : line_(err, "simulate") {}
   void update(double t, double t_end) {
-    const bool done = t >= t_end * (1.0 - 1e-12);
-    if (!done && seconds_since(last_) < 0.1) return;
-    last_ = Clock::now();
-    const int width = 40;
-    const int filled =
-        t_end > 0.0 ? std::min(width, std::max(0, static_cast<int>(width * t / t_end))) : width;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "] t = %-10.4g/ %.4g s", t, t_end);
-    err_ << "\rpkmfe simulate [" << std::string(filled, '#') << std::string(width - filled, '.')
-         << buf << (done ? "\n" : "") << std::flush;
-    open_ = !done;
+    line_.draw(t, t_end, t >= t_end * (1.0 - 1e-12), [&] {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "] t = %-10.4g/ %.4g s", t, t_end);
+      return std::string(buf);
+    });
   }
-  /// Ends a line left open (the run stopped before t_end).
-  void finish() {
-    if (open_) err_ << "\n";
-    open_ = false;
-  }
+  void finish() { line_.finish(); }
 
  private:
-  std::ostream& err_;
-  Clock::time_point last_ = Clock::now();
-  bool open_ = false;  ///< a progress line without its '\n'
+  ProgressLine line_;
 };
 
 /// The result files of a simulation asked for by the command, their paths in writing order.
@@ -547,16 +534,9 @@ CommandOutcome simulate_command(const SimulateCommand& a, const Console& c) {
     throw;
   }
   bar.finish();
-  report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
-  print_solver_notes(c, file, report);
-
-  if (!a.out.empty()) {
-    const auto t1 = Clock::now();
-    for (const auto& p : write_simulate_files(a, file, report)) c.note("wrote " + p);
-    c.note("writing: " + std::to_string(seconds_since(t1)) + " s");
-  }
-  c.print(format_summary(report));
-  return CommandOutcome::done;
+  std::function<std::vector<std::string>()> write;
+  if (!a.out.empty()) write = [&] { return write_simulate_files(a, file, report); };
+  return finish_command(c, file, report, read_s, write);
 }
 
 }  // namespace pkmfe

@@ -445,16 +445,9 @@ CommandOutcome solve_command(const SolveCommand& a, const Console& c) {
            " recorded; the solve is single-threaded for now");
   c.note("solving");
   SolveReport report = run_analyses(file, ro);
-  report.timings_s.insert(report.timings_s.begin(), {"read", read_s});
-  print_solver_notes(c, file, report);
-
-  if (!a.out.empty()) {
-    const auto t1 = Clock::now();
-    for (const auto& p : write_solve_files(a, file, report)) c.note("wrote " + p);
-    c.note("writing: " + std::to_string(seconds_since(t1)) + " s");
-  }
-  c.print(format_summary(report));
-  return CommandOutcome::done;
+  std::function<std::vector<std::string>()> write;
+  if (!a.out.empty()) write = [&] { return write_solve_files(a, file, report); };
+  return finish_command(c, file, report, read_s, write);
 }
 
 }  // namespace pkmfe

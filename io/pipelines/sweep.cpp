@@ -122,30 +122,20 @@ std::vector<SweepPoint> earlier_points(const SweepCommand& a, const Console& c,
   return {};
 }
 
-/// The progress bar of `pkmfe sweep` on a stream: "\rpkmfe sweep [###...] D/N poses, R
-/// poses/s", at most ten updates a second; the line is ended when D reaches N or by finish().
+/// The progress bar of `pkmfe sweep`: "\rpkmfe sweep [###...] D/N poses, R poses/s".
 class SweepProgressBar {
  public:
-  explicit SweepProgressBar(std::ostream& err) : err_(err) {}
+  explicit SweepProgressBar(std::ostream& err) : line_(err, "sweep") {}
   void update(int done, int n, double rate) {
-    if (done != n && seconds_since(last_) < 0.1) return;
-    last_ = Clock::now();
-    const int width = 40, filled = n > 0 ? width * done / n : width;
-    err_ << "\rpkmfe sweep [" << std::string(filled, '#') << std::string(width - filled, '.')
-         << "] " << done << "/" << n << " poses, " << static_cast<int>(rate) << " poses/s"
-         << (done == n ? "\n" : "") << std::flush;
-    open_ = done != n;
+    line_.draw(done, n, done == n, [&] {
+      return "] " + std::to_string(done) + "/" + std::to_string(n) + " poses, " +
+             std::to_string(static_cast<int>(rate)) + " poses/s";
+    });
   }
-  /// Ends a line left open (the sweep stopped early).
-  void finish() {
-    if (open_) err_ << "\n";
-    open_ = false;
-  }
+  void finish() { line_.finish(); }
 
  private:
-  std::ostream& err_;
-  Clock::time_point last_ = Clock::now();
-  bool open_ = false;  ///< a progress line without its '\n'
+  ProgressLine line_;
 };
 
 /// A word for a POSIX shell: unchanged if it has only safe characters, else single-quoted.
