@@ -175,6 +175,18 @@ int Family::platform_body(const Model& model) const {
   return *b;
 }
 
+RigidBody posed_platform(const std::string& name, const Pose& pose, double mass,
+                         const Vec3& inertia_diag) {
+  RigidBody plat;
+  plat.name = name;
+  plat.mass = mass;
+  plat.com = pose.position;
+  const Mat3 I_local = inertia_diag.asDiagonal();
+  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
+  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
+  return plat;
+}
+
 std::vector<int> Family::actuated_joints(const Model& model) const {
   std::vector<int> out;
   for (const auto& n : actuated_joint_names()) {

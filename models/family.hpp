@@ -163,4 +163,10 @@ std::unique_ptr<Family> make_family(const std::string& name);
 /// Names known to make_family().
 std::vector<std::string> family_names();
 
+/// A family's moving platform at `pose`: a rigid body `name` of `mass` (kg), its centre of mass
+/// at pose.position, its inertia diag(`inertia_diag`) (kg m^2, platform axes) turned to global
+/// axes by pose.rotation (and symmetrised); no attached nodes yet.
+RigidBody posed_platform(const std::string& name, const Pose& pose, double mass,
+                         const Vec3& inertia_diag);
+
 }  // namespace pkmfe

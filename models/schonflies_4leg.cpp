@@ -357,13 +357,7 @@ void add_parallelogram_links(Model& m, int i, const LegState& s, const LegNodes&
 /// to global), attached at the legs' platform nodes.
 void add_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia_diag,
                   const std::vector<LegNodes>& ln) {
-  RigidBody plat;
-  plat.name = "platform";
-  plat.mass = mass;
-  plat.com = pose.position;
-  const Mat3 I_local = inertia_diag.asDiagonal();
-  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
-  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
+  RigidBody plat = posed_platform("platform", pose, mass, inertia_diag);
   for (const auto& k : ln) plat.nodes.push_back(k.plat);
   m.add_rigid_body(plat);
 }

@@ -273,13 +273,7 @@ void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3
   ground.fixed = true;
   for (const auto& k : ln) ground.nodes.push_back(k.base);
   m.add_rigid_body(ground);
-  RigidBody plat;
-  plat.name = "platform";
-  plat.mass = mass;
-  plat.com = pose.position;
-  const Mat3 I_local = inertia_diag.asDiagonal();
-  plat.inertia = pose.rotation * I_local * pose.rotation.transpose();
-  plat.inertia = 0.5 * (plat.inertia + plat.inertia.transpose());
+  RigidBody plat = posed_platform("platform", pose, mass, inertia_diag);
   for (const auto& k : ln) plat.nodes.push_back(k.plat);
   m.add_rigid_body(plat);
 }
