@@ -232,7 +232,9 @@ CLI::App* add_sweep(CLI::App& app, pkmfe::SweepCommand& wa) {
                    "time-sliced batch jobs, with --resume)")
       ->check(kPositive)
       ->type_name("N");
-  sweep->add_option("--images", wa.images, "heat maps of f1 per z-slice: svg, png or both")
+  sweep
+      ->add_option("--images", wa.images,
+                   "heat maps of f1 and 1/kappa per z-slice: svg, png or both")
       ->check(CLI::IsMember({"svg", "png", "both"}))
       ->type_name("svg|png|both")
       ->capture_default_str();

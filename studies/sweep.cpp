@@ -11,6 +11,7 @@
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
 #include <pkmfe/studies/sweep.hpp>
+#include <pkmfe/studies/sweep_kinematics.hpp>
 #include <sstream>
 #include <thread>
 
@@ -182,6 +183,7 @@ void SweepOptions::validate() const {
   if (max_poses < 0) throw InputError("sweep options: max_poses must be >= 0");
   if (!(singular_ratio >= 0.0 && singular_ratio < 1.0))
     throw InputError("sweep options: singular_ratio must be in [0, 1)");
+  kinematics.validate();
 }
 
 std::string SweepResult::summary() const {
@@ -264,6 +266,7 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
   const int threads = thread_count(options.threads, limit);
   res.threads = threads;
   const Pose canonical = canonical_pose(family, grid);
+  res.kinematic_reference = sweep_kinematic_reference(family, canonical);
 
   std::atomic<int> next{0};       // next position in todo to hand out
   std::atomic<bool> stop{false};  // cancelled: hand out no more poses
@@ -285,6 +288,7 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
         if (k >= limit) break;
         SweepPoint& pt = res.points[todo[k]];  // each point is written by one thread only
         w.compute(pt);
+        add_point_kinematics(family, res.kinematic_reference, options.kinematics, pt);
         std::lock_guard<std::mutex> lock(mutex);
         ++done;
         if (options.on_point) options.on_point(pt);

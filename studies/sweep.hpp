@@ -10,6 +10,7 @@
 /// threads, the schedule, or the poses skipped by a resume.
 #include <functional>
 #include <pkmfe/models/family.hpp>
+#include <pkmfe/models/kinematic_indices.hpp>
 #include <pkmfe/solver/status.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <set>
@@ -97,9 +98,12 @@ struct SweepOptions {
   /// * (max f1 over the sweep) or kmin < singular_ratio * (max kmin) (Ch.5 sec 6: the lowest
   /// frequency and the stiffness tend to zero near a singular configuration). 0 disables it.
   double singular_ratio = 0.05;
+  /// Kinematic indices of each reachable pose (SweepPoint::kinematics, studies/
+  /// sweep_kinematics.hpp): the tolerance of the kinematic singularity flags.
+  KinematicIndexOptions kinematics;
 
-  /// Throws InputError for threads < 0, modes < 1, max_poses < 0 or singular_ratio outside
-  /// [0, 1).
+  /// Throws InputError for threads < 0, modes < 1, max_poses < 0, singular_ratio outside
+  /// [0, 1) or invalid kinematics options.
   void validate() const;
 };
 
@@ -126,6 +130,9 @@ struct SweepPoint {
   /// Cartesian stiffness (at its reference, its centre of mass, global axes), N/m; 0 when the
   /// stiffness is singular, NaN when not computed.
   double kmin = 0.0;
+  /// Kinematic indices and singularity distances (NaN where not computed: unreachable, or no
+  /// kinematic reference); their flags are independent of `singular` (the elastic one).
+  KinematicMeasures kinematics;
 
   /// The computation succeeded (status == Status::ok).
   bool ok() const { return status == Status::ok; }
@@ -155,6 +162,9 @@ struct SweepResult {
   double poses_per_s = 0.0;  ///< poses computed by run_sweep() / seconds
   double max_f1 = 0.0;       ///< Hz, over valid points
   double max_kmin = 0.0;     ///< N/m, over valid points
+  /// The kinematic indices' reference (homogenising length, actuator kinds) at the canonical
+  /// pose; not ok: no point has kinematic indices (see its message).
+  KinematicReference kinematic_reference;
   /// "N poses (R reachable, S singular, F failed) in T s on P threads (X poses/s)", and
   /// ", stopped with K poses pending" when stopped.
   std::string summary() const;

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <pkmfe/io/output/output.hpp>
@@ -210,6 +211,53 @@ ojson trajectory_json(const TrajectoryReport& t) {
 }
 
 /// "meta": version, models, input and its hash, threads, timings, warnings.
+/// A number, or null when not finite.
+ojson number_or_null(double v) { return std::isfinite(v) ? ojson(v) : ojson(nullptr); }
+
+/// The kinematics of a family file's pose (docs/indices.md): the pose, the actuator values,
+/// J_inv, kappa, the indices and the singularity distances.
+ojson kinematics_json(const KinematicIndices& k) {
+  ojson rotation = ojson::array();
+  for (int i = 0; i < 3; ++i)
+    rotation.push_back({k.pose.rotation(i, 0), k.pose.rotation(i, 1), k.pose.rotation(i, 2)});
+  const Vec3& x = k.pose.position;
+  ojson j{{"status", to_string(k.status)},
+          {"message", k.message},
+          {"pose", {{"position", {x.x(), x.y(), x.z()}}, {"rotation", rotation}}}};
+  ojson act = ojson::object();
+  for (std::size_t i = 0; i < k.actuator_names.size(); ++i)
+    act[k.actuator_names[i]] =
+        static_cast<int>(i) < k.actuators.size() ? number_or_null(k.actuators(i)) : ojson();
+  j["actuators"] = act;
+  j["task"] = k.task;
+  if (!k.ok()) return j;
+  ojson jinv = ojson::array();
+  for (int i = 0; i < k.inverse_jacobian.rows(); ++i) {
+    ojson row = ojson::array();
+    for (int c = 0; c < k.inverse_jacobian.cols(); ++c)
+      row.push_back(number_or_null(k.inverse_jacobian(i, c)));
+    jinv.push_back(row);
+  }
+  const KinematicMeasures& m = k.measures;
+  j["inverse_jacobian"] = jinv;
+  j["homogenising_length"] = number_or_null(k.homogenising_length);
+  j["singular_values"] = std::vector<double>(k.singular_values.data(),
+                                             k.singular_values.data() + k.singular_values.size());
+  j["condition_number"] = number_or_null(m.condition_number);
+  j["indices"] = {{"manipulability", number_or_null(m.manipulability)},
+                  {"inverse_condition", number_or_null(m.inverse_condition)},
+                  {"dexterity", number_or_null(m.dexterity)},
+                  {"displacement_sensitivity", number_or_null(m.displacement_sensitivity)},
+                  {"rotation_sensitivity", number_or_null(m.rotation_sensitivity)}};
+  j["singularity"] = {
+      {"direct",
+       {{"distance", number_or_null(m.direct_distance)}, {"singular", m.direct_singular}}},
+      {"inverse",
+       {{"distance", number_or_null(m.inverse_distance)}, {"singular", m.inverse_singular}}},
+      {"constraint", k.constraint_available ? "available" : "not available"}};
+  return j;
+}
+
 ojson meta_json(const SolveReport& r) {
   ojson meta;
   meta["version"] = r.version;
@@ -236,6 +284,7 @@ std::string results_json(const SolveReport& r, bool include_modes) {
   if (r.cartesian) root["cartesian_stiffness"] = cartesian_json(*r.cartesian);
   if (r.transient) root["transient"] = transient_json(*r.transient);
   if (r.trajectory) root["trajectory"] = trajectory_json(*r.trajectory);
+  if (r.kinematics) root["kinematics"] = kinematics_json(*r.kinematics);
   root["meta"] = meta_json(r);
   return root.dump(2, ' ', false, ojson::error_handler_t::replace) + "\n";
 }

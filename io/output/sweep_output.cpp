@@ -7,6 +7,7 @@
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/output/output.hpp>
 #include <pkmfe/io/output/sweep_output.hpp>
+#include <pkmfe/studies/sweep_kinematics.hpp>
 #include <sstream>
 
 namespace pkmfe {
@@ -49,17 +50,26 @@ double tick_value(const SweepRange& r, int k) {
   return std::abs(v) < 1e-9 * r.step ? 0.0 : v;
 }
 
-/// Minimum and maximum f1 over the valid cells of a slice; false if there are none.
-bool slice_range(const SweepResult& result, int iz, int ir, double& lo, double& hi) {
+/// Does the map show a value in this cell?
+bool shown(const SweepMapField& F, const SweepPoint& p) {
+  return p.valid() && std::isfinite(F.value(p));
+}
+
+/// " UNIT" or nothing.
+std::string unit_suffix(const SweepMapField& F) { return F.unit.empty() ? "" : " " + F.unit; }
+
+/// Minimum and maximum of the field over the shown cells of a slice; false if there are none.
+bool slice_range(const SweepResult& result, const SweepMapField& F, int iz, int ir, double& lo,
+                 double& hi) {
   const SweepGrid& g = result.grid;
   lo = std::numeric_limits<double>::infinity();
   hi = -lo;
   for (int iy = 0; iy < g.ny(); ++iy)
     for (int ix = 0; ix < g.nx(); ++ix) {
       const SweepPoint& p = result.points[g.index(ix, iy, iz, ir)];
-      if (!p.valid()) continue;
-      lo = std::min(lo, p.f1());
-      hi = std::max(hi, p.f1());
+      if (!shown(F, p)) continue;
+      lo = std::min(lo, F.value(p));
+      hi = std::max(hi, F.value(p));
     }
   if (lo <= hi) return true;
   lo = hi = 0.0;
@@ -81,7 +91,72 @@ std::string slice_name(const std::string& stem, const SweepGrid& g, int iz, int 
   return name;
 }
 
+ojson point_kinematics_json(const KinematicMeasures& m) {
+  ojson j = ojson::object();
+  for (const KinematicMeasureField& f : kinematic_measure_fields())
+    j[f.name] = finite_or_null(m.*f.value);
+  j["direct_singular"] = m.direct_singular;
+  j["inverse_singular"] = m.inverse_singular;
+  return j;
+}
+
+/// The sweep's kinematic summary: reference, GDI, uniformity, mean and worst of each index.
+ojson sweep_kinematics_json(const SweepResult& result) {
+  const KinematicReference& ref = result.kinematic_reference;
+  ojson j{{"available", ref.ok()}};
+  if (!ref.ok()) {
+    j["message"] = ref.message;
+    return j;
+  }
+  const SweepKinematicSummary s = sweep_kinematic_summary(result);
+  j["homogenising_length"] = finite_or_null(ref.length);
+  j["reference_position"] = {ref.pose.position.x(), ref.pose.position.y(), ref.pose.position.z()};
+  j["gdi"] = finite_or_null(s.gdi);
+  j["dexterity_uniformity"] = finite_or_null(s.uniformity);
+  ojson indices = ojson::object();
+  for (const SweepIndexStats& st : s.indices)
+    indices[st.name] = {{"mean", finite_or_null(st.mean)},
+                        {"worst", finite_or_null(st.worst)},
+                        {"worst_is", st.larger_is_worse ? "max" : "min"}};
+  j["indices"] = indices;
+  j["direct_singular"] = s.direct_singular;
+  j["inverse_singular"] = s.inverse_singular;
+  j["constraint_singularities"] = "not available";
+  return j;
+}
+
+/// The file stem of a field's maps: STEM for f1, STEM_<key> for the others.
+std::string map_stem(const std::string& stem, const SweepMapField& F) {
+  return F.key.empty() ? stem : stem + "_" + F.key;
+}
+
 }  // namespace
+
+SweepMapField sweep_f1_field(const SweepResult& result) {
+  SweepMapField F;
+  F.name = "f1";
+  F.unit = "Hz";
+  F.svg_title = "f1 (Hz)";
+  F.png_title = "f1 [Hz]";
+  F.global_name = "Omega_1";
+  F.global_value = global_index_f1(result);
+  F.value = [](const SweepPoint& p) { return p.f1(); };
+  F.flagged = [](const SweepPoint& p) { return p.singular; };
+  return F;
+}
+
+SweepMapField sweep_dexterity_field(const SweepResult& result) {
+  SweepMapField F;
+  F.key = "dexterity";
+  F.name = "1/kappa";
+  F.svg_title = "1/kappa (-)";
+  F.png_title = "1/kappa [-]";
+  F.global_name = "GDI";
+  F.global_value = sweep_kinematic_summary(result).gdi;
+  F.value = [](const SweepPoint& p) { return p.kinematics.inverse_condition; };
+  F.flagged = [](const SweepPoint& p) { return p.kinematics.singular(); };
+  return F;
+}
 
 Rgb sweep_colour(double t) {
   t = std::min(1.0, std::max(0.0, std::isfinite(t) ? t : 0.0));
@@ -103,7 +178,9 @@ std::string sweep_csv(const SweepResult& result) {
   std::ostringstream os;
   os << "index,x,y,z,rot_z,reachable,singular";
   for (int k = 1; k <= result.modes; ++k) os << ",f" << k;
-  os << ",kmin,reason\n";
+  os << ",kmin";
+  for (const KinematicMeasureField& f : kinematic_measure_fields()) os << ',' << f.name;
+  os << ",direct_singular,inverse_singular,reason\n";
   for (const SweepPoint& p : result.points) {
     if (p.skipped) continue;
     os << p.index << ',' << num(p.pose.position.x()) << ',' << num(p.pose.position.y()) << ','
@@ -111,7 +188,11 @@ std::string sweep_csv(const SweepResult& result) {
        << ',' << (p.singular ? 1 : 0);
     for (int k = 0; k < result.modes; ++k)
       os << ',' << (k < p.frequencies_hz.size() ? num(p.frequencies_hz(k)) : std::string());
-    os << ',' << (p.reachable ? num(p.kmin) : std::string()) << ','
+    os << ',' << (p.reachable ? num(p.kmin) : std::string());
+    for (const KinematicMeasureField& f : kinematic_measure_fields())
+      os << ',' << num(p.kinematics.*f.value);
+    os << ',' << (p.kinematics.direct_singular ? 1 : 0) << ','
+       << (p.kinematics.inverse_singular ? 1 : 0) << ','
        << csv_quote(p.reachable ? p.message : p.reason) << '\n';
   }
   return os.str();
@@ -178,7 +259,8 @@ std::string sweep_json(const Family& family, const SweepResult& result) {
                            {"message", p.message},
                            {"singular", p.singular},
                            {"frequencies_hz", f},
-                           {"kmin", finite_or_null(p.kmin)}});
+                           {"kmin", finite_or_null(p.kmin)},
+                           {"kinematics", point_kinematics_json(p.kinematics)}});
   }
   ojson j{{"family", family.name()},
           {"parameters", params},
@@ -192,6 +274,7 @@ std::string sweep_json(const Family& family, const SweepResult& result) {
           {"reachable", result.reachable},
           {"failed", result.failed},
           {"singular", result.singular},
+          {"kinematics", sweep_kinematics_json(result)},
           {"summary", result.summary()},
           {"points", points}};
   return j.dump(1) + "\n";
@@ -221,8 +304,8 @@ SvgMapLayout svg_map_layout(int nx, int ny) {
 }
 
 /// The XML prolog, the <svg> element, the hatch pattern and the title line.
-void svg_map_header(std::ostream& os, const SweepResult& result, int iz, int ir,
-                    const SvgMapLayout& l) {
+void svg_map_header(std::ostream& os, const SweepResult& result, const SweepMapField& F, int iz,
+                    int ir, const SvgMapLayout& l) {
   const SweepGrid& g = result.grid;
   const double width = l.width, height = l.height, left = l.left;
   os << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -231,37 +314,40 @@ void svg_map_header(std::ostream& os, const SweepResult& result, int iz, int ir,
      << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
      << "<defs><pattern id=\"hatch\" patternUnits=\"userSpaceOnUse\" width=\"6\" height=\"6\">"
      << "<path d=\"M0,6 L6,0\" stroke=\"black\" stroke-width=\"1\"/></pattern></defs>\n";
-  const double omega = global_index_f1(result);
+  const double omega = F.global_value;
   os << "<text x=\"" << fmt(left, 6) << "\" y=\"20\" font-size=\"13\">"
-     << xml_escape("f1 (Hz) at z = " + fmt(tick_value(g.z, iz), 6) + " m" +
-                   (g.nr() > 1 ? ", rot_z = " + fmt(g.rotations_z[ir], 6) + " rad" : "") +
-                   ", Omega_1 = " + (std::isfinite(omega) ? fmt(omega, 6) + " Hz" : "n/a"))
+     << xml_escape(F.svg_title + " at z = " + fmt(tick_value(g.z, iz), 6) + " m" +
+                   (g.nr() > 1 ? ", rot_z = " + fmt(g.rotations_z[ir], 6) + " rad" : "") + ", " +
+                   F.global_name + " = " +
+                   (std::isfinite(omega) ? fmt(omega, 6) + unit_suffix(F) : "n/a"))
      << "</text>\n";
 }
 
 /// One cell (a pose) of the map, at (px, py), with its tooltip; singular cells hatched.
-void svg_map_cell(std::ostream& os, const SweepPoint& p, double px, double py, double cell,
-                  double lo, double hi) {
+void svg_map_cell(std::ostream& os, const SweepMapField& F, const SweepPoint& p, double px,
+                  double py, double cell, double lo, double hi) {
   std::string fill = "#bdbdbd";  // unreachable
-  if (p.skipped || (p.reachable && !p.ok()))
+  if (p.skipped || (p.reachable && !shown(F, p)))
     fill = "#ffffff";
   else if (p.valid())
-    fill = ramp(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
+    fill = ramp(hi > lo ? (F.value(p) - lo) / (hi - lo) : 0.5);
+  const bool flagged = shown(F, p) && F.flagged(p);
   os << "<rect x=\"" << fmt(px, 8) << "\" y=\"" << fmt(py, 8) << "\" width=\"" << fmt(cell, 8)
      << "\" height=\"" << fmt(cell, 8) << "\" fill=\"" << fill << "\"";
-  if (p.valid() && p.singular)
+  if (flagged)
     os << " stroke=\"black\" stroke-width=\"2\"";
   else
     os << " stroke=\"#ffffff\" stroke-width=\"0.5\"";
   os << "><title>"
      << xml_escape("x = " + fmt(p.pose.position.x(), 6) + " m, y = " + fmt(p.pose.position.y(), 6) +
                    " m: " +
-                   (p.valid() ? "f1 = " + fmt(p.f1(), 6) + " Hz" + (p.singular ? " (singular)" : "")
+                   (shown(F, p) ? F.name + " = " + fmt(F.value(p), 6) + unit_suffix(F) +
+                                      (flagged ? " (singular)" : "")
                     : p.skipped   ? std::string("skipped")
-                    : p.reachable ? "failed: " + p.message
+                    : p.reachable ? "failed: " + (p.ok() ? "not computed" : p.message)
                                   : "unreachable: " + p.reason))
      << "</title></rect>\n";
-  if (p.valid() && p.singular)
+  if (flagged)
     os << "<path d=\"M" << fmt(px, 8) << ',' << fmt(py, 8) << " h" << fmt(cell, 8) << " v"
        << fmt(cell, 8) << " h" << fmt(-cell, 8) << " z\" fill=\"url(#hatch)\"/>\n";
 }
@@ -285,7 +371,8 @@ void svg_map_axes(std::ostream& os, const SweepGrid& g, const SvgMapLayout& l) {
 }
 
 /// The colour bar, min at the bottom, with the range's values (n/a when nothing is valid).
-void svg_colour_bar(std::ostream& os, const SvgMapLayout& l, bool any, double lo, double hi) {
+void svg_colour_bar(std::ostream& os, const SweepMapField& F, const SvgMapLayout& l, bool any,
+                    double lo, double hi) {
   const double left = l.left, top = l.top, plot_w = l.plot_w, plot_h = l.plot_h;
   const double bar_gap = l.bar_gap, bar_w = l.bar_w;
   const double bx = left + plot_w + bar_gap;
@@ -297,30 +384,34 @@ void svg_colour_bar(std::ostream& os, const SvgMapLayout& l, bool any, double lo
        << "\"/>\n";
   }
   os << "<text x=\"" << fmt(bx + bar_w + 4, 8) << "\" y=\"" << fmt(top + 10, 8) << "\">"
-     << (any ? fmt(hi, 5) + " Hz" : std::string("n/a")) << "</text>\n";
+     << (any ? fmt(hi, 5) + unit_suffix(F) : std::string("n/a")) << "</text>\n";
   os << "<text x=\"" << fmt(bx + bar_w + 4, 8) << "\" y=\"" << fmt(top + plot_h, 8) << "\">"
-     << (any ? fmt(lo, 5) + " Hz" : std::string("n/a")) << "</text>\n";
+     << (any ? fmt(lo, 5) + unit_suffix(F) : std::string("n/a")) << "</text>\n";
 }
 
 }  // namespace
 
 std::string sweep_svg(const SweepResult& result, int iz, int ir) {
+  return sweep_svg(result, sweep_f1_field(result), iz, ir);
+}
+
+std::string sweep_svg(const SweepResult& result, const SweepMapField& F, int iz, int ir) {
   const SweepGrid& g = result.grid;
   check_slice(result, iz, ir, "sweep_svg");
   const int nx = g.nx(), ny = g.ny();
   const SvgMapLayout l = svg_map_layout(nx, ny);
   double lo, hi;
-  const bool any = slice_range(result, iz, ir, lo, hi);
+  const bool any = slice_range(result, F, iz, ir, lo, hi);
 
   std::ostringstream os;
-  svg_map_header(os, result, iz, ir, l);
+  svg_map_header(os, result, F, iz, ir, l);
   // Cells: y grows upwards.
   for (int iy = 0; iy < ny; ++iy)
     for (int ix = 0; ix < nx; ++ix)
-      svg_map_cell(os, result.points[g.index(ix, iy, iz, ir)], l.left + ix * l.cell,
+      svg_map_cell(os, F, result.points[g.index(ix, iy, iz, ir)], l.left + ix * l.cell,
                    l.top + (ny - 1 - iy) * l.cell, l.cell, lo, hi);
   svg_map_axes(os, g, l);
-  svg_colour_bar(os, l, any, lo, hi);
+  svg_colour_bar(os, F, l, any, lo, hi);
   os << "</svg>\n";
   return os.str();
 }
@@ -347,9 +438,15 @@ std::vector<std::string> write_slices(const std::string& dir, const std::string&
 
 std::vector<std::string> write_sweep_svgs(const std::string& dir, const std::string& stem,
                                           const SweepResult& result) {
-  return write_slices(dir, stem, result, ".svg", [&](const std::string& path, int iz, int ir) {
-    write_file_atomic(path, sweep_svg(result, iz, ir));
-  });
+  return write_sweep_svgs(dir, stem, result, sweep_f1_field(result));
+}
+
+std::vector<std::string> write_sweep_svgs(const std::string& dir, const std::string& stem,
+                                          const SweepResult& result, const SweepMapField& F) {
+  return write_slices(dir, map_stem(stem, F), result, ".svg",
+                      [&](const std::string& path, int iz, int ir) {
+                        write_file_atomic(path, sweep_svg(result, F, iz, ir));
+                      });
 }
 
 namespace {
@@ -362,29 +459,34 @@ int tick_step(int label_extent, int cell, int n) {
   return std::max(1, std::min(s, std::max(1, n)));
 }
 
-std::string png_title(const SweepResult& result, int iz, int ir) {
+std::string png_title(const SweepResult& result, const SweepMapField& F, int iz, int ir) {
   const SweepGrid& g = result.grid;
-  return "f1 [Hz], z = " + fmt(tick_value(g.z, iz), 6) + " m" +
+  return F.png_title + ", z = " + fmt(tick_value(g.z, iz), 6) + " m" +
          (g.nr() > 1 ? ", rot_z = " + fmt(g.rotations_z[ir], 6) + " rad" : "");
 }
 
-std::string png_omega(const SweepResult& result) {
-  const double omega = global_index_f1(result);
-  return "Omega_1 = " + (std::isfinite(omega) ? fmt(omega, 6) + " Hz" : std::string("n/a")) +
+std::string png_omega(const SweepMapField& F) {
+  const double omega = F.global_value;
+  return F.global_name + " = " +
+         (std::isfinite(omega) ? fmt(omega, 6) + unit_suffix(F) : std::string("n/a")) +
          " (all slices)";
 }
 
-void png_bar_labels(const SweepResult& result, int iz, int ir, std::string& top,
-                    std::string& bottom) {
+void png_bar_labels(const SweepResult& result, const SweepMapField& F, int iz, int ir,
+                    std::string& top, std::string& bottom) {
   double lo, hi;
-  const bool any = slice_range(result, iz, ir, lo, hi);
-  top = any ? fmt(hi, 5) + " Hz" : "n/a";
-  bottom = any ? fmt(lo, 5) + " Hz" : "n/a";
+  const bool any = slice_range(result, F, iz, ir, lo, hi);
+  top = any ? fmt(hi, 5) + unit_suffix(F) : "n/a";
+  bottom = any ? fmt(lo, 5) + unit_suffix(F) : "n/a";
 }
 
 }  // namespace
 
 SweepPngLayout sweep_png_layout(const SweepResult& result, int iz, int ir) {
+  return sweep_png_layout(result, sweep_f1_field(result), iz, ir);
+}
+
+SweepPngLayout sweep_png_layout(const SweepResult& result, const SweepMapField& F, int iz, int ir) {
   check_slice(result, iz, ir, "sweep_png");
   const SweepGrid& g = result.grid;
   constexpr int S = sweep_png_text_scale;
@@ -402,11 +504,11 @@ SweepPngLayout sweep_png_layout(const SweepResult& result, int iz, int ir) {
   L.bar_x = L.left + L.plot_w + 24;
   L.bar_w = 20;
   std::string top, bottom;
-  png_bar_labels(result, iz, ir, top, bottom);
+  png_bar_labels(result, F, iz, ir, top, bottom);
   const int bar_lab = std::max(Canvas::text_width(top, S), Canvas::text_width(bottom, S));
   L.width = std::max({L.bar_x + L.bar_w + 6 + bar_lab + 10,
-                      10 + Canvas::text_width(png_title(result, iz, ir), S) + 10,
-                      10 + Canvas::text_width(png_omega(result), S) + 10});
+                      10 + Canvas::text_width(png_title(result, F, iz, ir), S) + 10,
+                      10 + Canvas::text_width(png_omega(F), S) + 10});
   L.height = L.top + L.plot_h + 6 + th + 8 + th + 10;  // ticks, "x [m]"
   return L;
 }
@@ -414,15 +516,15 @@ SweepPngLayout sweep_png_layout(const SweepResult& result, int iz, int ir) {
 namespace {
 
 /// One cell (a pose) of the map at (x, y), px; singular cells hatched and outlined.
-void png_map_cell(Canvas& c, const SweepPoint& p, int x, int y, const SweepPngLayout& L, double lo,
-                  double hi) {
+void png_map_cell(Canvas& c, const SweepMapField& F, const SweepPoint& p, int x, int y,
+                  const SweepPngLayout& L, double lo, double hi) {
   Rgb fill = sweep_unreachable_colour;
-  if (p.skipped || (p.reachable && !p.ok()))
+  if (p.skipped || (p.reachable && !shown(F, p)))
     fill = sweep_missing_colour;
   else if (p.valid())
-    fill = sweep_colour(hi > lo ? (p.f1() - lo) / (hi - lo) : 0.5);
+    fill = sweep_colour(hi > lo ? (F.value(p) - lo) / (hi - lo) : 0.5);
   c.fill_rect(x, y, L.cell, L.cell, fill);
-  if (p.valid() && p.singular) {
+  if (shown(F, p) && F.flagged(p)) {
     for (int d = 6; d < 2 * L.cell; d += 6)  // hatching "/" every 6 px, inside the cell
       for (int k = 0; k < L.cell; ++k) {
         const int j = d - k;
@@ -458,7 +560,8 @@ void png_map_axes(Canvas& c, const SweepGrid& g, const SweepPngLayout& L) {
 }
 
 /// The colour bar, max at the top, with its labels.
-void png_colour_bar(Canvas& c, const SweepResult& result, int iz, int ir, const SweepPngLayout& L) {
+void png_colour_bar(Canvas& c, const SweepResult& result, const SweepMapField& F, int iz, int ir,
+                    const SweepPngLayout& L) {
   constexpr int S = sweep_png_text_scale;
   const int th = Canvas::text_height(S);
   const int bottom = L.top + L.plot_h;
@@ -466,7 +569,7 @@ void png_colour_bar(Canvas& c, const SweepResult& result, int iz, int ir, const 
     c.fill_rect(L.bar_x, L.top + j, L.bar_w, 1, sweep_colour(1.0 - (j + 0.5) / L.plot_h));
   c.outline_rect(L.bar_x - 1, L.top - 1, L.bar_w + 2, L.plot_h + 2, kBlack);
   std::string top_label, bottom_label;
-  png_bar_labels(result, iz, ir, top_label, bottom_label);
+  png_bar_labels(result, F, iz, ir, top_label, bottom_label);
   c.text(L.bar_x + L.bar_w + 6, L.top, top_label, kBlack, S);
   c.text(L.bar_x + L.bar_w + 6, bottom - th, bottom_label, kBlack, S);
 }
@@ -474,32 +577,42 @@ void png_colour_bar(Canvas& c, const SweepResult& result, int iz, int ir, const 
 }  // namespace
 
 Canvas sweep_png(const SweepResult& result, int iz, int ir) {
-  const SweepPngLayout L = sweep_png_layout(result, iz, ir);
+  return sweep_png(result, sweep_f1_field(result), iz, ir);
+}
+
+Canvas sweep_png(const SweepResult& result, const SweepMapField& F, int iz, int ir) {
+  const SweepPngLayout L = sweep_png_layout(result, F, iz, ir);
   const SweepGrid& g = result.grid;
   constexpr int S = sweep_png_text_scale;
   const int th = Canvas::text_height(S);
   Canvas c(L.width, L.height);
   double lo, hi;
-  slice_range(result, iz, ir, lo, hi);
+  slice_range(result, F, iz, ir, lo, hi);
 
-  c.text(10, 10, png_title(result, iz, ir), kBlack, S);
-  c.text(10, 10 + th + 6, png_omega(result), kBlack, S);
+  c.text(10, 10, png_title(result, F, iz, ir), kBlack, S);
+  c.text(10, 10 + th + 6, png_omega(F), kBlack, S);
   // Cells, y upwards.
   for (int iy = 0; iy < g.ny(); ++iy)
     for (int ix = 0; ix < g.nx(); ++ix)
-      png_map_cell(c, result.points[g.index(ix, iy, iz, ir)], L.cell_x(ix), L.cell_y(iy), L, lo,
+      png_map_cell(c, F, result.points[g.index(ix, iy, iz, ir)], L.cell_x(ix), L.cell_y(iy), L, lo,
                    hi);
   c.outline_rect(L.left - 1, L.top - 1, L.plot_w + 2, L.plot_h + 2, kBlack);
   png_map_axes(c, g, L);
-  png_colour_bar(c, result, iz, ir, L);
+  png_colour_bar(c, result, F, iz, ir, L);
   return c;
 }
 
 std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::string& stem,
                                           const SweepResult& result) {
-  return write_slices(dir, stem, result, ".png", [&](const std::string& path, int iz, int ir) {
-    write_png(path, sweep_png(result, iz, ir));
-  });
+  return write_sweep_pngs(dir, stem, result, sweep_f1_field(result));
+}
+
+std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::string& stem,
+                                          const SweepResult& result, const SweepMapField& F) {
+  return write_slices(dir, map_stem(stem, F), result, ".png",
+                      [&](const std::string& path, int iz, int ir) {
+                        write_png(path, sweep_png(result, F, iz, ir));
+                      });
 }
 
 std::vector<std::string> write_sweep(const std::string& dir, const std::string& name,
@@ -510,12 +623,18 @@ std::vector<std::string> write_sweep(const std::string& dir, const std::string& 
   std::vector<std::string> paths{dir + "/" + stem + ".csv", dir + "/" + stem + ".json"};
   write_sweep_csv(paths[0], result);
   write_sweep_json(paths[1], family, result);
-  remove_series(dir, stem + "_z", ".svg");  // the maps of an earlier run (another grid)
-  remove_series(dir, stem + "_z", ".png");
+  std::vector<SweepMapField> fields{sweep_f1_field(result)};
+  if (result.kinematic_reference.ok()) fields.push_back(sweep_dexterity_field(result));
+  for (const SweepMapField& F : {sweep_f1_field(result), sweep_dexterity_field(result)}) {
+    remove_series(dir, map_stem(stem, F) + "_z", ".svg");  // the maps of an earlier run
+    remove_series(dir, map_stem(stem, F) + "_z", ".png");
+  }
   if (images != SweepImages::png)
-    for (const std::string& p : write_sweep_svgs(dir, stem, result)) paths.push_back(p);
+    for (const SweepMapField& F : fields)
+      for (const std::string& p : write_sweep_svgs(dir, stem, result, F)) paths.push_back(p);
   if (images != SweepImages::svg)
-    for (const std::string& p : write_sweep_pngs(dir, stem, result)) paths.push_back(p);
+    for (const SweepMapField& F : fields)
+      for (const std::string& p : write_sweep_pngs(dir, stem, result, F)) paths.push_back(p);
   return paths;
 }
 

@@ -7,6 +7,7 @@
 /// the writers (io/output/).
 #include <optional>
 #include <pkmfe/elements/types.hpp>
+#include <pkmfe/models/kinematic_indices.hpp>
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/solver/transient.hpp>
@@ -153,6 +154,8 @@ struct SolveReport {
   std::optional<CartesianReport> cartesian;
   std::optional<TransientReport> transient;
   std::optional<TrajectoryReport> trajectory;  ///< `pkmfe simulate` of a family's trajectory
+  /// A family file: the kinematic indices at its pose (models/kinematic_indices.hpp).
+  std::optional<KinematicIndices> kinematics;
   /// The file has analysis.transient but this run did not do it (`pkmfe solve`).
   bool transient_skipped = false;
   std::vector<std::pair<std::string, double>> timings_s;  ///< in order of execution

@@ -98,6 +98,8 @@ SolveReport report_of(const ModelFile& file) {
   rep.warnings = file.warnings;
   for (const auto& n : file.model.nodes()) rep.node_names.push_back(n.name);
   for (const auto& b : file.model.bodies()) rep.body_names.push_back(b.name);
+  if (file.family && file.family->family)
+    rep.kinematics = pose_kinematics(*file.family->family, file.family->pose, file.model);
   return rep;
 }
 

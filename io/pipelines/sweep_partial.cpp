@@ -15,6 +15,7 @@
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/output/output.hpp>
 #include <pkmfe/io/pipelines/sweep_partial.hpp>
+#include <pkmfe/studies/sweep_kinematics.hpp>
 #include <set>
 #include <sstream>
 
@@ -23,9 +24,15 @@ namespace pkmfe {
 namespace {
 
 constexpr const char* kMagic =
-    "# pkmfe sweep partial file 2: one row per computed pose, appended while the sweep runs; "
+    "# pkmfe sweep partial file 3: one row per computed pose, appended while the sweep runs; "
     "the last field of a row is the CRC-32 of the row before it";
 constexpr const char* kMagicV1 = "# pkmfe sweep partial file 1:";
+constexpr const char* kMagicV2 = "# pkmfe sweep partial file 2:";
+/// Fields of a row besides the frequencies: index, x, y, z, rot_z, reachable, ok, singular;
+/// kmin, the kinematic measures, direct_singular, inverse_singular, reason, message, crc32.
+int row_fields(int modes) {
+  return 8 + modes + 1 + static_cast<int>(kinematic_measure_fields().size()) + 2 + 3;
+}
 
 /// CRC-32 (IEEE 802.3, the polynomial of zlib and PNG) of `s`.
 std::uint32_t crc32_of(const std::string& s) {
@@ -56,7 +63,9 @@ std::string num(double v) { return std::isfinite(v) ? format_exact(v) : std::str
 std::string column_header(int modes) {
   std::string h = "index,x,y,z,rot_z,reachable,ok,singular";
   for (int k = 1; k <= modes; ++k) h += ",f" + std::to_string(k);
-  return h + ",kmin,reason,message,crc32";
+  h += ",kmin";
+  for (const KinematicMeasureField& f : kinematic_measure_fields()) h += std::string(",") + f.name;
+  return h + ",direct_singular,inverse_singular,reason,message,crc32";
 }
 
 double now_s() {
@@ -149,7 +158,12 @@ std::string sweep_partial_row(const SweepPoint& p, int modes) {
                     (p.ok() ? '1' : '0') + ',' + (p.singular ? '1' : '0');
   for (int k = 0; k < modes; ++k)
     row += ',' + (k < p.frequencies_hz.size() ? num(p.frequencies_hz(k)) : std::string());
-  row += ',' + num(p.kmin) + ',' + csv_quote(p.reason) + ',' + csv_quote(p.message);
+  row += ',' + num(p.kmin);
+  for (const KinematicMeasureField& f : kinematic_measure_fields())
+    row += ',' + num(p.kinematics.*f.value);
+  row += std::string(",") + (p.kinematics.direct_singular ? '1' : '0') + ',' +
+         (p.kinematics.inverse_singular ? '1' : '0');
+  row += ',' + csv_quote(p.reason) + ',' + csv_quote(p.message);
   return row + ',' + hex8(crc32_of(row)) + '\n';
 }
 
@@ -192,6 +206,10 @@ void read_partial_header(PartialLines& lines, SweepPartialHeader& h, std::string
       throw InputError(path +
                        ":1: a partial file of an older pkmfe (format 1, without row checksums): "
                        "cannot resume it; delete the file to start again");
+    if (line.rfind(kMagicV2, 0) == 0)
+      throw InputError(path +
+                       ":1: a partial file of an older pkmfe (format 2, without the kinematic "
+                       "indices): cannot resume it; delete the file to start again");
     throw InputError(path + ":1: not a pkmfe sweep partial file (bad first line)");
   }
   std::map<std::string, std::string> keys;
@@ -255,7 +273,7 @@ bool partial_flag(const std::string& where, const std::string& s, const char* wh
   return s == "1";
 }
 
-/// The point of a row's fields (8 + modes + 4 of them, the checksum checked), its pose from
+/// The point of a row's fields (row_fields(modes) of them, the checksum checked), its pose from
 /// the grid; throws InputError for an index outside the grid, a pose not the grid's, or a row
 /// that contradicts itself (frequencies at an unreachable or failed pose, none at a computed
 /// one).
@@ -287,9 +305,18 @@ SweepPoint partial_point(const std::string& where, const std::vector<std::string
   p.frequencies_hz.resize(nf);
   for (int k = 0; k < nf; ++k) p.frequencies_hz(k) = partial_number(where, f[8 + k], "f", false);
   p.kmin = partial_number(where, f[8 + modes], "kmin", true);
-  p.reason = f[9 + modes];
-  p.message = f[10 + modes];
-  if (!p.reachable && (nf > 0 || !p.ok() || p.singular || !std::isnan(p.kmin)))
+  int c = 9 + modes;
+  bool any_kinematics = false;
+  for (const KinematicMeasureField& k : kinematic_measure_fields()) {
+    p.kinematics.*k.value = partial_number(where, f[c++], k.name, true);
+    any_kinematics = any_kinematics || !std::isnan(p.kinematics.*k.value);
+  }
+  p.kinematics.direct_singular = partial_flag(where, f[c++], "direct_singular");
+  p.kinematics.inverse_singular = partial_flag(where, f[c++], "inverse_singular");
+  p.reason = f[c++];
+  p.message = f[c];
+  if (!p.reachable && (nf > 0 || !p.ok() || p.singular || !std::isnan(p.kmin) || any_kinematics ||
+                       p.kinematics.singular()))
     throw InputError(where + "an unreachable pose with results");
   if (p.reachable && !p.ok() && nf > 0) throw InputError(where + "a failed pose with frequencies");
   if (p.reachable && p.ok() && nf == 0) throw InputError(where + "a computed pose without f1");
@@ -366,7 +393,7 @@ SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid, 
   read_partial_header(lines, out.header, line);
 
   const int nmodes = out.header.modes;
-  const int ncols = 8 + nmodes + 4;
+  const int ncols = row_fields(nmodes);
   std::set<int> seen;
   std::vector<std::string> f;
   while (lines.next(line)) {

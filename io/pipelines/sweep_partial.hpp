@@ -9,7 +9,7 @@
 ///
 /// Format (text, '\n' line ends):
 ///
-///     # pkmfe sweep partial file 2: one row per computed pose, ...; the last field of a row
+///     # pkmfe sweep partial file 3: one row per computed pose, ...; the last field of a row
 ///       is the CRC-32 of the row before it   (one line)
 ///     # pkmfe_version: 0.9.0
 ///     # input: examples/schonflies_sweep.yaml
@@ -20,12 +20,16 @@
 ///     # formulation: exact
 ///     # mass: consistent
 ///     # beam: euler-bernoulli
-///     index,x,y,z,rot_z,reachable,ok,singular,f1,...,fK,kmin,reason,message,crc32
+///     index,x,y,z,rot_z,reachable,ok,singular,f1,...,fK,kmin,manipulability,
+///       condition_number,inverse_condition,dexterity,displacement_sensitivity,
+///       rotation_sensitivity,direct_distance,inverse_distance,direct_singular,
+///       inverse_singular,reason,message,crc32   (one line)
 ///     ...
 ///
 /// Rows hold the points as computed (before the post-pass singularity flags: see
 /// finish_sweep()); numbers with 17 significant digits (exact round trip), empty when missing
-/// (kmin NaN, fewer than K frequencies), reason and message double-quoted, then the CRC-32
+/// (kmin NaN, fewer than K frequencies, kinematic measures not computed or infinite; see
+/// studies/sweep_kinematics.hpp), reason and message double-quoted, then the CRC-32
 /// (8 hex digits) of the row's text before its last comma.
 #include <cstdint>
 #include <pkmfe/studies/sweep.hpp>
@@ -81,9 +85,9 @@ std::uint64_t sweep_partial_size_limit(const SweepGrid& grid, int modes);
 /// Reads a partial file; the points get their poses from `grid` (the grid the caller will
 /// resume; check the header first). Refused with InputError: a path that is not a regular file
 /// (a symbolic link, a device such as /dev/zero, a FIFO, a directory), a file larger than
-/// sweep_partial_size_limit(grid, modes), a file of format 1 (no checksums), a bad or missing
-/// header key ("PATH:LINE: ..."). A bad complete row is never fatal: it is skipped and counted
-/// (SweepPartial::bad_rows), so its pose is computed again.
+/// sweep_partial_size_limit(grid, modes), a file of format 1 (no checksums) or 2 (no kinematic
+/// indices), a bad or missing header key ("PATH:LINE: ..."). A bad complete row is never fatal: it
+/// is skipped and counted (SweepPartial::bad_rows), so its pose is computed again.
 SweepPartial read_sweep_partial(const std::string& path, const SweepGrid& grid, int modes = 16);
 
 /// Appends computed poses to a partial file.

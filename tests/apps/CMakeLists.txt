@@ -247,6 +247,13 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/tripod_3rps.yaml
                    ${PKMFE_CLI_OUT}/csv_tripod)
   set_tests_properties(cli.results_csv PROPERTIES LABELS cli)
+  # Kinematic indices in results.json and in the sweep's CSV, JSON and maps (docs/indices.md).
+  add_test(NAME cli.kinematics
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_kinematics.py
+                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/schonflies_home.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/stewart_sweep_small.yaml
+                   ${PKMFE_CLI_OUT}/kinematics)
+  set_tests_properties(cli.kinematics PROPERTIES LABELS cli)
   # Interrupted (--max-poses, SIGINT, SIGTERM, SIGKILL) and resumed sweeps equal one run.
   add_test(NAME cli.sweep_resume
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_resume.py

@@ -128,7 +128,10 @@ TEST_F(SweepOutputTest, CsvRoundTripOfComputedIndices) {
   std::ifstream in(paths[0]);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "index,x,y,z,rot_z,reachable,singular,f1,f2,kmin,reason");
+  EXPECT_EQ(header,
+            "index,x,y,z,rot_z,reachable,singular,f1,f2,kmin,manipulability,condition_number,"
+            "inverse_condition,dexterity,displacement_sensitivity,rotation_sensitivity,"
+            "direct_distance,inverse_distance,direct_singular,inverse_singular,reason");
   const std::string csv = sweep_csv(r);
   EXPECT_NE(csv.find("\"leg 2: \"\"out of reach\"\", beyond the arm\""), std::string::npos);
 

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/pipelines/sweep_partial.hpp>
+#include <pkmfe/studies/sweep_kinematics.hpp>
 #include <sstream>
 #include <thread>
 
@@ -52,6 +53,15 @@ SweepPoint point(int index) {
   p.status = Status::ok;
   p.frequencies_hz = Eigen::Vector3d(10.0 / 3.0 + index, M_PI * 7 + index, 1e-300 + index);
   p.kmin = 123456.789e3 / 7.0;
+  p.kinematics.manipulability = 1.0 / 3.0 + index;
+  p.kinematics.condition_number = 7.0 / 3.0;
+  p.kinematics.inverse_condition = 3.0 / 7.0;
+  p.kinematics.dexterity = M_PI / 4;
+  p.kinematics.displacement_sensitivity = 1e-300;
+  p.kinematics.rotation_sensitivity = std::nan("");  // a task without rotation
+  p.kinematics.direct_distance = 0.01;
+  p.kinematics.inverse_distance = 0.9;
+  p.kinematics.direct_singular = true;
   return p;
 }
 
@@ -62,6 +72,7 @@ std::vector<SweepPoint> points() {
   v[1].reason = "leg 2: \"out of reach\", by 0.1 m";
   v[1].frequencies_hz.resize(0);
   v[1].kmin = std::nan("");
+  v[1].kinematics = KinematicMeasures();
   v[2].singular = true;
   v[2].frequencies_hz = VecX::Zero(1);
   v[2].kmin = 0.0;
@@ -91,6 +102,14 @@ void expect_equal(const SweepPoint& a, const SweepPoint& b) {
     EXPECT_TRUE(std::isnan(b.kmin));
   else
     EXPECT_EQ(a.kmin, b.kmin);
+  for (const KinematicMeasureField& f : kinematic_measure_fields()) {
+    if (std::isnan(a.kinematics.*f.value))
+      EXPECT_TRUE(std::isnan(b.kinematics.*f.value)) << f.name;
+    else
+      EXPECT_EQ(a.kinematics.*f.value, b.kinematics.*f.value) << f.name;  // bit for bit
+  }
+  EXPECT_EQ(a.kinematics.direct_singular, b.kinematics.direct_singular);
+  EXPECT_EQ(a.kinematics.inverse_singular, b.kinematics.inverse_singular);
   EXPECT_EQ(a.reason, b.reason);
 }
 
@@ -175,6 +194,8 @@ TEST_F(SweepPartialTest, ForeignFilesAreInputErrorsWithTheLine) {
   const std::string good = read_all();
   expect_error("index,x,y\n", ":1: not a pkmfe sweep partial file");
   expect_error("# pkmfe sweep partial file 1: one row per computed pose\n", "format 1");
+  expect_error("# pkmfe sweep partial file 2: one row per computed pose\n",
+               "format 2, without the kinematic indices");
   std::string no_modes = good;
   no_modes.erase(no_modes.find("# modes: 3\n"), 11);
   expect_error(no_modes, "header key 'modes' missing");
