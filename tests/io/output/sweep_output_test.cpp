@@ -281,3 +281,58 @@ TEST(SweepPng, TickLabelsDoNotShowRoundOffNextToZero) {
 
 }  // namespace
 }  // namespace pkmfe
+
+namespace pkmfe {
+namespace {
+
+/// synthetic() with kinematic indices: 1/kappa = 0.1 (1 + index), point 5 direct-singular.
+SweepResult with_kinematics() {
+  SweepResult r = synthetic();
+  r.kinematic_reference.status = Status::ok;
+  r.kinematic_reference.length = 0.1;
+  for (SweepPoint& p : r.points) {
+    if (!p.reachable || p.skipped) continue;
+    p.kinematics.inverse_condition = 0.05 * (1 + p.index);
+    p.kinematics.condition_number = 1.0 / p.kinematics.inverse_condition;
+    p.kinematics.dexterity = 0.5;
+  }
+  r.points[5].kinematics.direct_singular = true;
+  return r;
+}
+
+TEST_F(SweepOutputTest, DexterityMapsShowOneOverKappaAndTheGdi) {
+  const SweepResult r = with_kinematics();
+  const SweepMapField F = sweep_dexterity_field(r);
+  double sum = 0.0;
+  int n = 0;
+  for (const SweepPoint& p : r.points)
+    if (p.valid()) sum += p.kinematics.inverse_condition, ++n;
+  EXPECT_NEAR(F.global_value, sum / n, 1e-15);  // GDI: equal cells, the plain mean
+  const std::string svg = sweep_svg(r, F, 0);
+  std::string why;
+  EXPECT_TRUE(well_formed(svg, why)) << why;
+  EXPECT_EQ(count_of(svg, "<rect"), r.grid.nx() * r.grid.ny() + sweep_svg_colour_bar_cells);
+  EXPECT_NE(svg.find("1/kappa (-) at z = -0.7 m, GDI = "), std::string::npos);
+  EXPECT_EQ(svg.find("Hz"), std::string::npos);
+  EXPECT_NE(svg.find("1/kappa = 0.3 (singular)"), std::string::npos);  // point 5, hatched
+  EXPECT_NE(svg.find("url(#hatch)"), std::string::npos);
+  // Written next to the f1 maps only when the sweep has kinematic indices.
+  const auto with =
+      write_sweep((dir_ / "with").string(), "s", *make_family("stewart_6ups"), r, SweepImages::svg);
+  const auto without = write_sweep((dir_ / "without").string(), "s", *make_family("stewart_6ups"),
+                                   synthetic(), SweepImages::svg);
+  EXPECT_EQ(with.size(), without.size() + static_cast<std::size_t>(r.grid.nz()));
+  EXPECT_TRUE(fs::exists(dir_ / "with" / "s_dexterity_z1.svg"));
+  EXPECT_FALSE(fs::exists(dir_ / "without" / "s_dexterity_z1.svg"));
+  const nlohmann::json j = nlohmann::json::parse(sweep_json(*make_family("stewart_6ups"), r));
+  EXPECT_NEAR(j["kinematics"]["gdi"].get<double>(), F.global_value, 1e-15);
+  EXPECT_EQ(j["kinematics"]["direct_singular"], 1);
+  EXPECT_EQ(j["kinematics"]["indices"]["condition_number"]["worst"].get<double>(),
+            1.0 / 0.05);  // the largest kappa, point 0
+  EXPECT_FALSE(nlohmann::json::parse(
+                   sweep_json(*make_family("stewart_6ups"), synthetic()))["kinematics"]["available"]
+                   .get<bool>());
+}
+
+}  // namespace
+}  // namespace pkmfe
