@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/delta.hpp>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/schonflies_4leg.hpp>
 #include <pkmfe/models/stewart_6ups.hpp>
@@ -199,12 +200,15 @@ std::vector<int> Family::actuated_joints(const Model& model) const {
 
 // ---- registry -------------------------------------------------------------------------------
 
-std::vector<std::string> family_names() { return {"stewart_6ups", "schonflies_4leg"}; }
+std::vector<std::string> family_names() { return {"stewart_6ups", "schonflies_4leg", "delta"}; }
 
 std::unique_ptr<Family> make_family(const std::string& n) {
   if (n == "stewart_6ups") return std::make_unique<Stewart6Ups>();
   if (n == "schonflies_4leg") return std::make_unique<Schonflies4Leg>();
-  throw InputError("unknown family " + quoted(n) + " (known: stewart_6ups, schonflies_4leg)");
+  if (n == "delta") return std::make_unique<Delta>();
+  std::string known;
+  for (const std::string& k : family_names()) known += (known.empty() ? "" : ", ") + k;
+  throw InputError("unknown family " + quoted(n) + " (known: " + known + ")");
 }
 
 }  // namespace pkmfe

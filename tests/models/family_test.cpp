@@ -99,10 +99,14 @@ TEST(Family, DisplacedFollowsTheTaskBasis) {
     const auto f = make_family(n);
     const Pose h = f->home_pose();
     VecX dx = VecX::Zero(f->dof());
-    dx(f->dof() - 1) = 0.01;  // wz is the last task coordinate of both families
+    dx(f->dof() - 1) = 0.01;  // wz is the last task coordinate of the rotating families
     const Pose d = f->displaced(h, dx);
-    EXPECT_NEAR(d.rotation_z() - h.rotation_z(), 0.01, 1e-14);
-    EXPECT_LT((d.position - h.position).norm(), 1e-15);
+    if (f->task_basis()(5, f->dof() - 1) == 1.0) {
+      EXPECT_NEAR(d.rotation_z() - h.rotation_z(), 0.01, 1e-14);
+      EXPECT_LT((d.position - h.position).norm(), 1e-15);
+    } else {  // a translational family: the last task coordinate is vz
+      EXPECT_NEAR(d.position.z() - h.position.z(), 0.01, 1e-14);
+    }
     // The generic finite-difference Jacobian agrees with the family's analytic one.
     EXPECT_LT(rel_diff(f->inverse_jacobian(h), f->inverse_jacobian_fd(h)), 1e-7) << n;
   }
