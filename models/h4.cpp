@@ -1,0 +1,349 @@
+#include <cmath>
+#include <limits>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/h4.hpp>
+
+namespace pkmfe {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Ch.20 sec 3.2.1: A_i at q = 0 (cm) and the sign vectors of eq 13 (reproducing eq 26).
+constexpr double kGuides[4][2] = {{-48, -48}, {-48, 48}, {6, 48}, {48, -6}};
+constexpr double kE1[4] = {-1, -1, 1, 1};
+constexpr double kE2[4] = {-1, 1, 1, -1};
+
+std::string chain(int i) { return "chain" + std::to_string(i + 1); }
+
+/// Inertia of a thin rod of mass m and length L along unit d, about its centre.
+Mat3 rod_inertia(double m, double L, const Vec3& d) {
+  return m * L * L / 12.0 * (Mat3::Identity() - d * d.transpose());
+}
+
+using Params = std::vector<FamilyParameter>;
+
+/// Ch.20 eq 25 (cm read as 0.01 m) and the pose limits.
+Params geometry_parameters() {
+  const double Qz = 0.42;
+  return {
+      FamilyParameter::make("h", 0.06, "m", 0.0, 10.0,
+                            "offset of each lateral bar's revolute from the centre B along the "
+                            "central bar (Ch.20 eq 25: h = 6 cm)"),
+      FamilyParameter::make("d", 0.06, "m", 0.0, 10.0,
+                            "offset of each ball-joint centre B_i from its lateral bar's revolute "
+                            "(Ch.20 eq 25: d = 6 cm)"),
+      FamilyParameter::make("Qz", Qz, "m", 0.0, 10.0,
+                            "depth of B below the base at the home pose (Ch.20 eq 25: 42 cm)"),
+      FamilyParameter::make("rod_length_12", std::sqrt(3.0) * Qz, "m", 0.0, 10.0,
+                            "rods of chains 1 and 2 (Ch.20 eq 25: M1 = M2 = sqrt(3) Qz)"),
+      FamilyParameter::make("rod_length_34", std::sqrt(2.0) * Qz, "m", 0.0, 10.0,
+                            "rods of chains 3 and 4 (Ch.20 eq 25: M3 = M4 = sqrt(2) Qz)"),
+      FamilyParameter::make("rod_width", 0.08, "m", 0.0, 10.0,
+                            "distance of the two rods of a parallelogram (horizontal, normal to "
+                            "the chain's home direction; not given in Ch.20)"),
+      FamilyParameter::make("stroke_min", -0.30, "m", -10.0, 10.0,
+                            "lowest carriage position q (0: the guide origin P_i)", false),
+      FamilyParameter::make("stroke_max", 0.30, "m", -10.0, 10.0, "highest carriage position q",
+                            false),
+      FamilyParameter::make("rod_margin", 10.0 * kDeg, "rad", 0.0, kPi / 2,
+                            "smallest angle of the rods from the horizontal (the serial "
+                            "singularity A_iB_i . z = 0)",
+                            false),
+      FamilyParameter::make("ball_joint_max_angle", 40.0 * kDeg, "rad", 0.0, kPi / 2,
+                            "largest tilt of the rods towards their pair's width direction")};
+}
+
+/// Tubes, masses, actuators and mesh: pkmfe's own realistic values.
+Params structure_parameters() {
+  return {
+      FamilyParameter::make("rod_diameter", 0.016, "m", 0.0, 1.0, "rod tube outer diameter"),
+      FamilyParameter::make("rod_wall", 0.0015, "m", 0.0, 1.0, "rod tube wall"),
+      FamilyParameter::make("youngs_modulus", 110e9, "Pa", 0.0, kInf,
+                            "rods' axial Young's modulus (pultruded carbon-fibre tube)"),
+      FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "rods' Poisson's ratio"),
+      FamilyParameter::make("density", 1550.0, "kg/m^3", 0.0, kInf, "rods' density"),
+      FamilyParameter::make("carriage_mass", 0.8, "kg", 0.0, kInf,
+                            "each linear actuator's carriage with its joint housings", false),
+      FamilyParameter::make("lateral_bar_mass", 0.15, "kg", 0.0, kInf, "each lateral bar", false),
+      FamilyParameter::make("platform_mass", 0.25, "kg", 0.0, kInf,
+                            "central bar (the end effector) with its tool flange", false),
+      FamilyParameter::make("platform_inertia_xx", 1.0e-4, "kg m^2", 0.0, kInf,
+                            "central bar inertia about x and y through B", false),
+      FamilyParameter::make("platform_inertia_zz", 3.0e-4, "kg m^2", 0.0, kInf,
+                            "central bar inertia about z through B", false),
+      FamilyParameter::make("actuator_stiffness", 2.0e7, "N/m", 0.0, kInf,
+                            "axial stiffness of each linear actuator (ball screw or linear "
+                            "motor with its guide: 20 N/um)"),
+      FamilyParameter::make("actuator_mode", 2, "-", 0, 2,
+                            "linear actuators: 0 passive (mechanism), 1 locked, 2 elastic", false,
+                            true),
+      FamilyParameter::make("rod_elements", 2, "-", 1, 1000, "beam elements per rod", false, true)};
+}
+
+}  // namespace
+
+H4::H4() {
+  for (const Params& group : {geometry_parameters(), structure_parameters()})
+    for (const FamilyParameter& q : group) add_parameter(q);
+  validate_parameters();
+}
+
+std::string H4::description() const {
+  return "H4 3T1R PKM with four vertical linear actuators, data of Ch.20 eq 25 (Falahian, Daniali "
+         "& Varedi) of Kucuk (ed.), Serial and Parallel Robot Manipulators, InTech 2012";
+}
+
+void H4::validate_parameters() const {
+  const std::string f = "family 'h4': parameter ";
+  if (!(p("stroke_max") > p("stroke_min")))
+    throw InputError(f + "'stroke_max' must exceed stroke_min");
+  if (!(p("rod_wall") <= p("rod_diameter") / 2))
+    throw InputError(f + "'rod_wall' exceeds half of rod_diameter");
+}
+
+Pose H4::home_pose() const { return Pose::from_rotation_z(Vec3(0, 0, -p("Qz")), 0.0); }
+
+std::vector<std::string> H4::task_coordinates() const { return {"vx", "vy", "vz", "wz"}; }
+
+MatX H4::task_basis() const {
+  MatX S = MatX::Zero(6, 4);
+  S(0, 0) = S(1, 1) = S(2, 2) = S(5, 3) = 1.0;
+  return S;
+}
+
+std::vector<std::string> H4::actuated_joint_names() const {
+  return {"chain1.P", "chain2.P", "chain3.P", "chain4.P"};
+}
+
+std::vector<Vec3> H4::guide_points() const {
+  std::vector<Vec3> out;
+  for (const auto& g : kGuides) out.emplace_back(0.01 * g[0], 0.01 * g[1], 0.0);
+  return out;
+}
+
+H4::ChainState H4::solve_chain(int i, const Pose& pose) const {
+  ChainState s;
+  const double M = i < 2 ? p("rod_length_12") : p("rod_length_34");
+  const Vec3 P = guide_points()[i];
+  s.C = pose.position + pose.rotation * Vec3(p("h") * kE1[i], 0, 0);
+  s.B = s.C + Vec3(0, p("d") * kE2[i], 0);
+  // Width: horizontal, normal to the chain's home direction (fixed in the base).
+  const Vec3 B0 = home_pose().position + Vec3(p("h") * kE1[i], p("d") * kE2[i], 0);
+  s.w = Vec3::UnitZ().cross(B0 - P).normalized();
+  const Vec3 dv = s.B - P;
+  const double disc = dv.z() * dv.z() + M * M - dv.squaredNorm();
+  const std::string n = chain(i);
+  if (!(disc >= 0.0)) {
+    s.reason = n + ": the rods cannot reach the guide (out of reach)";
+    return s;
+  }
+  s.q = dv.z() + std::sqrt(disc);
+  s.A = P + s.q * Vec3::UnitZ();
+  s.u = (s.B - s.A) / M;
+  if (s.q < p("stroke_min") || s.q > p("stroke_max")) {
+    s.reason = n + ": carriage position " + std::to_string(s.q) + " m outside its stroke";
+    return s;
+  }
+  if (std::abs(s.u.z()) < std::sin(p("rod_margin"))) {
+    s.reason = n + ": rods too close to the horizontal (singularity)";
+    return s;
+  }
+  if (std::abs(s.u.dot(s.w)) > std::sin(p("ball_joint_max_angle"))) {
+    s.reason = n + ": rods tilted beyond ball_joint_max_angle";
+    return s;
+  }
+  s.ok = true;
+  return s;
+}
+
+IkResult H4::inverse_kinematics(const Pose& pose) const {
+  IkResult r;
+  r.q = VecX::Zero(4);
+  if (!pose.position.allFinite() || !pose.rotation.allFinite()) {
+    r.reason = "pose is not finite";
+    return r;
+  }
+  const Mat3& R = pose.rotation;
+  if ((R.transpose() * R - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0.0) {
+    r.reason = "rotation is not a rotation matrix";
+    return r;
+  }
+  if (std::hypot(R(0, 2), R(1, 2)) > 1e-9) {
+    r.reason = "platform tilted: an H4 pose rotates about z only";
+    return r;
+  }
+  r.reachable = true;
+  for (int i = 0; i < 4; ++i) {
+    const ChainState s = solve_chain(i, pose);
+    r.q(i) = s.q;
+    if (!s.ok && r.reachable) {
+      r.reachable = false;
+      r.reason = s.reason;
+    }
+  }
+  return r;
+}
+
+MatX H4::inverse_jacobian(const Pose& pose) const {
+  require_reachable(pose);
+  MatX J(4, 4);
+  for (int i = 0; i < 4; ++i) {
+    const ChainState s = solve_chain(i, pose);
+    const Vec3 AB = s.B - s.A;
+    const Vec3 arm = Vec3::UnitZ().cross(s.C - pose.position);  // v of the lateral bar per wz
+    J.block<1, 3>(i, 0) = AB.transpose() / AB.z();
+    J(i, 3) = AB.dot(arm) / AB.z();
+  }
+  return J;
+}
+
+namespace {
+
+using ChainState = H4::ChainState;
+
+/// Node indices of one chain, base to lateral bar.
+struct ChainNodes {
+  int guide, carriage, top1, top2, rod1a, rod1b, rod2a, rod2b, bar1, bar2;
+};
+
+Actuation actuation_from_mode(int mode) {
+  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+}
+
+/// The ten nodes of chain i; w2 = rod_width / 2 (m).
+ChainNodes add_chain_nodes(Model& m, int i, const ChainState& s, double w2) {
+  const std::string n = chain(i) + ".";
+  ChainNodes k;
+  k.guide = m.add_node("base.P" + std::to_string(i + 1), s.A);
+  k.carriage = m.add_node(n + "carriage", s.A);
+  k.top1 = m.add_node(n + "carriage1", s.A + w2 * s.w);
+  k.top2 = m.add_node(n + "carriage2", s.A - w2 * s.w);
+  k.rod1a = m.add_node(n + "rod1_a", s.A + w2 * s.w);
+  k.rod1b = m.add_node(n + "rod1_b", s.B + w2 * s.w);
+  k.rod2a = m.add_node(n + "rod2_a", s.A - w2 * s.w);
+  k.rod2b = m.add_node(n + "rod2_b", s.B - w2 * s.w);
+  k.bar1 = m.add_node(n + "bar1", s.B + w2 * s.w);
+  k.bar2 = m.add_node(n + "bar2", s.B - w2 * s.w);
+  return k;
+}
+
+/// Chain i's joints: the actuated prismatic (act, k_act N/m), a universal at the carriage and
+/// a spherical at the lateral bar on each rod.
+void add_chain_joints(Model& m, int i, const ChainState& s, const ChainNodes& k, Actuation act,
+                      double k_act) {
+  const std::string n = chain(i) + ".";
+  Joint P;
+  P.name = n + "P";
+  P.type = JointType::prismatic;
+  P.node_a = k.carriage;
+  P.node_b = k.guide;
+  P.axes = {Vec3::UnitZ()};
+  P.actuation = {act};
+  P.actuator_stiffness = {k_act};
+  m.add_joint(P);
+  const Vec3 swing = s.u.cross(s.w).normalized();
+  const int top[2][2] = {{k.rod1a, k.top1}, {k.rod2a, k.top2}};
+  const int bottom[2][2] = {{k.bar1, k.rod1b}, {k.bar2, k.rod2b}};
+  for (int r = 0; r < 2; ++r) {
+    Joint U;
+    U.name = n + "U" + std::to_string(r + 1);
+    U.type = JointType::universal;
+    U.node_a = top[r][0];
+    U.node_b = top[r][1];
+    U.axes = {s.w, swing};
+    m.add_joint(U);
+    Joint S;
+    S.name = n + "S" + std::to_string(r + 1);
+    S.type = JointType::spherical;
+    S.node_a = bottom[r][0];
+    S.node_b = bottom[r][1];
+    m.add_joint(S);
+  }
+}
+
+/// Base, carriages, the two lateral bars (with their revolute nodes lat[0..1]) and the central
+/// bar (platform, with its revolute nodes cen[0..1]).
+void add_bodies(Model& m, const Pose& pose, const std::vector<ChainState>& st,
+                const std::vector<ChainNodes>& cn, const int lat[2], const int cen[2],
+                double carriage_mass, double bar_mass, double platform_mass,
+                const Vec3& platform_inertia) {
+  RigidBody base;
+  base.name = "base";
+  base.fixed = true;
+  for (const auto& k : cn) base.nodes.push_back(k.guide);
+  m.add_rigid_body(base);
+  const Mat3 Jc = carriage_mass * 1e-3 * Mat3::Identity();  // a 0.1 m block: m (0.1)^2 / 10
+  for (int i = 0; i < 4; ++i)
+    m.add_rigid_body({chain(i) + ".carriage",
+                      carriage_mass,
+                      st[i].A,
+                      Jc,
+                      {cn[i].carriage, cn[i].top1, cn[i].top2}});
+  for (int j = 0; j < 2; ++j) {
+    const Vec3 c = st[2 * j].C;
+    const double len = (st[2 * j].B - st[2 * j + 1].B).norm();
+    m.add_rigid_body(
+        {"lateral" + std::to_string(j + 1),
+         bar_mass,
+         c,
+         rod_inertia(bar_mass, len, Vec3::UnitY()),
+         {lat[j], cn[2 * j].bar1, cn[2 * j].bar2, cn[2 * j + 1].bar1, cn[2 * j + 1].bar2}});
+  }
+  RigidBody plat = posed_platform("platform", pose, platform_mass, platform_inertia);
+  plat.nodes = {cen[0], cen[1]};
+  m.add_rigid_body(plat);
+}
+
+}  // namespace
+
+Model H4::build(const Pose& pose) const {
+  require_reachable(pose);
+  const Material mat = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
+  const Section rod = Section::tube(p("rod_diameter"), p("rod_wall"));
+  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+
+  Model m;
+  m.name = "h4";
+  std::vector<ChainState> st;
+  std::vector<ChainNodes> cn;
+  for (int i = 0; i < 4; ++i) {
+    st.push_back(solve_chain(i, pose));
+    cn.push_back(add_chain_nodes(m, i, st.back(), 0.5 * p("rod_width")));
+  }
+  int lat[2], cen[2];
+  for (int j = 0; j < 2; ++j) {
+    lat[j] = m.add_node("lateral" + std::to_string(j + 1) + ".C", st[2 * j].C);
+    cen[j] = m.add_node("platform.C" + std::to_string(j + 1), st[2 * j].C);
+  }
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
+  add_bodies(m, pose, st, cn, lat, cen, p("carriage_mass"), p("lateral_bar_mass"),
+             p("platform_mass"), inertia);
+  for (int i = 0; i < 4; ++i) {
+    BeamOrientation o;
+    o.up = st[i].w;  // the rods stay within ball_joint_max_angle of normal to it
+    const std::string n = chain(i) + ".";
+    const int el = static_cast<int>(p("rod_elements"));
+    m.add_beam(n + "rod1", cn[i].rod1a, cn[i].rod1b, rod, mat, el, o);
+    m.add_beam(n + "rod2", cn[i].rod2a, cn[i].rod2b, rod, mat, el, o);
+  }
+  for (int i = 0; i < 4; ++i) add_chain_joints(m, i, st[i], cn[i], act, p("actuator_stiffness"));
+  for (int j = 0; j < 2; ++j) {
+    Joint R;
+    R.name = "platform.R" + std::to_string(j + 1);
+    R.type = JointType::revolute;
+    R.node_a = cen[j];
+    R.node_b = lat[j];
+    R.axes = {Vec3::UnitZ()};
+    m.add_joint(R);
+  }
+  LoadCase lc;
+  lc.name = "fx_1000N";
+  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
+  m.add_load_case(lc);
+  return m;
+}
+
+}  // namespace pkmfe
