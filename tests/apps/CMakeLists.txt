@@ -210,14 +210,17 @@ pkmfe_cli_test(sweep.bad_max_poses 2
                ARGS "sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--max-poses|0" STDERR "--max-poses")
 pkmfe_cli_test(sweep_help 0 ARGS "sweep|--help"
                STDOUT "--resume|--max-poses|--images|time-sliced batch jobs")
-# The Delta and planar 3-RRR families: solve at home, and a sweep over each example's small grid
-# (every pose reachable and solved).
-foreach(ex delta rrr3_planar)
+# The Delta, planar 3-RRR and H4 families: solve at the example's pose, and a sweep over each
+# example's small grid (every pose reachable and solved).
+foreach(ex_n delta:75 rrr3_planar:75 h4:81)
+  string(REPLACE ":" ";" ex_n ${ex_n})
+  list(GET ex_n 0 ex)
+  list(GET ex_n 1 n)
   pkmfe_cli_test(solve.${ex} 0 ARGS "solve|${PKMFE_EXAMPLES}/${ex}.yaml"
                  STDOUT "mobility 0|modal: 6 modes|static 'fx_1000N': platform u")
   pkmfe_cli_test(sweep.${ex} 0
                  ARGS "sweep|${PKMFE_EXAMPLES}/${ex}.yaml|--out|${PKMFE_CLI_OUT}/sweep_${ex}|--images|svg|--threads|2"
-                 STDOUT "75 poses (75 reachable, 0 singular, 0 failed)|Omega_1")
+                 STDOUT "${n} poses (${n} reachable, 0 singular, 0 failed)|Omega_1")
 endforeach()
 pkmfe_cli_test(info.rrr3_planar_butterfly 0 ARGS "info|${PKMFE_EXAMPLES}/rrr3_planar_butterfly.yaml"
                STDOUT "trajectory ida, move 5 s + settle window 0.2 s (pkmfe simulate)")
