@@ -174,10 +174,9 @@ TEST(Delta, RefillAcrossPosesEqualsAFreshBuild) {
   testing::expect_refill_matches_fresh_builds(f, interior_poses(), 2);
 }
 
-// At home the three-fold symmetry about z makes the translational stiffness isotropic in the
-// base plane (K_xx = K_yy, K_xy = 0); a horizontal force gives no vertical displacement at the
-// symmetric pose only to first order, so only the in-plane isotropy is asserted exactly. The
-// platform translates: a 1000 N force turns it by much less than it moves it (rad vs m).
+// At home the three-fold symmetry about z makes the translational compliance isotropic in the
+// base plane (C_xx = C_yy, C_xy = 0) and the horizontal translation modes a degenerate pair; the
+// x-z plane (leg 1's plane) is a mirror plane, so a force along x gives no displacement along y.
 TEST(Delta, HomePoseStaticsModesAndCartesianStiffness) {
   Delta f;
   const Model m = f.build(f.home_pose());
