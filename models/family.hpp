@@ -157,8 +157,8 @@ class Family {
   std::vector<FamilyParameter> params_;
 };
 
-/// The registry: "stewart_6ups" or "schonflies_4leg" with default parameters. Throws
-/// InputError for an unknown name (listing the known ones).
+/// The registry: "stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar" or "h4" with
+/// default parameters. Throws InputError for an unknown name (listing the known ones).
 std::unique_ptr<Family> make_family(const std::string& name);
 /// Names known to make_family().
 std::vector<std::string> family_names();
