@@ -160,15 +160,15 @@ int main(int argc, char** argv) {
   const auto traj = make_line(home, to, make_scurve(0.1, 1.0, 10.0, 500.0));
   auto kopt = [&](TransientMethod m, double rtol) {
     TrajectoryResponseOptions o;
-    o.method = m;
-    o.dt_out = 1e-3;
+    o.integrator.method = m;
+    o.integrator.dt_out = 1e-3;
     o.settle_window = smoke ? 0.0 : std::max(0.0, 1.0 - traj->duration());
     o.update_interval = 5e-3;
-    o.rtol = rtol;
-    o.atol = rtol * 1e-6;
-    o.damping = damp;
+    o.integrator.rtol = rtol;
+    o.integrator.atol = rtol * 1e-6;
+    o.integrator.damping = damp;
     o.gravity = Vec3(0, 0, -9.81);
-    o.refactor_ratio = rtol < 1e-9 ? 0.0 : 0.3;
+    o.integrator.refactor_ratio = rtol < 1e-9 ? 0.0 : 0.3;
     return o;
   };
   const auto kref =

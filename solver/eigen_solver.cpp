@@ -439,7 +439,7 @@ void EigenOptions::validate() const {
     s << key << ": " << what << " (got " << value << ")";
     throw InputError(s.str());
   };
-  if (modes < 1) reject("modes", "must be >= 1", modes);
+  if (modes < 1) reject("modes", "must be at least 1", modes);
   if (ncv != 0 && ncv <= modes)
     reject("ncv", "must be 0 or > modes = " + std::to_string(modes), ncv);
   if (!std::isfinite(shift)) reject("shift", "must be finite", shift);

@@ -104,6 +104,7 @@ void TransientOptions::validate() const {
   if (t_end / dt_out > 1e7)
     reject("dt_out", "more than 10 million output times: raise dt_out", fmt(dt_out));
   if (!(rtol > 0.0)) reject("rtol", "must be > 0", fmt(rtol));
+  if (!(rtol < 1.0)) reject("rtol", "must be below 1", fmt(rtol));
   if (!(atol > 0.0)) reject("atol", "must be > 0", fmt(atol));
   if (max_step < 0.0) reject("max_step", "must be >= 0", fmt(max_step));
   if (max_steps < 1) reject("max_steps", "must be >= 1", std::to_string(max_steps));
@@ -114,10 +115,10 @@ void TransientOptions::validate() const {
       (!(d.alpha >= 0.0) || !(d.beta >= 0.0) || !std::isfinite(d.alpha + d.beta)))
     reject("damping.rayleigh", "alpha and beta must be >= 0",
            "[" + fmt(d.alpha) + ", " + fmt(d.beta) + "]");
-  if (d.kind == Damping::Kind::modal && (!(d.ratio >= 0.0) || !std::isfinite(d.ratio)))
-    reject("damping.modal", "the damping ratio must be >= 0", fmt(d.ratio));
+  if (d.kind == Damping::Kind::modal && !(d.ratio >= 0.0 && d.ratio < 10.0))
+    reject("damping.modal", "the damping ratio must be in [0, 10)", fmt(d.ratio));
   const bool need_modes = method == TransientMethod::modal || d.kind == Damping::Kind::modal;
-  if (need_modes && modes < 1) reject("modes", "must be >= 1", std::to_string(modes));
+  if (need_modes && modes < 1) reject("modes", "must be at least 1", std::to_string(modes));
 }
 
 namespace {

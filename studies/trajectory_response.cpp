@@ -132,14 +132,23 @@ std::string number_text(double v) {
 
 }  // namespace
 
+TransientOptions TrajectoryResponseOptions::default_integrator() {
+  TransientOptions o;
+  o.dt_out = 1e-3;
+  o.rtol = 1e-6;
+  o.atol = 1e-10;
+  o.modes = 10;
+  return o;
+}
+
 void TrajectoryResponseOptions::validate() const {
   auto reject = [](const char* key, const std::string& what, const std::string& value) {
     throw InputError(std::string(key) + ": " + what + " (got " + value + ")");
   };
-  if (method == TransientMethod::modal)
+  if (integrator.method == TransientMethod::modal)
     reject("method", "modal is not available along a trajectory (K and M change): use ida or cvode",
-           to_string(method));
-  if (!(dt_out > 0.0)) reject("dt_out", "must be > 0 s", number_text(dt_out));
+           to_string(integrator.method));
+  if (!(integrator.dt_out > 0.0)) reject("dt_out", "must be > 0 s", number_text(integrator.dt_out));
   if (!(settle_window >= 0.0))
     reject("settle_window", "must be >= 0 s", number_text(settle_window));
   if (!(update_interval >= 0.0))
@@ -151,13 +160,15 @@ void TrajectoryResponseOptions::validate() const {
     reject("gravity", "must be finite",
            "[" + number_text(gravity.x()) + ", " + number_text(gravity.y()) + ", " +
                number_text(gravity.z()) + "]");
-  if (snapshot_every < 0) reject("snapshot_every", "must be >= 0", std::to_string(snapshot_every));
+  if (integrator.snapshot_every < 0)
+    reject("snapshot_every", "must be >= 0", std::to_string(integrator.snapshot_every));
 }
 
 namespace {
 
-/// Checks the options (TrajectoryResponseOptions::validate, InputError naming the option);
-/// returns the end time, s.
+/// Checks the options (TrajectoryResponseOptions::validate, then the integrator's
+/// TransientOptions::validate over the whole run; InputError naming the option); returns the
+/// end time, s.
 double checked_end_time(const Trajectory& trajectory, const TrajectoryResponseOptions& o) {
   auto bad = [](const std::string& w) { throw InputError("trajectory response: " + w); };
   try {
@@ -168,7 +179,14 @@ double checked_end_time(const Trajectory& trajectory, const TrajectoryResponseOp
   const double T = trajectory.duration();
   const double t_end = T + o.settle_window;
   if (!(t_end > 0.0)) bad("the trajectory has zero duration and settle_window is 0");
-  if (t_end / o.dt_out > 1e7) bad("more than 10 million output times: raise dt_out");
+  if (t_end / o.integrator.dt_out > 1e7) bad("more than 10 million output times: raise dt_out");
+  TransientOptions to = o.integrator;
+  to.t_end = t_end;
+  try {
+    to.validate();
+  } catch (const InputError& e) {
+    bad(e.what());
+  }
   return t_end;
 }
 
@@ -186,22 +204,14 @@ std::vector<double> update_times(double T, double t_end, double ui) {
   return up;
 }
 
-/// The options of the interval runs: the platform body's 6 unknowns recorded.
+/// The options of the interval runs: the integrator's, to t_end, the platform body's 6
+/// unknowns recorded.
 TransientOptions interval_options(const TrajectoryResponseOptions& o, const System& sys, int pb,
                                   double t_end) {
-  TransientOptions to;
-  to.method = o.method;
+  TransientOptions to = o.integrator;
   to.t_end = t_end;
-  to.dt_out = o.dt_out;
-  to.rtol = o.rtol;
-  to.atol = o.atol;
-  to.max_step = o.max_step;
-  to.damping = o.damping;
-  to.modes = o.modes;
-  to.refactor_ratio = o.refactor_ratio;
+  to.record.clear();
   for (int d = 0; d < 6; ++d) to.record.push_back(sys.dof(DofOwner::body(pb), d));
-  to.progress = o.progress;
-  to.snapshot_every = o.snapshot_every;
   return to;
 }
 
@@ -248,8 +258,9 @@ struct TrajectoryRun {
         to(interval_options(o_, sys, pb, t_end_)),
         com0_minus_p0(model.bodies()[pb].com - start.position),
         R0(start.rotation),
-        up(update_times(T, t_end_, o_.update_interval > 0.0 ? o_.update_interval : o_.dt_out)),
-        outs(detail::output_times(t_end_, o_.dt_out)),
+        up(update_times(T, t_end_,
+                        o_.update_interval > 0.0 ? o_.update_interval : o_.integrator.dt_out)),
+        outs(detail::output_times(t_end_, o_.integrator.dt_out)),
         rec(to, tr, static_cast<int>(outs.size())),
         z(VecX::Zero(sys.reduced_dofs())),
         v(VecX::Zero(sys.reduced_dofs())) {}
@@ -320,8 +331,9 @@ struct TrajectoryRun {
   bool drive(detail::LinearDynamics& ld, detail::SegmentLoad& load, std::size_t k, double a,
              double b, const std::vector<double>& local) {
     if (!driver || !carry_on)
-      driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
-    const bool carry = carry_on && o.keep_history && o.method == TransientMethod::ida;
+      driver =
+          std::make_unique<detail::SundialsDriver>(o.integrator.method, sys.reduced_dofs(), to);
+    const bool carry = carry_on && o.keep_history && o.integrator.method == TransientMethod::ida;
     const VecX z0 = z, v0 = v;
     const int count0 = rec.count;
     const std::size_t snaps0 = tr.snapshots.size();
@@ -336,7 +348,8 @@ struct TrajectoryRun {
       tr.snapshot_time.conservativeResize(static_cast<Eigen::Index>(snaps0));
       tr.status = Status::not_run;
       tr.message.clear();
-      driver = std::make_unique<detail::SundialsDriver>(o.method, sys.reduced_dofs(), to);
+      driver =
+          std::make_unique<detail::SundialsDriver>(o.integrator.method, sys.reduced_dofs(), to);
       ok = driver->run(ld, load, {a, b}, local, z, v, rec, tr, k == 0, false);
     }
     return ok;
@@ -347,12 +360,13 @@ struct TrajectoryRun {
     detail::SegmentLoad load = interval_load(a, b);
     MatX Phi;
     VecX omega;
-    if (o.damping.kind == Damping::Kind::modal) {
-      const Status modes = detail::reduced_modes(
-          sys, sys.K(), sys.M(), std::min(o.modes, sys.reduced_dofs()), Phi, omega, res.message);
+    if (o.integrator.damping.kind == Damping::Kind::modal) {
+      const Status modes = detail::reduced_modes(sys, sys.K(), sys.M(),
+                                                 std::min(o.integrator.modes, sys.reduced_dofs()),
+                                                 Phi, omega, res.message);
       if (modes != Status::ok) return fail(modes, res.message);
     }
-    detail::LinearDynamics ld(sys.K(), sys.M(), o.damping, Phi, omega);
+    detail::LinearDynamics ld(sys.K(), sys.M(), o.integrator.damping, Phi, omega);
     if (!ld.factor_mass(res.message, sys)) return fail(Status::not_positive_definite, res.message);
     rec.set_matrices(sys.T(), sys.K(), sys.M());
     std::vector<double> local;

@@ -27,21 +27,25 @@
 namespace pkmfe {
 
 struct TrajectoryResponseOptions {
-  TransientMethod method = TransientMethod::ida;  ///< ida or cvode
-  double dt_out = 1e-3;                           ///< output interval, s
-  double settle_window = 0.5;                     ///< time simulated after the end of the move, s
-  double update_interval = 0.0;  ///< re-evaluation of K, M and the load, s (0: dt_out)
-  double rtol = 1e-6;
-  double atol = 1e-10;
-  double max_step = 0.0;
-  Damping damping;                 ///< modal damping: modes recomputed at every update
-  int modes = 10;                  ///< modes for modal damping
+  /// The integrator's defaults along a trajectory: TransientOptions' own, except dt_out 1e-3 s,
+  /// rtol 1e-6, atol 1e-10 and 10 modes.
+  static TransientOptions default_integrator();
+
+  /// The integrator's settings: method (ida or cvode), dt_out (output interval, s), rtol, atol,
+  /// max_step, max_steps, control_velocities, refactor_ratio, damping (modal: the modes are
+  /// recomputed at every update), modes (for modal damping), snapshot_every (keep the full
+  /// elastic x at every k-th output time, 0 = never, e.g. for a VTK animation) and progress
+  /// (called after every output time with (t, t_end); may be empty). Its t_end and record are
+  /// not used: the response runs to the end of the move plus settle_window and records the
+  /// platform body.
+  TransientOptions integrator = default_integrator();
+  double settle_window = 0.5;      ///< time simulated after the end of the move, s
+  double update_interval = 0.0;    ///< re-evaluation of K, M and the load, s (0: dt_out)
   Vec3 gravity = Vec3::Zero();     ///< m/s^2, e.g. (0, 0, -9.81)
   double settle_tolerance = 1e-5;  ///< m: the platform has settled when its residual deviation
                                    ///< stays within this
   double fd_step = 1e-4;           ///< s, central-difference step for the rigid accelerations
   bool gyroscopic = true;          ///< include -w x J w on the rigid bodies
-  double refactor_ratio = 0.3;     ///< as TransientOptions::refactor_ratio
   /// IDA: continue the integrator across updates with its BDF history (the matrices change by
   /// small steps) instead of restarting it at order 1 at every update; an interval where that
   /// fails is redone from a restart. CVODE always restarts (carried across the jumps of its
@@ -51,15 +55,12 @@ struct TrajectoryResponseOptions {
   /// the move) rather than undeformed, so that switching gravity on does not excite a
   /// vibration of its own. No effect without gravity.
   bool initial_static = true;
-  /// Keep the full elastic x at every k-th output time (0 = never), e.g. for a VTK animation.
-  int snapshot_every = 0;
-  /// Called after every output time with (t, t_end); may be empty.
-  std::function<void(double, double)> progress;
 
   /// Throws InputError("<key>: <what is wrong> (got <value>)"), the key as
   /// analysis.transient spells it (method, dt_out, settle_window, update_interval,
   /// settle_tolerance, gravity, snapshot_every; fd_step by its name here), for a setting the
-  /// response cannot take. The integrator's tolerances are checked by solve_transient.
+  /// response cannot take. The integrator's tolerances are checked by solve_transient
+  /// (TransientOptions::validate).
   void validate() const;
 };
 

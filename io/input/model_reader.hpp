@@ -17,6 +17,7 @@
 #include <pkmfe/models/load_history.hpp>
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/models/trajectory.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/solver/transient.hpp>
 #include <pkmfe/studies/sweep.hpp>
@@ -33,16 +34,13 @@ struct TransientLoadSpec {
 
 /// analysis.transient (docs/model-format.md "analysis.transient"). Times in s.
 struct TransientSettings {
-  TransientMethod method = TransientMethod::ida;
-  double t_end = 0.0;               ///< > 0 (0: not given; the --t-end option must then supply it)
-  double dt_out = 0.0;              ///< 0 < dt_out <= t_end (0: not given, t_end / 1000)
-  double rtol = 1e-8;               ///< ida/cvode
-  double atol = 1e-12;              ///< ida/cvode, m and m/s
-  double max_step = 0.0;            ///< ida/cvode largest internal step, 0 = no limit
-  bool control_velocities = false;  ///< ida/cvode: velocities in the error test too
-  int modes = 20;                   ///< modal superposition modes; modes damped by modal damping
-  bool modes_given = false;         ///< `modes` written in the file (otherwise capped to the dofs)
-  Damping damping;
+  /// The integrator's settings as the file gives them: method, t_end (0: not given; the --t-end
+  /// option must then supply it), dt_out (0: not given, t_end / 1000), rtol, atol, max_step,
+  /// control_velocities, modes, damping, snapshot_every (0: about 100 VTK frames). The record
+  /// list and the progress callback are set by `pkmfe simulate`; the command-line overrides
+  /// are applied by effective_transient().
+  TransientOptions integrator;
+  bool modes_given = false;  ///< `modes` written in the file (otherwise capped to the dofs)
   /// initial: rest, or {static: case}: the static deflection under that case, at rest.
   std::string initial_static;
   std::vector<TransientLoadSpec> loads;
@@ -50,7 +48,6 @@ struct TransientSettings {
   /// default: the nodes and bodies loaded by the transient loads (and the initial case).
   std::vector<std::string> outputs;
   std::vector<DofOwner> output_owners;
-  int snapshot_every = 0;  ///< keep every k-th output time for VTK (0: about 100 frames)
 
   // Along a family file's `trajectory` (docs/model-format.md "Along a trajectory"); the keys
   // below are errors without one, and t_end, loads, initial, outputs, snapshot_every and
@@ -92,11 +89,11 @@ struct AnalysisSettings {
   bool run_static = false;
   std::vector<std::string> static_loads;
 
-  /// analysis.modal: the `modes` lowest modes, shift-and-invert around `shift` (rad^2/s^2).
+  /// analysis.modal: the `modes` lowest modes, shift-and-invert around `shift` (rad^2/s^2);
+  /// the eigensolver's other settings at their defaults. `shift` is the file's (or the
+  /// default -1) and is used as is.
   bool run_modal = false;
-  int modes = 10;
-  bool has_shift = false;
-  double shift = -1.0;
+  EigenOptions modal;
   /// "FILE:LINE: analysis.modal.modes" (or "FILE:LINE: analysis.modal"), the prefix of errors
   /// about the number of modes found only once the dof count is known.
   std::string modes_where;

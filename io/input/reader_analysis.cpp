@@ -1,6 +1,32 @@
+#include <algorithm>
 #include <pkmfe/io/input/detail/reader.hpp>
 
 namespace pkmfe::detail {
+
+void Reader::validated(const YAML::Node& map, const std::string& path,
+                       const std::function<void()>& check) const {
+  try {
+    check();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    const std::size_t colon = m.find(": ");
+    if (colon == std::string::npos) fail(map, path, m);
+    const std::string key = m.substr(0, colon);
+    // The deepest node of KEY's dotted path the file gives (reset() rebinds; = would assign).
+    YAML::Node at;
+    at.reset(map);
+    for (std::size_t b = 0; b <= key.size();) {
+      const std::size_t dot = std::min(key.find('.', b), key.size());
+      if (!at.IsMap()) break;
+      const YAML::Node& parent = at;
+      const YAML::Node child = parent[key.substr(b, dot - b)];
+      if (!child.IsDefined()) break;
+      at.reset(child);
+      b = dot + 1;
+    }
+    fail(at, join(path, key), m.substr(colon + 2));
+  }
+}
 
 /// `analysis: {formulation, mass, beam, static, modal, cartesian_stiffness, transient}`.
 void Reader::read_analysis(const YAML::Node& a) {
@@ -26,6 +52,7 @@ void Reader::read_analysis_models(const YAML::Node& a, const std::string& p) {
         *parse_mass_model(choice(m, p + ".mass", {"consistent", "lumped", "lumped_translational"}));
   if (const YAML::Node b = a["beam"]; b.IsDefined())
     s.beam = *parse_beam_theory(choice(b, p + ".beam", {"euler-bernoulli", "timoshenko"}));
+  validated(a, p, [&] { s.validate(); });
 }
 
 /// `static: {loads: [case, ...]}` (all load cases without `loads`).
@@ -55,24 +82,21 @@ void Reader::read_static(const YAML::Node& st, const std::string& sp) {
     fail(st, sp, "static analysis requested but there is no load case ('loads')");
 }
 
-/// `modal: {modes, shift}`.
+/// `modal: {modes, shift}`, checked by EigenOptions::validate().
 void Reader::read_modal(const YAML::Node& mo, const std::string& mp) {
   AnalysisSettings& s = out_.analysis;
+  EigenOptions& e = s.modal;
   s.run_modal = true;
   s.modes_where = where(mo, mp);
   if (mo.IsNull()) return;
   expect_map(mo, mp, "a map {modes, shift}");
   check_keys(mo, mp, {"modes", "shift"});
   if (const YAML::Node k = mo["modes"]; k.IsDefined()) {
-    const long v = integer(k, mp + ".modes");
-    if (v <= 0) fail(k, mp + ".modes", "must be at least 1, got " + k.Scalar());
-    s.modes = static_cast<int>(v);
+    e.modes = static_cast<int>(integer(k, mp + ".modes"));  // >= 1: EigenOptions::validate
     s.modes_where = where(k, mp + ".modes");
   }
-  if (const YAML::Node sh = mo["shift"]; sh.IsDefined()) {
-    s.shift = number(sh, mp + ".shift");
-    s.has_shift = true;
-  }
+  if (const YAML::Node sh = mo["shift"]; sh.IsDefined()) e.shift = number(sh, mp + ".shift");
+  validated(mo, mp, [&] { e.validate(); });
 }
 
 /// `cartesian_stiffness: {node: name}` or `{body: name}`.

@@ -141,7 +141,7 @@ void Reader::follow_trajectory(const FamilySpec& spec) {
     // No analysis.transient: `pkmfe simulate` follows the trajectory with the defaults.
     ts.where = spec.trajectory_where;
     ts.modes_where = ts.where;
-    ts.t_end = move_duration_ + ts.settle_window;
+    ts.integrator.t_end = move_duration_ + ts.settle_window;
   }
 }
 

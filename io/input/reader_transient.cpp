@@ -16,6 +16,7 @@ void Reader::read_transient(const YAML::Node& t, const std::string& p) {
   read_transient_method(t, p, s);
   read_transient_times(t, p, s);
   read_transient_solver(t, p, s);
+  validate_integrator(t, p, s);
   read_transient_loads(t, p, s);
   warn_about_histories(t, p, s);
   read_transient_outputs(t, p, s);
@@ -55,89 +56,96 @@ void Reader::read_transient_method(const YAML::Node& t, const std::string& p,
                                    TransientSettings& s) const {
   const YAML::Node m = t["method"];
   if (!m.IsDefined()) return;
-  s.method = *parse_transient_method(choice(m, p + ".method", {"ida", "cvode", "modal"}));
-  if (has_trajectory_ && s.method == TransientMethod::modal)
+  s.integrator.method =
+      *parse_transient_method(choice(m, p + ".method", {"ida", "cvode", "modal"}));
+  if (has_trajectory_ && s.integrator.method == TransientMethod::modal)
     fail(m, p + ".method",
          "'modal' is not available along a trajectory (K and M change along the path): use "
          "ida or cvode");
+}
+
+/// Along a trajectory: settle_window (the time span is the move plus it), gravity and
+/// settle_tolerance.
+void Reader::read_trajectory_span(const YAML::Node& t, const std::string& p,
+                                  TransientSettings& s) const {
+  if (const YAML::Node n = t["settle_window"]; n.IsDefined())
+    s.settle_window = non_negative(n, p + ".settle_window");
+  s.integrator.t_end = move_duration_ + s.settle_window;
+  if (!(s.integrator.t_end > 0.0))
+    fail(t["settle_window"].IsDefined() ? t["settle_window"] : t, p + ".settle_window",
+         "the move takes 0 s (its end is its start): settle_window must be positive");
+  if (const YAML::Node n = t["gravity"]; n.IsDefined()) s.gravity = vec3(n, p + ".gravity");
+  if (const YAML::Node n = t["settle_tolerance"]; n.IsDefined())
+    s.settle_tolerance = positive(n, p + ".settle_tolerance");
 }
 
 /// The time span (t_end, or the move plus settle_window), dt_out, update_interval, and the
 /// trajectory's gravity and settle_tolerance; the number of output times is bounded.
 void Reader::read_transient_times(const YAML::Node& t, const std::string& p,
                                   TransientSettings& s) const {
-  if (has_trajectory_) {
-    if (const YAML::Node n = t["settle_window"]; n.IsDefined())
-      s.settle_window = non_negative(n, p + ".settle_window");
-    s.t_end = move_duration_ + s.settle_window;
-    if (!(s.t_end > 0.0))
-      fail(t["settle_window"].IsDefined() ? t["settle_window"] : t, p + ".settle_window",
-           "the move takes 0 s (its end is its start): settle_window must be positive");
-    if (const YAML::Node n = t["gravity"]; n.IsDefined()) s.gravity = vec3(n, p + ".gravity");
-    if (const YAML::Node n = t["settle_tolerance"]; n.IsDefined())
-      s.settle_tolerance = positive(n, p + ".settle_tolerance");
-  }
-  if (const YAML::Node n = t["t_end"]; n.IsDefined()) s.t_end = positive(n, p + ".t_end");
+  TransientOptions& o = s.integrator;
+  if (has_trajectory_) read_trajectory_span(t, p, s);
+  if (const YAML::Node n = t["t_end"]; n.IsDefined()) o.t_end = positive(n, p + ".t_end");
   const std::string t_end_name =
       has_trajectory_ ? "the move plus settle_window" : std::string("t_end");
   if (const YAML::Node n = t["dt_out"]; n.IsDefined()) {
-    s.dt_out = positive(n, p + ".dt_out");
-    if (s.t_end > 0.0 && s.dt_out > s.t_end)
+    o.dt_out = positive(n, p + ".dt_out");
+    if (o.t_end > 0.0 && o.dt_out > o.t_end)
       fail(n, p + ".dt_out",
-           "must not exceed " + t_end_name + " (" + short_number(s.t_end) + " s), got " +
+           "must not exceed " + t_end_name + " (" + short_number(o.t_end) + " s), got " +
                n.Scalar());
   }
   if (const YAML::Node n = t["update_interval"]; n.IsDefined()) {
     s.update_interval = positive(n, p + ".update_interval");
-    const double count = std::floor(s.t_end / s.update_interval) + 1.0;
+    const double count = std::floor(o.t_end / s.update_interval) + 1.0;
     if (count > 1e6)
       fail(n, p + ".update_interval",
-           "gives " + short_number(count) + " updates of K and M over " + short_number(s.t_end) +
+           "gives " + short_number(count) + " updates of K and M over " + short_number(o.t_end) +
                " s (at most 1,000,000)");
   }
-  if (s.t_end > 0.0) {
-    const double dt = s.dt_out > 0.0 ? s.dt_out : s.t_end / 1000.0;
-    const double count = transient_output_times(s.t_end, dt);
+  if (o.t_end > 0.0) {
+    const double dt = o.dt_out > 0.0 ? o.dt_out : o.t_end / 1000.0;
+    const double count = transient_output_times(o.t_end, dt);
     if (!(count <= static_cast<double>(kMaxTransientOutputTimes)))
       fail(t["dt_out"].IsDefined() ? t["dt_out"] : t, p + ".dt_out",
-           "t_end / dt_out = " + short_number(s.t_end) + " s / " + short_number(dt) + " s gives " +
+           "t_end / dt_out = " + short_number(o.t_end) + " s / " + short_number(dt) + " s gives " +
                short_number(count) + " output times (at most " +
                std::to_string(kMaxTransientOutputTimes) + ")");
   }
-  if (s.t_end > kMaxTransientEndTime) {
+  if (o.t_end > kMaxTransientEndTime) {
     const char* k = t["t_end"].IsDefined() ? "t_end" : "settle_window";
     fail(t[k].IsDefined() ? t[k] : t, p + "." + k,
-         "the simulated time " + short_number(s.t_end) + " s is longer than the maximum of " +
+         "the simulated time " + short_number(o.t_end) + " s is longer than the maximum of " +
              short_number(kMaxTransientEndTime) +
              " s (the integrator follows the structure's vibration periods; check the units: s)");
   }
 }
 
-/// The integrator's tolerances and step, the modes, snapshot_every and damping.
+/// The integrator's tolerances and step, the modes, snapshot_every and damping (their ranges
+/// checked by validate_integrator()).
 void Reader::read_transient_solver(const YAML::Node& t, const std::string& p,
                                    TransientSettings& s) const {
-  if (const YAML::Node n = t["rtol"]; n.IsDefined()) {
-    s.rtol = positive(n, p + ".rtol");
-    if (!(s.rtol < 1.0)) fail(n, p + ".rtol", "must be below 1, got " + n.Scalar());
-  }
-  if (const YAML::Node n = t["atol"]; n.IsDefined()) s.atol = positive(n, p + ".atol");
+  TransientOptions& o = s.integrator;
+  if (const YAML::Node n = t["rtol"]; n.IsDefined()) o.rtol = positive(n, p + ".rtol");
+  if (const YAML::Node n = t["atol"]; n.IsDefined()) o.atol = positive(n, p + ".atol");
   if (const YAML::Node n = t["max_step"]; n.IsDefined())
-    s.max_step = non_negative(n, p + ".max_step");
+    o.max_step = non_negative(n, p + ".max_step");
   if (const YAML::Node n = t["control_velocities"]; n.IsDefined())
-    s.control_velocities = boolean(n, p + ".control_velocities");
+    o.control_velocities = boolean(n, p + ".control_velocities");
   if (const YAML::Node n = t["modes"]; n.IsDefined()) {
     const long v = integer(n, p + ".modes");
+    // modes: 0 is refused for every method (TransientOptions needs modes only for some).
     if (v < 1) fail(n, p + ".modes", "must be at least 1, got " + n.Scalar());
-    s.modes = static_cast<int>(v);
+    o.modes = static_cast<int>(v);
     s.modes_given = true;
     s.modes_where = where(n, p + ".modes");
   }
   if (const YAML::Node n = t["snapshot_every"]; n.IsDefined()) {
     const long v = integer(n, p + ".snapshot_every");
     if (v < 1) fail(n, p + ".snapshot_every", "must be at least 1, got " + n.Scalar());
-    s.snapshot_every = static_cast<int>(v);
+    o.snapshot_every = static_cast<int>(v);
   }
-  if (const YAML::Node n = t["damping"]; n.IsDefined()) s.damping = damping(n, p + ".damping");
+  if (const YAML::Node n = t["damping"]; n.IsDefined()) o.damping = damping(n, p + ".damping");
 }
 
 /// What moves the structure: `initial: rest | {static: case}` and `loads: [{load, history}]`
@@ -179,16 +187,17 @@ void Reader::read_transient_loads(const YAML::Node& t, const std::string& p,
 /// Warnings: a history that starts after t_end, a harmonic load sampled too coarsely.
 void Reader::warn_about_histories(const YAML::Node& t, const std::string& p,
                                   const TransientSettings& s) {
+  const TransientOptions& o = s.integrator;
   for (std::size_t i = 0; i < s.loads.size(); ++i) {
     const LoadHistory& h = s.loads[i].history;
     const bool late = h.kind != LoadHistory::Kind::constant && h.kind != LoadHistory::Kind::table &&
-                      s.t_end > 0.0 && h.t0 >= s.t_end;
+                      o.t_end > 0.0 && h.t0 >= o.t_end;
     if (late)
       warn(t["loads"][i], item(p + ".loads", i),
            "the history starts at t0 = " + short_number(h.t0) +
-               " s, not before t_end = " + short_number(s.t_end) + " s: the load never acts");
-    if (h.kind == LoadHistory::Kind::harmonic && s.t_end > 0.0) {
-      const double dt = s.dt_out > 0.0 ? s.dt_out : s.t_end / 1000.0;
+               " s, not before t_end = " + short_number(o.t_end) + " s: the load never acts");
+    if (h.kind == LoadHistory::Kind::harmonic && o.t_end > 0.0) {
+      const double dt = o.dt_out > 0.0 ? o.dt_out : o.t_end / 1000.0;
       if (h.frequency_hz * dt > 0.25)
         warn(t["loads"][i], item(p + ".loads", i),
              "dt_out = " + short_number(dt) + " s gives fewer than 4 output points per period of " +
@@ -222,9 +231,10 @@ void Reader::read_transient_outputs(const YAML::Node& t, const std::string& p,
 /// At most kMaxTransientRecordedValues values (6 x outputs x output times).
 void Reader::check_recorded_values(const YAML::Node& t, const std::string& p,
                                    const TransientSettings& s) const {
-  if (!(s.t_end > 0.0)) return;
-  const double dt = s.dt_out > 0.0 ? s.dt_out : s.t_end / 1000.0;
-  const double times = transient_output_times(s.t_end, dt);
+  const TransientOptions& o = s.integrator;
+  if (!(o.t_end > 0.0)) return;
+  const double dt = o.dt_out > 0.0 ? o.dt_out : o.t_end / 1000.0;
+  const double times = transient_output_times(o.t_end, dt);
   const double values = 6.0 * static_cast<double>(s.outputs.size()) * times;
   if (values > static_cast<double>(kMaxTransientRecordedValues))
     fail(t["outputs"].IsDefined() ? t["outputs"] : t, p + ".outputs",
@@ -233,6 +243,14 @@ void Reader::check_recorded_values(const YAML::Node& t, const std::string& p,
                  std::min(times, static_cast<double>(kMaxTransientOutputTimes)))) +
              " output times are " + short_number(values) + " recorded values (at most " +
              std::to_string(kMaxTransientRecordedValues) + "; fewer outputs or a larger dt_out)");
+}
+
+void Reader::validate_integrator(const YAML::Node& t, const std::string& p,
+                                 const TransientSettings& s) const {
+  TransientOptions o = s.integrator;
+  if (!(o.t_end > 0.0)) o.t_end = std::max(1.0, o.dt_out);  // given by --t-end
+  if (!(o.dt_out > 0.0)) o.dt_out = o.t_end / 1000.0;
+  validated(t, p, [&] { o.validate(); });
 }
 
 void Reader::default_outputs(TransientSettings& s) {
@@ -292,11 +310,8 @@ Damping Reader::damping(const YAML::Node& n, const std::string& key) const {
     d.beta = v[1];
   } else {
     const YAML::Node m = n["modal"];
-    const double z = number(m, key + ".modal");
-    if (!(z >= 0.0 && z < 10.0))
-      fail(m, key + ".modal", "the damping ratio must be in [0, 10), got " + m.Scalar());
     d.kind = Damping::Kind::modal;
-    d.ratio = z;
+    d.ratio = number(m, key + ".modal");  // in [0, 10): TransientOptions::validate
   }
   return d;
 }

@@ -104,51 +104,71 @@ TransientSettings file_transient(const ModelFile& file, const SimulateOptions& o
 
 }  // namespace
 
-TransientSettings effective_transient(const ModelFile& file, const SimulateOptions& o) {
-  TransientSettings s = file_transient(file, o);
-  if (o.method) s.method = *o.method;
-  std::string t_where = s.where + ".t_end", dt_where = s.where + ".dt_out";
-  if (o.t_end > 0.0) {
-    s.t_end = o.t_end;
-    t_where = file.source + ": --t-end";
-  }
-  if (o.dt_out > 0.0) {
-    s.dt_out = o.dt_out;
-    dt_where = file.source + ": --dt-out";
-  }
-  if (o.modes > 0) {
-    s.modes = o.modes;
-    s.modes_given = true;
-    s.modes_where = file.source + ": --modes";
-  }
-  if (!(s.t_end > 0.0))
-    throw InputError(t_where + ": missing: the end time t_end (s) is required (or --t-end)");
-  if (!(s.dt_out > 0.0)) {
-    s.dt_out = s.t_end / 1000.0;
-    dt_where = t_where;
-  }
-  if (s.dt_out > s.t_end)
-    throw InputError(dt_where + ": must not exceed t_end (" + num(s.t_end) + " s), got " +
-                     num(s.dt_out));
-  const double count = transient_output_times(s.t_end, s.dt_out);
+namespace {
+
+/// The checks of the effective time span and output (those of analysis.transient, with the
+/// command line's values): t_end given, dt_out <= t_end, bounded output times, simulated time
+/// and recorded values; max_step <= t_end. `t_where` and `dt_where` prefix the messages.
+void check_times(const TransientSettings& s, const std::string& t_where,
+                 const std::string& dt_where) {
+  const TransientOptions& to = s.integrator;
+  if (to.dt_out > to.t_end)
+    throw InputError(dt_where + ": must not exceed t_end (" + num(to.t_end) + " s), got " +
+                     num(to.dt_out));
+  const double count = transient_output_times(to.t_end, to.dt_out);
   if (!(count <= static_cast<double>(kMaxTransientOutputTimes)))
-    throw InputError(dt_where + ": t_end / dt_out = " + num(s.t_end) + " s / " + num(s.dt_out) +
+    throw InputError(dt_where + ": t_end / dt_out = " + num(to.t_end) + " s / " + num(to.dt_out) +
                      " s gives " + num(count) + " output times (at most " +
                      std::to_string(kMaxTransientOutputTimes) + ")");
-  if (!(s.t_end <= kMaxTransientEndTime))
-    throw InputError(t_where + ": the simulated time " + num(s.t_end) +
+  if (!(to.t_end <= kMaxTransientEndTime))
+    throw InputError(t_where + ": the simulated time " + num(to.t_end) +
                      " s is longer than the maximum of " + num(kMaxTransientEndTime) +
                      " s (the integrator follows the structure's vibration periods; check the "
                      "units: s)");
-  const long times = output_times(s.t_end, s.dt_out);
+  const long times = output_times(to.t_end, to.dt_out);
   const double values = 6.0 * static_cast<double>(s.outputs.size()) * static_cast<double>(times);
   if (values > static_cast<double>(kMaxTransientRecordedValues))
     throw InputError(dt_where + ": " + std::to_string(s.outputs.size()) + " outputs at " +
                      std::to_string(times) + " output times are " + num(values) +
                      " recorded values (at most " + std::to_string(kMaxTransientRecordedValues) +
                      "; fewer outputs or a larger dt_out)");
-  if (s.max_step > s.t_end)
-    throw InputError(s.where + ".max_step: must not exceed t_end (" + num(s.t_end) + " s)");
+  if (to.max_step > to.t_end)
+    throw InputError(s.where + ".max_step: must not exceed t_end (" + num(to.t_end) + " s)");
+}
+
+}  // namespace
+
+TransientSettings effective_transient(const ModelFile& file, const SimulateOptions& o) {
+  TransientSettings s = file_transient(file, o);
+  TransientOptions& to = s.integrator;
+  if (o.method) to.method = *o.method;
+  std::string t_where = s.where + ".t_end", dt_where = s.where + ".dt_out";
+  if (o.t_end > 0.0) {
+    to.t_end = o.t_end;
+    t_where = file.source + ": --t-end";
+  }
+  if (o.dt_out > 0.0) {
+    to.dt_out = o.dt_out;
+    dt_where = file.source + ": --dt-out";
+  }
+  if (o.modes > 0) {
+    to.modes = o.modes;
+    s.modes_given = true;
+    s.modes_where = file.source + ": --modes";
+  }
+  if (!(to.t_end > 0.0))
+    throw InputError(t_where + ": missing: the end time t_end (s) is required (or --t-end)");
+  if (!(to.dt_out > 0.0)) {
+    to.dt_out = to.t_end / 1000.0;
+    dt_where = t_where;
+  }
+  check_times(s, t_where, dt_where);
+  // The integrator's own checks (one place); the reader has applied them to the file's values.
+  try {
+    to.validate();
+  } catch (const InputError& e) {
+    throw InputError(s.where + "." + e.what());
+  }
   return s;
 }
 
@@ -181,9 +201,9 @@ System build_structure(const ModelFile& file, SolveReport& rep, const std::strin
 /// The modes the integrator uses: those asked for, or (when not given) as many as the model
 /// allows; asking for as many as the model has independent dofs is an input error.
 int usable_modes(const TransientSettings& ts, const System& sys, bool needs_modes) {
-  if (!needs_modes || ts.modes < sys.reduced_dofs()) return ts.modes;
+  if (!needs_modes || ts.integrator.modes < sys.reduced_dofs()) return ts.integrator.modes;
   if (ts.modes_given)
-    throw InputError(ts.modes_where + ": " + std::to_string(ts.modes) +
+    throw InputError(ts.modes_where + ": " + std::to_string(ts.integrator.modes) +
                      " modes requested but the model has only " +
                      std::to_string(sys.reduced_dofs()) +
                      " independent dofs (modes must be less than that)");
@@ -194,23 +214,21 @@ int usable_modes(const TransientSettings& ts, const System& sys, bool needs_mode
 TrajectoryResponseOptions trajectory_options(const FamilySpec& spec, const TransientSettings& ts,
                                              const System& sys, const SimulateOptions& options) {
   TrajectoryResponseOptions o;
-  o.method = ts.method;
-  o.dt_out = ts.dt_out;
+  o.integrator = ts.integrator;
+  o.integrator.modes = usable_modes(ts, sys, ts.integrator.damping.kind == Damping::Kind::modal);
+  o.integrator.progress = options.progress;
+  o.integrator.snapshot_every = 0;
   o.settle_window = ts.settle_window;
   o.update_interval = ts.update_interval;
-  o.rtol = ts.rtol;
-  o.atol = ts.atol;
-  o.max_step = ts.max_step;
-  o.damping = ts.damping;
-  o.modes = usable_modes(ts, sys, ts.damping.kind == Damping::Kind::modal);
   o.gravity = ts.gravity;
   o.settle_tolerance = ts.settle_tolerance;
-  o.progress = options.progress;
   if (options.snapshots) {
     // About 100 frames unless analysis.transient.snapshot_every says otherwise.
-    const long times = output_times(o.dt_out > 0 ? res_end_time(spec, ts) : 0.0, o.dt_out);
-    o.snapshot_every =
-        ts.snapshot_every > 0 ? ts.snapshot_every : static_cast<int>(std::max(1L, times / 100));
+    const double dt = ts.integrator.dt_out;
+    const long times = output_times(dt > 0 ? res_end_time(spec, ts) : 0.0, dt);
+    o.integrator.snapshot_every = ts.integrator.snapshot_every > 0
+                                      ? ts.integrator.snapshot_every
+                                      : static_cast<int>(std::max(1L, times / 100));
   }
   return o;
 }
@@ -222,16 +240,16 @@ TrajectoryReport trajectory_report(const ModelFile& file, const TransientSetting
   const FamilySpec& spec = *file.family;
   TrajectoryReport r;
   r.description = spec.trajectory->describe();
-  r.method = to_string(ts.method);
-  r.damping = ts.damping.describe();
+  r.method = to_string(ts.integrator.method);
+  r.damping = ts.integrator.damping.describe();
   r.move_end = res.move_end;
   r.settle_window = ts.settle_window;
   r.t_end = res.move_end + ts.settle_window;
-  r.dt_out = ts.dt_out;
-  r.update_interval = ts.update_interval > 0.0 ? ts.update_interval : ts.dt_out;
-  r.rtol = ts.rtol;
-  r.atol = ts.atol;
-  r.max_step = ts.max_step;
+  r.dt_out = ts.integrator.dt_out;
+  r.update_interval = ts.update_interval > 0.0 ? ts.update_interval : ts.integrator.dt_out;
+  r.rtol = ts.integrator.rtol;
+  r.atol = ts.integrator.atol;
+  r.max_step = ts.integrator.max_step;
   r.gravity = ts.gravity;
   r.settle_tolerance = ts.settle_tolerance;
   const Eigen::Index nt = res.time.size();
@@ -283,21 +301,16 @@ void run_trajectory(const ModelFile& file, const TransientSettings& ts,
   rep.trajectory = trajectory_report(file, ts, sys, res);
 }
 
-/// The integrator options of the settings (modes usable on sys; no record list yet).
+/// The integrator options of the settings (modes usable on sys; no record list and no
+/// snapshots yet: record_outputs and choose_snapshots add them).
 TransientOptions transient_options(const TransientSettings& ts, const System& sys,
                                    const SimulateOptions& options) {
+  TransientOptions to = ts.integrator;
   // Modes: the modal method and modal damping need fewer modes than independent dofs.
-  TransientOptions to;
-  to.method = ts.method;
-  to.t_end = ts.t_end;
-  to.dt_out = ts.dt_out;
-  to.rtol = ts.rtol;
-  to.atol = ts.atol;
-  to.max_step = ts.max_step;
-  to.control_velocities = ts.control_velocities;
-  to.damping = ts.damping;
   to.modes = usable_modes(
-      ts, sys, ts.method == TransientMethod::modal || ts.damping.kind == Damping::Kind::modal);
+      ts, sys, to.method == TransientMethod::modal || to.damping.kind == Damping::Kind::modal);
+  to.record.clear();
+  to.snapshot_every = 0;
   to.progress = options.progress;
   return to;
 }
@@ -350,10 +363,10 @@ std::vector<int> record_outputs(const TransientSettings& ts, const System& sys,
 /// otherwise); throws InputError when the frames would be too many or too large.
 void choose_snapshots(const TransientSettings& ts, const System& sys,
                       const SimulateOptions& options, TransientOptions& to) {
-  const long times = output_times(ts.t_end, ts.dt_out);
+  const long times = output_times(ts.integrator.t_end, ts.integrator.dt_out);
   if (options.snapshots)
-    to.snapshot_every = ts.snapshot_every > 0
-                            ? ts.snapshot_every
+    to.snapshot_every = ts.integrator.snapshot_every > 0
+                            ? ts.integrator.snapshot_every
                             : static_cast<int>(std::max(1L, (times - 1 + 99) / 100));
   if (to.snapshot_every > 0) {
     const double frames = static_cast<double>((times - 1) / to.snapshot_every + 1);
@@ -390,15 +403,15 @@ TransientReport::Output output_history(const std::string& name, bool body, int r
 TransientReport transient_report(const TransientSettings& ts, const Model& model, const System& sys,
                                  const std::vector<int>& owner_first, const TransientResult& res) {
   TransientReport tr;
-  tr.method = to_string(ts.method);
-  tr.damping = ts.damping.describe();
+  tr.method = to_string(ts.integrator.method);
+  tr.damping = ts.integrator.damping.describe();
   tr.initial = ts.initial_static.empty() ? "rest" : "static " + ts.initial_static;
-  tr.t_end = ts.t_end;
-  tr.dt_out = ts.dt_out;
-  tr.rtol = ts.rtol;
-  tr.atol = ts.atol;
-  tr.max_step = ts.max_step;
-  tr.control_velocities = ts.control_velocities;
+  tr.t_end = ts.integrator.t_end;
+  tr.dt_out = ts.integrator.dt_out;
+  tr.rtol = ts.integrator.rtol;
+  tr.atol = ts.integrator.atol;
+  tr.max_step = ts.integrator.max_step;
+  tr.control_velocities = ts.integrator.control_velocities;
   for (const auto& l : ts.loads) tr.loads.emplace_back(l.load, l.history.describe());
   const int nt = static_cast<int>(res.time.size());
   tr.time_s.assign(res.time.data(), res.time.data() + nt);
@@ -470,11 +483,12 @@ SimulateOptions simulate_options(const SimulateCommand& a) {
 /// The --verbose line saying what will be simulated.
 std::string simulating_note(const TransientSettings& ts) {
   if (ts.trajectory)
-    return std::string("simulating ") + to_string(ts.method) + " along the trajectory: the move (" +
-           std::to_string(ts.move_duration) + " s) and " + std::to_string(ts.settle_window) +
-           " s after the stop";
-  return std::string("simulating ") + to_string(ts.method) + " to t = " + std::to_string(ts.t_end) +
-         " s, " + std::to_string(ts.loads.size()) + " loads, " + std::to_string(ts.outputs.size()) +
+    return std::string("simulating ") + to_string(ts.integrator.method) +
+           " along the trajectory: the move (" + std::to_string(ts.move_duration) + " s) and " +
+           std::to_string(ts.settle_window) + " s after the stop";
+  return std::string("simulating ") + to_string(ts.integrator.method) +
+         " to t = " + std::to_string(ts.integrator.t_end) + " s, " +
+         std::to_string(ts.loads.size()) + " loads, " + std::to_string(ts.outputs.size()) +
          " outputs";
 }
 

@@ -169,9 +169,8 @@ StaticCaseReport static_case(const ModelFile& file, System& sys, const std::stri
 ModalReport modal_analysis(const ModelFile& file, System& sys, int modes,
                            const RunOptions& options) {
   const AnalysisSettings& a = file.analysis;
-  EigenOptions eo;
+  EigenOptions eo = a.modal;
   eo.modes = modes;
-  if (a.has_shift) eo.shift = a.shift;
   const ModalResult mr = solve_modal(sys, eo);
   if (!mr.ok()) throw NumericalError(file.source + ": modal analysis: " + mr.message);
   ModalReport m;
@@ -219,7 +218,7 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   rep.model = summarize(file, sys, mob);
 
   const bool run_modal = a.run_modal || options.modes > 0;
-  const int modes = options.modes > 0 ? options.modes : a.modes;
+  const int modes = options.modes > 0 ? options.modes : a.modal.modes;
   if (run_modal) check_mode_count(file, options, modes, sys);
   if (mob.mobility > 0 && (a.run_static || a.run_cartesian))
     throw NumericalError(file.source + ": the model is a mechanism, " + mob.summary() +
@@ -385,16 +384,18 @@ std::string format_info(const ModelSummary& m, const AnalysisSettings& a) {
       s += (k ? ", " : "") + a.static_loads[k];
     s += "]";
   }
-  if (a.run_modal) s += "; modal " + std::to_string(a.modes) + " modes";
+  if (a.run_modal) s += "; modal " + std::to_string(a.modal.modes) + " modes";
   if (a.run_cartesian) s += "; cartesian stiffness at " + a.cartesian_target;
   if (a.transient.trajectory) {
     const TransientSettings& t = a.transient;
-    s += "; trajectory " + std::string(to_string(t.method)) + ", move " + fmt(t.move_duration) +
-         " s + settle window " + fmt(t.settle_window) + " s (pkmfe simulate)";
+    s += "; trajectory " + std::string(to_string(t.integrator.method)) + ", move " +
+         fmt(t.move_duration) + " s + settle window " + fmt(t.settle_window) +
+         " s (pkmfe simulate)";
   } else if (a.has_transient) {
     const TransientSettings& t = a.transient;
-    s += "; transient " + std::string(to_string(t.method)) +
-         (t.t_end > 0.0 ? " to " + fmt(t.t_end) + " s, " : " (t_end: --t-end), ") +
+    s += "; transient " + std::string(to_string(t.integrator.method)) +
+         (t.integrator.t_end > 0.0 ? " to " + fmt(t.integrator.t_end) + " s, "
+                                   : " (t_end: --t-end), ") +
          std::to_string(t.loads.size()) + " loads, " + std::to_string(t.outputs.size()) +
          " outputs (pkmfe simulate)";
   }

@@ -39,7 +39,7 @@ ModelFile read_family_file(const SweepCommand& a, const Console& c) {
 SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
   SweepOptions so;
   so.threads = a.threads;
-  so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modes : 3);
+  so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modal.modes : 3);
   so.max_poses = a.max_poses;
   so.system = file.analysis.system;
   return so;

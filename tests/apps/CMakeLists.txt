@@ -19,6 +19,22 @@ function(pkmfe_cli_test name rc)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 
+# pkmfe_bad_input_tests(PREFIX COMMAND FILE_PREFIX CASE...), each CASE "name|line|key|what": the
+# test cli.PREFIX<name> runs `pkmfe COMMAND bad/FILE_PREFIX<name>.yaml` and expects exit 2 and
+# one stderr line "bad/FILE_PREFIX<name>.yaml:<line>: <key>: ..." holding <what>.
+function(pkmfe_bad_input_tests prefix command file_prefix)
+  foreach(case IN LISTS ARGN)
+    string(REPLACE "|" ";" f "${case}")
+    list(GET f 0 name)
+    list(GET f 1 line)
+    list(GET f 2 key)
+    list(GET f 3 what)
+    set(file ${PKMFE_BAD}/${file_prefix}${name}.yaml)
+    pkmfe_cli_test(${prefix}${name} 2 ARGS "${command}|${file}"
+                   STDERR "${file}:${line}: ${key}: |${what}" ONE_LINE)
+  endforeach()
+endfunction()
+
 # ---- the examples ---------------------------------------------------------------------------
 foreach(ex cantilever portal_frame two_beams_pinned four_bar tripod_3rps)
   pkmfe_cli_test(solve.${ex} 0
@@ -81,7 +97,7 @@ pkmfe_cli_test(help 0 ARGS "--help" STDOUT "Examples:|pkmfe solve|Exit codes")
 pkmfe_cli_test(solve_help 0 ARGS "solve|--help" STDOUT "--out|--format|--vtk|--modes|--threads")
 
 # ---- bad input: exit 2, one line with file:line and the key ---------------------------------
-# name  line  key  what
+# name|line|key|what (pkmfe_bad_input_tests)
 set(PKMFE_BAD_CASES
     "malformed|9|yaml|malformed YAML"
     "version|1|pkmfe|unsupported format version 2"
@@ -108,15 +124,7 @@ set(PKMFE_BAD_CASES
     "modes_zero|18|analysis.modal.modes|at least 1"
     "modes_too_many|18|analysis.modal.modes|independent dofs"
     "family|3|materials|unknown key")
-foreach(case IN LISTS PKMFE_BAD_CASES)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(bad.${name} 2 ARGS "solve|${PKMFE_BAD}/${name}.yaml"
-                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(bad. solve "" ${PKMFE_BAD_CASES})
 
 # Bad transient blocks, through `pkmfe simulate` (the reader checks them for `solve` too).
 set(PKMFE_BAD_TRANSIENT
@@ -131,15 +139,7 @@ set(PKMFE_BAD_TRANSIENT
     "table_missing|20|analysis.transient.loads[0].history.table|cannot read table"
     "table_bad_row|20|analysis.transient.loads[0].history.table|transient_bad_row.csv:5: expected a finite factor, got 'one'"
     "no_t_end|18|analysis.transient.t_end|required (or --t-end)")
-foreach(case IN LISTS PKMFE_BAD_TRANSIENT)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(bad.transient_${name} 2 ARGS "simulate|${PKMFE_BAD}/transient_${name}.yaml"
-                 STDERR "${PKMFE_BAD}/transient_${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(bad.transient_ simulate "transient_" ${PKMFE_BAD_TRANSIENT})
 # Bad trajectories and trajectory keys (family files), through `pkmfe simulate`.
 set(PKMFE_BAD_TRAJECTORY
     "unknown_type|5|trajectory.type|unknown value 'lien' (did you mean 'line'?)"
@@ -147,15 +147,7 @@ set(PKMFE_BAD_TRAJECTORY
     "t_end|9|analysis.transient.t_end|not allowed with a trajectory: the simulated time is the move (0.221 s) plus settle_window"
     "explicit|13|trajectory|'trajectory' belongs to a family file"
     "unreachable|6|trajectory.to|the end pose (t = 1.02 s: position [0.9, 0, -0.7] m, rotation_z 0 rad) is unreachable: leg1")
-foreach(case IN LISTS PKMFE_BAD_TRAJECTORY)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(bad.trajectory_${name} 2 ARGS "simulate|${PKMFE_BAD}/trajectory_${name}.yaml"
-                 STDERR "${PKMFE_BAD}/trajectory_${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(bad.trajectory_ simulate "trajectory_" ${PKMFE_BAD_TRAJECTORY})
 # No transient block and no --t-end; a --dt-out larger than the file's t_end; too many modes.
 pkmfe_cli_test(bad.simulate_no_transient 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml"
                STDERR "cantilever.yaml: analysis.transient: the model has no transient analysis"
@@ -291,18 +283,9 @@ pkmfe_cli_test(input.t_end_option 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.
                STDERR "cantilever.yaml: --t-end: the simulated time 1e+12 s is longer than the maximum of 1e+06 s"
                ONE_LINE)
 set(PKMFE_INPUT_CASES
-    "transient_output_count|simulate|19|analysis.transient.dt_out|t_end / dt_out = 1e+300 s / 1e-300 s gives inf output times (at most 1000000)"
-    "transient_t_end_max|simulate|18|analysis.transient.t_end|the simulated time 1e+12 s is longer than the maximum of 1e+06 s")
-foreach(case IN LISTS PKMFE_INPUT_CASES)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 command)
-  list(GET f 2 line)
-  list(GET f 3 key)
-  list(GET f 4 what)
-  pkmfe_cli_test(input.${name} 2 ARGS "${command}|${PKMFE_BAD}/${name}.yaml"
-                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+    "transient_output_count|19|analysis.transient.dt_out|t_end / dt_out = 1e+300 s / 1e-300 s gives inf output times (at most 1000000)"
+    "transient_t_end_max|18|analysis.transient.t_end|the simulated time 1e+12 s is longer than the maximum of 1e+06 s")
+pkmfe_bad_input_tests(input. simulate "" ${PKMFE_INPUT_CASES})
 # Clear messages: too deep a nesting, a coordinate or a number out of range, hexadecimal numbers.
 set(PKMFE_INPUT_MESSAGES
     "deep_nesting|3|yaml|the nesting is too deep: lists and maps more than 500 levels inside each other"
@@ -310,15 +293,7 @@ set(PKMFE_INPUT_MESSAGES
     "subnormal_E|3|materials.steel.E|is too small: 1e-310 is a subnormal number"
     "hex_number|3|materials.steel.E|expected a decimal number, got '0x1p40' (hexadecimal numbers are not accepted)"
     "transient_table_hex|20|analysis.transient.loads[0].history.table|transient_hex.csv:3: expected a finite time, got '0x1p-4' (hexadecimal numbers are not accepted)")
-foreach(case IN LISTS PKMFE_INPUT_MESSAGES)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(input.${name} 2 ARGS "info|${PKMFE_BAD}/${name}.yaml"
-                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(input. info "" ${PKMFE_INPUT_MESSAGES})
 # A UTF-8 byte order mark at the start of a table is skipped.
 pkmfe_cli_test(input.table_bom 0 ARGS "info|${PKMFE_BAD}/transient_table_bom.yaml"
                STDOUT "transient ida to 0.5 s, 1 loads")

@@ -170,13 +170,64 @@ TEST(Options, TransientOptionsValidate) {
   expect_rejects([&] { o.validate(); }, "modes", "0");
 }
 
+// The checks the model reader leaves to TransientOptions::validate (one place): the message
+// texts are those of analysis.transient's errors.
+TEST(Options, TransientOptionsValidateTheReadersRanges) {
+  TransientOptions o = valid_transient();
+  o.rtol = 1.0;
+  expect_rejects([&] { o.validate(); }, "rtol", "1");
+  EXPECT_NE(error_of([&] { o.validate(); }).find("must be below 1"), std::string::npos);
+  o = valid_transient();
+  o.damping.kind = Damping::Kind::modal;
+  o.damping.ratio = 10.0;
+  expect_rejects([&] { o.validate(); }, "damping.modal", "10");
+  EXPECT_NE(error_of([&] { o.validate(); }).find("[0, 10)"), std::string::npos);
+  o.damping.ratio = 9.99;
+  EXPECT_NO_THROW(o.validate());
+  o.modes = 0;  // modal damping needs modes
+  expect_rejects([&] { o.validate(); }, "modes", "0");
+  EXPECT_NE(error_of([&] { o.validate(); }).find("at least 1"), std::string::npos);
+  o = valid_transient();
+  o.modes = 0;  // ida without modal damping uses no modes
+  EXPECT_NO_THROW(o.validate());
+  o = valid_transient();
+  o.t_end = std::numeric_limits<double>::infinity();
+  expect_rejects([&] { o.validate(); }, "t_end", "inf");
+  o = valid_transient();
+  o.dt_out = 1e-8;  // 1e8 output times
+  expect_rejects([&] { o.validate(); }, "dt_out", "1e-08");
+  o = valid_transient();
+  o.damping.kind = Damping::Kind::rayleigh;
+  o.damping.beta = -1e-5;
+  expect_rejects([&] { o.validate(); }, "damping.rayleigh", "[0, -1e-05]");
+}
+
+TEST(Options, EigenOptionsModesMessageIsTheModelFiles) {
+  EigenOptions o;
+  o.modes = 0;
+  EXPECT_EQ(error_of([&] { o.validate(); }), "modes: must be at least 1 (got 0)");
+}
+
+TEST(Options, TrajectoryResponseOptionsKeepTheirIntegratorDefaults) {
+  // Along a trajectory the integrator defaults differ from TransientOptions' own.
+  const TransientOptions d = TrajectoryResponseOptions{}.integrator;
+  EXPECT_EQ(d.dt_out, 1e-3);
+  EXPECT_EQ(d.rtol, 1e-6);
+  EXPECT_EQ(d.atol, 1e-10);
+  EXPECT_EQ(d.modes, 10);
+  EXPECT_NE(d.rtol, TransientOptions{}.rtol);
+  EXPECT_EQ(d.method, TransientMethod::ida);
+  EXPECT_EQ(d.refactor_ratio, TransientOptions{}.refactor_ratio);
+  EXPECT_EQ(d.snapshot_every, 0);
+}
+
 TEST(Options, TrajectoryResponseOptionsValidate) {
   EXPECT_NO_THROW(TrajectoryResponseOptions{}.validate());
   TrajectoryResponseOptions o;
-  o.method = TransientMethod::modal;
+  o.integrator.method = TransientMethod::modal;
   expect_rejects([&] { o.validate(); }, "method", "modal");
   o = TrajectoryResponseOptions{};
-  o.dt_out = 0.0;
+  o.integrator.dt_out = 0.0;
   expect_rejects([&] { o.validate(); }, "dt_out", "0");
   o = TrajectoryResponseOptions{};
   o.settle_window = -1.0;
@@ -194,7 +245,7 @@ TEST(Options, TrajectoryResponseOptionsValidate) {
   o.gravity.z() = std::numeric_limits<double>::infinity();
   expect_rejects([&] { o.validate(); }, "gravity", "[0, 0, inf]");
   o = TrajectoryResponseOptions{};
-  o.snapshot_every = -1;
+  o.integrator.snapshot_every = -1;
   expect_rejects([&] { o.validate(); }, "snapshot_every", "-1");
 }
 

@@ -23,13 +23,13 @@ struct Robot {
 
 TrajectoryResponseOptions quick() {
   TrajectoryResponseOptions o;
-  o.dt_out = 1e-3;
+  o.integrator.dt_out = 1e-3;
   o.update_interval = 5e-3;
   o.settle_window = 0.1;
-  o.rtol = 1e-6;
-  o.atol = 1e-11;
-  o.damping.kind = Damping::Kind::rayleigh;
-  o.damping.beta = 2e-5;
+  o.integrator.rtol = 1e-6;
+  o.integrator.atol = 1e-11;
+  o.integrator.damping.kind = Damping::Kind::rayleigh;
+  o.integrator.damping.beta = 2e-5;
   return o;
 }
 
@@ -77,11 +77,11 @@ TEST(TrajectoryResponse, QuasiStaticDuringAConstantAcceleration) {
       make_line(r.home, r.away(0.10, 0.0, 0.0), make_trapezoid(0.10, 0.5, 2.0));  // 0.25 s ramp
   auto o = quick();
   o.settle_window = 0.0;
-  o.damping.alpha = 400.0;  // zeta ~ 1.5 at f1 ~ 21 Hz
+  o.integrator.damping.alpha = 400.0;  // zeta ~ 1.5 at f1 ~ 21 Hz
   const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
   ASSERT_TRUE(res.ok()) << res.message;
   const double t = 0.2;
-  const int k = static_cast<int>(std::lround(t / o.dt_out));
+  const int k = static_cast<int>(std::lround(t / o.integrator.dt_out));
   Model m = r.family->build(traj->at(t).pose);
   System sys(m);
   const VecX f = rigid_motion_load(*r.family, *traj, m, sys, t, o);
@@ -109,7 +109,7 @@ TEST(TrajectoryResponse, DeviationVanishesAsTheLinksStiffen) {
     auto o = quick();
     o.settle_window = 0.0;
     o.update_interval = 0.01;
-    o.damping.beta = 2e-5 / std::sqrt(scale);  // same damping ratios
+    o.integrator.damping.beta = 2e-5 / std::sqrt(scale);  // same damping ratios
     const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
     ASSERT_TRUE(res.ok()) << res.message;
     peak.push_back(res.peak_deviation);
@@ -125,7 +125,7 @@ TEST(TrajectoryResponse, ResidualVibrationDecaysAndGravityCentresIt) {
   auto o = quick();
   o.settle_window = 0.4;
   o.gravity = Vec3(0, 0, -9.81);
-  o.damping.alpha = 5.0;  // light: zeta ~ 0.02 at f1
+  o.integrator.damping.alpha = 5.0;  // light: zeta ~ 0.02 at f1
   o.settle_tolerance = 1e-6;
   const auto res = solve_trajectory_response(*r.family, *traj, {}, o);
   ASSERT_TRUE(res.ok()) << res.message;
@@ -167,8 +167,8 @@ TEST(TrajectoryResponse, KeepingTheIntegratorHistoryAcrossUpdatesChangesNothing)
   Robot r;
   const auto traj = make_line(r.home, r.away(0.05, 0.0, 0.0), make_scurve(0.05, 1.0, 10.0, 500.0));
   auto o = quick();
-  o.rtol = 1e-8;
-  o.atol = 1e-14;
+  o.integrator.rtol = 1e-8;
+  o.integrator.atol = 1e-14;
   o.settle_window = 0.05;
   o.keep_history = false;
   const auto restart = solve_trajectory_response(*r.family, *traj, {}, o);
@@ -184,11 +184,21 @@ TEST(TrajectoryResponse, RejectsBadOptions) {
   Robot r;
   const auto traj = make_line(r.home, r.away(0.01, 0, 0), make_trapezoid(0.01, 0.5, 5.0));
   auto o = quick();
-  o.method = TransientMethod::modal;
+  o.integrator.method = TransientMethod::modal;
   EXPECT_THROW(solve_trajectory_response(*r.family, *traj, {}, o), InputError);
   o = quick();
-  o.dt_out = 0.0;
+  o.integrator.dt_out = 0.0;
   EXPECT_THROW(solve_trajectory_response(*r.family, *traj, {}, o), InputError);
+  // The integrator's own settings are checked by TransientOptions::validate, naming the field.
+  o = quick();
+  o.integrator.rtol = 0.0;
+  try {
+    solve_trajectory_response(*r.family, *traj, {}, o);
+    ADD_FAILURE() << "rtol 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("trajectory response: rtol: must be > 0 (got 0)", 0), 0u)
+        << e.what();
+  }
 }
 
 }  // namespace

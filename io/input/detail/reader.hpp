@@ -8,6 +8,7 @@
 /// (reader_transient.cpp); CSV tables are read by tables.cpp.
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <pkmfe/io/input/detail/reader_checks.hpp>
@@ -95,6 +96,11 @@ class Reader : public Checks {
   void follow_trajectory(const FamilySpec& spec);
 
   // ---- reader_analysis.cpp: the analysis block ----------------------------------------------
+  /// Runs `check` (an options struct's validate(), which throws InputError "KEY: what (got
+  /// v)", KEY dotted as the file spells it under `map`) and reports its error at KEY's node
+  /// (at `map` when the file does not give KEY) as "FILE:LINE: PATH.KEY: what (got v)".
+  void validated(const YAML::Node& map, const std::string& path,
+                 const std::function<void()>& check) const;
   void read_analysis(const YAML::Node& a);
   void read_analysis_models(const YAML::Node& a, const std::string& p);
   void read_static(const YAML::Node& st, const std::string& sp);
@@ -106,12 +112,17 @@ class Reader : public Checks {
   void check_transient_keys(const YAML::Node& t, const std::string& p) const;
   void read_transient_method(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
   void read_transient_times(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
+  void read_trajectory_span(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
   void read_transient_solver(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
   void read_transient_loads(const YAML::Node& t, const std::string& p, TransientSettings& s) const;
   void warn_about_histories(const YAML::Node& t, const std::string& p, const TransientSettings& s);
   void read_transient_outputs(const YAML::Node& t, const std::string& p, TransientSettings& s);
   void check_recorded_values(const YAML::Node& t, const std::string& p,
                              const TransientSettings& s) const;
+  /// TransientOptions::validate() of the file's settings (the times not given are checked
+  /// once the command line has supplied them, by effective_transient()).
+  void validate_integrator(const YAML::Node& t, const std::string& p,
+                           const TransientSettings& s) const;
   /// The nodes and bodies loaded by the transient loads and the initial case (in order of
   /// appearance); the named nodes when the loads are gravity only.
   void default_outputs(TransientSettings& s);

@@ -9,6 +9,8 @@
 #include <pkmfe/io/input/model_reader.hpp>
 #include <string>
 
+#include "io/input/reader_fixture.hpp"
+
 namespace pkmfe {
 namespace {
 
@@ -37,14 +39,7 @@ std::string base(const std::string& material, const std::string& b, const std::s
 const std::string kSteel = "{E: 210e9, nu: 0.3, rho: 7850}";
 const std::string kStatic = "analysis: {static: {loads: [tip]}}\n";
 
-std::string error_of(const std::string& yaml) {
-  try {
-    read_model_string(yaml, "t.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string error_of(const std::string& yaml) { return test::reader_error_of(yaml, "t.yaml"); }
 
 bool has(const std::string& s, const std::string& part) { return s.find(part) != s.npos; }
 

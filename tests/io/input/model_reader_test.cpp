@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/input/reader_fixture.hpp"
+
 namespace pkmfe {
 namespace {
 
@@ -47,16 +49,7 @@ std::string with_extra(const std::string& text) { return std::string(kBase) + te
 /// and `what`.
 void expect_input_error(const std::string& yaml, int line, const std::string& key,
                         const std::string& what) {
-  try {
-    read_model_string(yaml, "test.yaml");
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    EXPECT_EQ(msg.rfind("test.yaml:" + std::to_string(line) + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(key), std::string::npos) << "key '" << key << "' not in: " << msg;
-    EXPECT_NE(msg.find(what), std::string::npos) << "'" << what << "' not in: " << msg;
-  }
+  test::expect_reader_error(yaml, "test.yaml", line, key, what);
 }
 
 TEST(ReaderTest, ReadsBaseModel) {
@@ -77,7 +70,7 @@ TEST(ReaderTest, ReadsBaseModel) {
   EXPECT_TRUE(f.analysis.run_static);
   EXPECT_EQ(f.analysis.static_loads, std::vector<std::string>{"tip"});
   EXPECT_TRUE(f.analysis.run_modal);
-  EXPECT_EQ(f.analysis.modes, 3);
+  EXPECT_EQ(f.analysis.modal.modes, 3);
   EXPECT_EQ(f.analysis.modes_where, "dir/test.yaml:18: analysis.modal.modes");
   EXPECT_FALSE(f.analysis.run_cartesian);
   EXPECT_EQ(f.user_nodes, (std::vector<std::string>{"a", "b"}));
@@ -224,9 +217,8 @@ analysis:
   EXPECT_EQ(a.system.mass, MassModel::lumped);
   EXPECT_EQ(a.system.beam, BeamTheory::timoshenko);
   EXPECT_EQ(a.static_loads, (std::vector<std::string>{"tip", "other"}));  // all by default
-  EXPECT_EQ(a.modes, 7);
-  EXPECT_TRUE(a.has_shift);
-  EXPECT_EQ(a.shift, -10.0);
+  EXPECT_EQ(a.modal.modes, 7);
+  EXPECT_EQ(a.modal.shift, -10.0);
   EXPECT_TRUE(a.run_cartesian);
   EXPECT_TRUE(a.cartesian_owner == DofOwner::body(0));
   EXPECT_EQ(a.cartesian_target, "platform");
@@ -474,6 +466,9 @@ TEST(ReaderErrorTest, ModalModes) {
                      "at least 1");
   expect_input_error(with_line(18, "  modal: {modes: -3}"), 18, "analysis.modal.modes",
                      "at least 1");
+  // Checked by EigenOptions::validate, reported at the line of the key.
+  expect_input_error(with_line(18, "  modal:\n    shift: -5\n    modes: 0"), 20,
+                     "analysis.modal.modes: must be at least 1 (got 0)", "at least 1");
 }
 
 TEST(ReaderErrorTest, BodyChecks) {

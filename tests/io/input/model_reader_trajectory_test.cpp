@@ -8,6 +8,8 @@
 #include <pkmfe/io/input/model_reader.hpp>
 #include <string>
 
+#include "io/input/reader_fixture.hpp"
+
 namespace pkmfe {
 namespace {
 
@@ -31,16 +33,7 @@ ModelFile read(const std::string& text) { return read_model_string(text, "move.y
 
 void expect_error(const std::string& text, int line, const std::string& key,
                   const std::string& what) {
-  try {
-    read(text);
-    ADD_FAILURE() << "no error for:\n" << text;
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    EXPECT_EQ(msg.rfind("move.yaml:" + std::to_string(line) + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(key + ": "), std::string::npos) << "key '" << key << "' not in: " << msg;
-    EXPECT_NE(msg.find(what), std::string::npos) << "'" << what << "' not in: " << msg;
-  }
+  test::expect_reader_error(text, "move.yaml", line, key + ": ", what);
 }
 
 TEST(TrajectoryReaderTest, EveryKey) {
@@ -66,20 +59,20 @@ TEST(TrajectoryReaderTest, EveryKey) {
   ASSERT_TRUE(f.analysis.has_transient);
   const TransientSettings& s = f.analysis.transient;
   EXPECT_TRUE(s.trajectory);
-  EXPECT_EQ(s.method, TransientMethod::cvode);
-  EXPECT_DOUBLE_EQ(s.dt_out, 2e-3);
-  EXPECT_DOUBLE_EQ(s.rtol, 1e-5);
-  EXPECT_DOUBLE_EQ(s.atol, 1e-9);
-  EXPECT_DOUBLE_EQ(s.max_step, 1e-3);
-  EXPECT_EQ(s.damping.kind, Damping::Kind::rayleigh);
-  EXPECT_DOUBLE_EQ(s.damping.alpha, 5.3);
-  EXPECT_DOUBLE_EQ(s.damping.beta, 2e-5);
+  EXPECT_EQ(s.integrator.method, TransientMethod::cvode);
+  EXPECT_DOUBLE_EQ(s.integrator.dt_out, 2e-3);
+  EXPECT_DOUBLE_EQ(s.integrator.rtol, 1e-5);
+  EXPECT_DOUBLE_EQ(s.integrator.atol, 1e-9);
+  EXPECT_DOUBLE_EQ(s.integrator.max_step, 1e-3);
+  EXPECT_EQ(s.integrator.damping.kind, Damping::Kind::rayleigh);
+  EXPECT_DOUBLE_EQ(s.integrator.damping.alpha, 5.3);
+  EXPECT_DOUBLE_EQ(s.integrator.damping.beta, 2e-5);
   EXPECT_DOUBLE_EQ(s.settle_window, 0.2);
   EXPECT_DOUBLE_EQ(s.update_interval, 0.01);
   EXPECT_EQ(s.gravity, Vec3(0, 0, -9.81));
   EXPECT_DOUBLE_EQ(s.settle_tolerance, 1e-6);
   EXPECT_DOUBLE_EQ(s.move_duration, T);
-  EXPECT_DOUBLE_EQ(s.t_end, T + 0.2);
+  EXPECT_DOUBLE_EQ(s.integrator.t_end, T + 0.2);
   EXPECT_TRUE(s.loads.empty());
   EXPECT_TRUE(s.outputs.empty());
 }
@@ -93,8 +86,8 @@ TEST(TrajectoryReaderTest, Defaults) {
   EXPECT_DOUBLE_EQ(s.update_interval, 0.0);  // dt_out
   EXPECT_EQ(s.gravity, Vec3::Zero());
   EXPECT_DOUBLE_EQ(s.settle_tolerance, 1e-5);
-  EXPECT_DOUBLE_EQ(s.t_end, T + 0.5);
-  EXPECT_DOUBLE_EQ(s.dt_out, 0.0);  // t_end / 1000 when run
+  EXPECT_DOUBLE_EQ(s.integrator.t_end, T + 0.5);
+  EXPECT_DOUBLE_EQ(s.integrator.dt_out, 0.0);  // t_end / 1000 when run
 }
 
 TEST(TrajectoryReaderTest, WithoutATransientBlockTheDefaultsApply) {
@@ -103,7 +96,7 @@ TEST(TrajectoryReaderTest, WithoutATransientBlockTheDefaultsApply) {
   EXPECT_FALSE(f.analysis.has_transient);
   const TransientSettings& s = f.analysis.transient;
   EXPECT_TRUE(s.trajectory);
-  EXPECT_DOUBLE_EQ(s.t_end, f.family->trajectory->duration() + 0.5);
+  EXPECT_DOUBLE_EQ(s.integrator.t_end, f.family->trajectory->duration() + 0.5);
   EXPECT_EQ(s.where, "move.yaml:4: trajectory");
 }
 
@@ -120,7 +113,7 @@ TEST(TrajectoryReaderTest, OtherPathsAndLaws) {
                            "trajectory: {type: line, to: {position: [0, 0, -0.70]}, law: "
                            "trapezoid, vmax: 1, amax: 10}\n" +
                            kAnalysis + "    settle_window: 0.1\n");
-  EXPECT_DOUBLE_EQ(z.analysis.transient.t_end, 0.1);
+  EXPECT_DOUBLE_EQ(z.analysis.transient.integrator.t_end, 0.1);
 }
 
 TEST(TrajectoryReaderTest, TransientKeyErrors) {

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "io/input/reader_fixture.hpp"
+
 namespace pkmfe {
 namespace {
 
@@ -44,40 +46,12 @@ ModelFile read(const std::string& block, const std::string& name = "test.yaml") 
 
 void expect_error(const std::string& block, int line, const std::string& key,
                   const std::string& what, const std::string& name = "test.yaml") {
-  try {
-    read(block, name);
-    ADD_FAILURE() << "no error for:\n" << block;
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    EXPECT_EQ(msg.rfind(name + ":" + std::to_string(line) + ": ", 0), 0u) << msg;
-    EXPECT_NE(msg.find(key + ": "), std::string::npos) << "key '" << key << "' not in: " << msg;
-    EXPECT_NE(msg.find(what), std::string::npos) << "'" << what << "' not in: " << msg;
-  }
+  test::expect_reader_error(with(block), name, line, key + ": ", what);
 }
 
 /// A temporary directory holding CSV tables, removed at the end of the test.
-class TableDir {
- public:
-  TableDir() {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("pkmfe_transient_reader_" +
-            std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  ~TableDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  void write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-  }
-  std::string model() const { return (dir_ / "model.yaml").string(); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
- private:
-  std::filesystem::path dir_;
+struct TableDir : test::TempDir {
+  TableDir() : TempDir("pkmfe_transient_reader_") {}
 };
 
 TEST(TransientReaderTest, EveryKey) {
@@ -99,20 +73,20 @@ TEST(TransientReaderTest, EveryKey) {
       "    outputs: [b, beam.2]\n");
   ASSERT_TRUE(f.analysis.has_transient);
   const TransientSettings& t = f.analysis.transient;
-  EXPECT_EQ(t.method, TransientMethod::cvode);
-  EXPECT_EQ(t.t_end, 0.5);
-  EXPECT_EQ(t.dt_out, 1e-3);
-  EXPECT_EQ(t.rtol, 1e-6);
-  EXPECT_EQ(t.atol, 1e-10);
-  EXPECT_EQ(t.max_step, 1e-3);
-  EXPECT_TRUE(t.control_velocities);
-  EXPECT_EQ(t.modes, 12);
+  EXPECT_EQ(t.integrator.method, TransientMethod::cvode);
+  EXPECT_EQ(t.integrator.t_end, 0.5);
+  EXPECT_EQ(t.integrator.dt_out, 1e-3);
+  EXPECT_EQ(t.integrator.rtol, 1e-6);
+  EXPECT_EQ(t.integrator.atol, 1e-10);
+  EXPECT_EQ(t.integrator.max_step, 1e-3);
+  EXPECT_TRUE(t.integrator.control_velocities);
+  EXPECT_EQ(t.integrator.modes, 12);
   EXPECT_TRUE(t.modes_given);
-  EXPECT_EQ(t.damping.kind, Damping::Kind::rayleigh);
-  EXPECT_EQ(t.damping.alpha, 0.5);
-  EXPECT_EQ(t.damping.beta, 2e-5);
+  EXPECT_EQ(t.integrator.damping.kind, Damping::Kind::rayleigh);
+  EXPECT_EQ(t.integrator.damping.alpha, 0.5);
+  EXPECT_EQ(t.integrator.damping.beta, 2e-5);
   EXPECT_EQ(t.initial_static, "mid");
-  EXPECT_EQ(t.snapshot_every, 10);
+  EXPECT_EQ(t.integrator.snapshot_every, 10);
   ASSERT_EQ(t.loads.size(), 2u);
   EXPECT_EQ(t.loads[0].load, "tip");
   EXPECT_EQ(t.loads[0].history.kind, LoadHistory::Kind::step);
@@ -126,23 +100,23 @@ TEST(TransientReaderTest, EveryKey) {
   EXPECT_EQ(t.output_owners[1], DofOwner::node(*f.model.find_node("beam.2")));
   EXPECT_EQ(t.where, "test.yaml:20: analysis.transient");
   EXPECT_EQ(t.modes_where, "test.yaml:27: analysis.transient.modes");
-  EXPECT_EQ(std::string(to_string(t.method)), "cvode");
+  EXPECT_EQ(std::string(to_string(t.integrator.method)), "cvode");
 }
 
 TEST(TransientReaderTest, Defaults) {
   const ModelFile f = read("    t_end: 0.1\n    loads: [{load: tip}]\n");
   const TransientSettings& t = f.analysis.transient;
-  EXPECT_EQ(t.method, TransientMethod::ida);
-  EXPECT_EQ(t.dt_out, 0.0);  // t_end / 1000 when run (io/pipelines/simulate.hpp)
-  EXPECT_EQ(t.rtol, 1e-8);
-  EXPECT_EQ(t.atol, 1e-12);
-  EXPECT_EQ(t.max_step, 0.0);
-  EXPECT_FALSE(t.control_velocities);
-  EXPECT_EQ(t.modes, 20);
+  EXPECT_EQ(t.integrator.method, TransientMethod::ida);
+  EXPECT_EQ(t.integrator.dt_out, 0.0);  // t_end / 1000 when run (io/pipelines/simulate.hpp)
+  EXPECT_EQ(t.integrator.rtol, 1e-8);
+  EXPECT_EQ(t.integrator.atol, 1e-12);
+  EXPECT_EQ(t.integrator.max_step, 0.0);
+  EXPECT_FALSE(t.integrator.control_velocities);
+  EXPECT_EQ(t.integrator.modes, 20);
   EXPECT_FALSE(t.modes_given);
-  EXPECT_EQ(t.damping.kind, Damping::Kind::none);
+  EXPECT_EQ(t.integrator.damping.kind, Damping::Kind::none);
   EXPECT_TRUE(t.initial_static.empty());
-  EXPECT_EQ(t.snapshot_every, 0);
+  EXPECT_EQ(t.integrator.snapshot_every, 0);
   ASSERT_EQ(t.loads.size(), 1u);
   EXPECT_EQ(t.loads[0].history.kind, LoadHistory::Kind::step);  // history: step by default
   // Outputs: the loaded nodes.
@@ -212,10 +186,10 @@ TEST(TransientReaderTest, Warnings) {
 
 TEST(TransientReaderTest, DampingForms) {
   EXPECT_EQ(read("    t_end: 1\n    damping: none\n    loads: [{load: tip}]\n")
-                .analysis.transient.damping.kind,
+                .analysis.transient.integrator.damping.kind,
             Damping::Kind::none);
   const Damping d = read("    t_end: 1\n    damping: {modal: 0.05}\n    loads: [{load: tip}]\n")
-                        .analysis.transient.damping;
+                        .analysis.transient.integrator.damping;
   EXPECT_EQ(d.kind, Damping::Kind::modal);
   EXPECT_EQ(d.ratio, 0.05);
 }
@@ -289,6 +263,11 @@ TEST(TransientReaderTest, Errors) {
   expect_error("    t_end: 1\n    dampng: none\n", 21, p + ".dampng", "did you mean 'damping'");
   expect_error("    t_end: 1\n    damping: {modal: 10}\n", 21, p + ".damping.modal", "[0, 10)");
   expect_error("    t_end: 1\n    damping: {modal: -0.1}\n", 21, p + ".damping.modal", "[0, 10)");
+  // Checked by TransientOptions::validate, reported at the line of the nested key.
+  expect_error("    t_end: 1\n    damping:\n      modal: 12\n", 22, p + ".damping.modal",
+               "the damping ratio must be in [0, 10) (got 12)");
+  expect_error("    t_end: 1\n    method: cvode\n    rtol: 1\n", 22, p + ".rtol",
+               "must be below 1 (got 1)");
   expect_error("    t_end: 1\n    damping: {rayleigh: [1]}\n", 21, p + ".damping.rayleigh",
                "a list of 2 numbers");
   expect_error("    t_end: 1\n    damping: {rayleigh: [-1, 0]}\n", 21, p + ".damping.rayleigh[0]",
