@@ -201,7 +201,7 @@ void bm_sweep(benchmark::State& state, int threads, bool smoke) {
   if (smoke) grid.z.max = grid.z.min;  // one z-slice
   pkmfe::SweepOptions so;
   so.threads = threads;
-  so.modes = file.analysis.run_modal ? file.analysis.modes : 3;
+  so.modes = file.analysis.run_modal ? file.analysis.modal.modes : 3;
   pkmfe::SweepResult res;
   for (auto _ : state) {
     const auto t0 = Clock::now();

@@ -102,13 +102,9 @@ TransientSettings file_transient(const ModelFile& file, const SimulateOptions& o
   return s;
 }
 
-}  // namespace
-
-namespace {
-
 /// The checks of the effective time span and output (those of analysis.transient, with the
-/// command line's values): t_end given, dt_out <= t_end, bounded output times, simulated time
-/// and recorded values; max_step <= t_end. `t_where` and `dt_where` prefix the messages.
+/// command line's values): dt_out <= t_end, bounded output times, simulated time and recorded
+/// values; max_step <= t_end. `t_where` and `dt_where` prefix the messages.
 void check_times(const TransientSettings& s, const std::string& t_where,
                  const std::string& dt_where) {
   const TransientOptions& to = s.integrator;

@@ -207,58 +207,56 @@ pkmfe_cli_test(sweep.svg_only 0
 
 # ---- VTK files parsed back with a real XML parser and compared with results.json -------------
 find_package(Python3 COMPONENTS Interpreter)
+# pkmfe_python_test(NAME SCRIPT [LABELS l...] [TIMEOUT s] [SKIP_RETURN_CODE c] ARGS a...): the
+# test cli.NAME runs `python3 SCRIPT a...` (SCRIPT in this directory), labels cli and LABELS.
+function(pkmfe_python_test name script)
+  cmake_parse_arguments(T "" "TIMEOUT;SKIP_RETURN_CODE" "LABELS;ARGS" ${ARGN})
+  add_test(NAME cli.${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${T_ARGS})
+  set(labels cli ${T_LABELS})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "${labels}")
+  if(T_TIMEOUT)
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
+  if(T_SKIP_RETURN_CODE)
+    set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE ${T_SKIP_RETURN_CODE})
+  endif()
+endfunction()
 if(Python3_Interpreter_FOUND)
+  set(PKMFE_EXE $<TARGET_FILE:pkmfe_cli>)
   foreach(ex cantilever tripod_3rps)
-    add_test(NAME cli.vtk.${ex}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py
-                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/${ex}.yaml
-                     ${PKMFE_CLI_OUT}/vtk_${ex})
-    set_tests_properties(cli.vtk.${ex} PROPERTIES LABELS "cli;vtk")
+    pkmfe_python_test(vtk.${ex} check_vtk.py LABELS vtk
+                      ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/${ex}.yaml ${PKMFE_CLI_OUT}/vtk_${ex})
   endforeach()
   # The transient files of both examples, parsed back, and the physics of the responses.
   foreach(ex cantilever_step cantilever_release)
-    add_test(NAME cli.transient.${ex}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_transient.py
-                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/${ex}.yaml
-                     ${PKMFE_CLI_OUT}/transient_${ex})
-    set_tests_properties(cli.transient.${ex} PROPERTIES LABELS cli)
+    pkmfe_python_test(transient.${ex} check_transient.py
+                      ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/${ex}.yaml ${PKMFE_CLI_OUT}/transient_${ex})
   endforeach()
   # The trajectory response's files parsed back, its summary recomputed from the record.
   foreach(case "short|unsettled" "settled|settled")
     string(REPLACE "|" ";" f "${case}")
     list(GET f 0 name)
     list(GET f 1 expect)
-    add_test(NAME cli.trajectory.${name}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_trajectory.py
-                     $<TARGET_FILE:pkmfe_cli> ${CMAKE_CURRENT_SOURCE_DIR}/schonflies_move_${name}.yaml
-                     ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
-    set_tests_properties(cli.trajectory.${name} PROPERTIES LABELS cli)
+    pkmfe_python_test(trajectory.${name} check_trajectory.py
+                      ARGS ${PKMFE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/schonflies_move_${name}.yaml
+                           ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
   endforeach()
-  add_test(NAME cli.results_csv
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.py
-                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/tripod_3rps.yaml
-                   ${PKMFE_CLI_OUT}/csv_tripod)
-  set_tests_properties(cli.results_csv PROPERTIES LABELS cli)
+  pkmfe_python_test(results_csv check_csv.py
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/tripod_3rps.yaml ${PKMFE_CLI_OUT}/csv_tripod)
   # Interrupted (--max-poses, SIGINT, SIGTERM, SIGKILL) and resumed sweeps equal one run.
-  add_test(NAME cli.sweep_resume
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_resume.py
-                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
-                   ${PKMFE_CLI_OUT}/sweep_resume)
-  set_tests_properties(cli.sweep_resume PROPERTIES LABELS cli TIMEOUT 600)
+  pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
+                         ${PKMFE_CLI_OUT}/sweep_resume)
   # No wrong answer with exit 0, no lost work, no file outside --out (check_reliability.py).
   foreach(case names no_success options lock partial temporaries schedule)
-    add_test(NAME cli.reliability.${case}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reliability.py
-                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}
-                     ${PKMFE_CLI_OUT}/reliability_${case} ${case})
-    set_tests_properties(cli.reliability.${case} PROPERTIES LABELS cli TIMEOUT 600)
+    pkmfe_python_test(reliability.${case} check_reliability.py TIMEOUT 600
+                      ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/reliability_${case} ${case})
   endforeach()
   # The JSON Schema accepts every example (skipped when python3 lacks jsonschema or yaml).
-  add_test(NAME cli.schema
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
-                   ${PROJECT_SOURCE_DIR}/docs/schema/pkmfe-model.schema.json
-                   ${PKMFE_EXAMPLES} ${PKMFE_BAD})
-  set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+  pkmfe_python_test(schema check_schema.py SKIP_RETURN_CODE 77
+                    ARGS ${PROJECT_SOURCE_DIR}/docs/schema/pkmfe-model.schema.json
+                         ${PKMFE_EXAMPLES} ${PKMFE_BAD})
 endif()
 
 # ---- input reliability: bounded, range-checked input (docs/reliability.md) -------------
