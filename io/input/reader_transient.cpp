@@ -248,7 +248,8 @@ void Reader::check_recorded_values(const YAML::Node& t, const std::string& p,
 void Reader::validate_integrator(const YAML::Node& t, const std::string& p,
                                  const TransientSettings& s) const {
   TransientOptions o = s.integrator;
-  if (!(o.t_end > 0.0)) o.t_end = std::max(1.0, o.dt_out);  // given by --t-end
+  // Not given: --t-end supplies it (and effective_transient checks the times then).
+  if (!(o.t_end > 0.0)) o.t_end = o.dt_out > 0.0 ? o.dt_out : 1.0;
   if (!(o.dt_out > 0.0)) o.dt_out = o.t_end / 1000.0;
   validated(t, p, [&] { o.validate(); });
 }

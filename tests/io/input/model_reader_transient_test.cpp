@@ -54,6 +54,14 @@ struct TableDir : test::TempDir {
   TableDir() : TempDir("pkmfe_transient_reader_") {}
 };
 
+// Without t_end (--t-end supplies it) the integrator's checks do not judge dt_out against a
+// guessed span: a 1 ns output interval is for a run of --t-end 1e-3 (1e6 output times).
+TEST(TransientReaderTest, TimesNotGivenAreLeftToTheCommandLine) {
+  const ModelFile f = read("    dt_out: 1.0e-9\n    loads: [{load: tip}]\n");
+  EXPECT_EQ(f.analysis.transient.integrator.dt_out, 1e-9);
+  EXPECT_EQ(f.analysis.transient.integrator.t_end, 0.0);
+}
+
 TEST(TransientReaderTest, EveryKey) {
   const ModelFile f = read(
       "    method: cvode\n"
