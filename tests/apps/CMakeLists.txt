@@ -244,6 +244,11 @@ if(Python3_Interpreter_FOUND)
   endforeach()
   pkmfe_python_test(results_csv check_csv.py
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/tripod_3rps.yaml ${PKMFE_CLI_OUT}/csv_tripod)
+  # Kinematic indices in results.json and in the sweep's CSV, JSON and maps (docs/indices.md).
+  pkmfe_python_test(kinematics check_kinematics.py
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_home.yaml
+                         ${CMAKE_CURRENT_SOURCE_DIR}/stewart_sweep_small.yaml
+                         ${PKMFE_CLI_OUT}/kinematics)
   # Interrupted (--max-poses, SIGINT, SIGTERM, SIGKILL) and resumed sweeps equal one run.
   pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
