@@ -248,6 +248,7 @@ int run_command(const Arguments& a) {
   if (*a.info_cmd) outcome = pkmfe::info_command(a.info_model, console);
   if (*a.simulate_cmd) outcome = pkmfe::simulate_command(a.simulate, console);
   if (*a.sweep_cmd) outcome = pkmfe::sweep_command(a.sweep, console);
+  if (outcome == pkmfe::CommandOutcome::failed) return kExitNumerical;
   return outcome == pkmfe::CommandOutcome::stopped ? kExitStopped : 0;
 }
 

@@ -85,6 +85,14 @@ ojson statics_json(const std::vector<StaticCaseReport>& statics) {
   return st;
 }
 
+/// {"status": ..., "message": ...}: an analysis that failed, in place of its results.
+ojson failure_json(const FailedAnalysis& f) {
+  ojson o;
+  o["status"] = to_string(f.status);
+  o["message"] = f.message;
+  return o;
+}
+
 /// "modal": frequencies, eigenvalues, residuals, and the mode shapes when asked for.
 ojson modal_json(const SolveReport& r, bool include_modes) {
   ojson mo;
@@ -229,10 +237,25 @@ ojson meta_json(const SolveReport& r) {
 }  // namespace
 
 std::string results_json(const SolveReport& r, bool include_modes) {
+  // Each analysis: its results, or {"status", "message"} when it failed (a static load case
+  // that failed: that entry under "static").
+  const auto failure = [&r](const std::string& section) -> const FailedAnalysis* {
+    for (const auto& f : r.failures)
+      if (f.section == section) return &f;
+    return nullptr;
+  };
   ojson root;
   root["model"] = model_json(r.model);
-  if (!r.statics.empty()) root["static"] = statics_json(r.statics);
+  if (!r.statics.empty() || failure("static")) {
+    ojson st = statics_json(r.statics);
+    for (const auto& f : r.failures)
+      if (f.section == "static") st[f.load_case] = failure_json(f);
+    root["static"] = std::move(st);
+  }
+  if (const FailedAnalysis* f = failure("modal")) root["modal"] = failure_json(*f);
   if (r.modal) root["modal"] = modal_json(r, include_modes);
+  if (const FailedAnalysis* f = failure("cartesian_stiffness"))
+    root["cartesian_stiffness"] = failure_json(*f);
   if (r.cartesian) root["cartesian_stiffness"] = cartesian_json(*r.cartesian);
   if (r.transient) root["transient"] = transient_json(*r.transient);
   if (r.trajectory) root["trajectory"] = trajectory_json(*r.trajectory);

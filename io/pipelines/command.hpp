@@ -36,6 +36,7 @@ struct Console {
 enum class CommandOutcome {
   done,     ///< everything asked for was computed and written
   stopped,  ///< a sweep stopped with poses left (signal or --max-poses), resumable
+  failed,   ///< some analyses failed (named on stderr); what succeeded was written (exit 1)
 };
 
 /// After a run: the solver's warnings (those of the reader were printed when it read the file)

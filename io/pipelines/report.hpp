@@ -8,6 +8,7 @@
 #include <optional>
 #include <pkmfe/elements/types.hpp>
 #include <pkmfe/models/model.hpp>
+#include <pkmfe/solver/status.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/solver/transient.hpp>
 #include <string>
@@ -140,6 +141,15 @@ struct ModelSummary {
   std::vector<JointLine> joint_lines;
 };
 
+/// An analysis of a run that failed while others succeeded (`pkmfe solve` writes what succeeded,
+/// this entry in its place, and exits 1).
+struct FailedAnalysis {
+  std::string section;    ///< results.json key: "static", "modal" or "cartesian_stiffness"
+  std::string load_case;  ///< the static load case ("static" only)
+  Status status = Status::failed;
+  std::string message;  ///< "FILE: what failed: why", as printed on stderr
+};
+
 struct SolveReport {
   ModelSummary model;
   std::string version;
@@ -155,6 +165,8 @@ struct SolveReport {
   std::optional<TrajectoryReport> trajectory;  ///< `pkmfe simulate` of a family's trajectory
   /// The file has analysis.transient but this run did not do it (`pkmfe solve`).
   bool transient_skipped = false;
+  /// Analyses that failed (empty when everything asked for was computed).
+  std::vector<FailedAnalysis> failures;
   std::vector<std::pair<std::string, double>> timings_s;  ///< in order of execution
   std::vector<std::string> warnings;
 };

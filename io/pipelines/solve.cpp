@@ -123,10 +123,16 @@ void check_mode_count(const ModelFile& file, const RunOptions& options, int mode
                    " independent dofs (modes must be at most the number of independent dofs)");
 }
 
+/// Records a failed analysis in the report (its message prefixed with the file).
+void record_failure(SolveReport& rep, std::string section, std::string load_case, Status status,
+                    const std::string& message) {
+  rep.failures.push_back({std::move(section), std::move(load_case), status, message});
+}
+
 /// The static load case `name`: displacements, reactions, joint coordinates and wrenches, and
-/// the loaded nodes' displacements. Throws InputError for an unknown case, NumericalError for
-/// a failed solve.
-StaticCaseReport static_case(const ModelFile& file, System& sys, const std::string& name) {
+/// the loaded nodes' displacements; a failed solve is recorded in rep.failures. Throws
+/// InputError for an unknown case.
+void static_case(const ModelFile& file, System& sys, const std::string& name, SolveReport& rep) {
   const Model& model = file.model;
   const auto idx = model.find_load_case(name);
   if (!idx)
@@ -134,7 +140,8 @@ StaticCaseReport static_case(const ModelFile& file, System& sys, const std::stri
   const LoadCase& lc = model.load_cases()[*idx];
   const StaticResult r = solve_static(sys, lc);
   if (!r.ok())
-    throw NumericalError(file.source + ": static load case '" + name + "': " + r.message);
+    return record_failure(rep, "static", name, r.status,
+                          file.source + ": static load case '" + name + "': " + r.message);
   StaticCaseReport c;
   c.name = name;
   c.strain_energy = r.strain_energy;
@@ -161,19 +168,21 @@ StaticCaseReport static_case(const ModelFile& file, System& sys, const std::stri
     const std::string n = model.owner_name(pl.target);
     if (seen.insert(n).second) c.loaded.push_back({n, r.displacement(sys, pl.target)});
   }
-  return c;
+  rep.statics.push_back(std::move(c));
 }
 
-/// The `modes` lowest modes (with their shapes when options.mode_shapes). Throws
-/// NumericalError when the eigensolver fails.
-ModalReport modal_analysis(const ModelFile& file, System& sys, int modes,
-                           const RunOptions& options) {
+/// The `modes` lowest modes (with their shapes when options.mode_shapes) into rep.modal; an
+/// eigensolver failure is recorded in rep.failures.
+void modal_analysis(const ModelFile& file, System& sys, int modes, const RunOptions& options,
+                    SolveReport& rep) {
   const AnalysisSettings& a = file.analysis;
   EigenOptions eo;
   eo.modes = modes;
   if (a.has_shift) eo.shift = a.shift;
   const ModalResult mr = solve_modal(sys, eo);
-  if (!mr.ok()) throw NumericalError(file.source + ": modal analysis: " + mr.message);
+  if (!mr.ok())
+    return record_failure(rep, "modal", "", mr.status,
+                          file.source + ": modal analysis: " + mr.message);
   ModalReport m;
   m.dense = mr.dense;
   for (int k = 0; k < mr.frequencies_hz.size(); ++k) {
@@ -184,20 +193,57 @@ ModalReport modal_analysis(const ModelFile& file, System& sys, int modes,
   if (options.mode_shapes)
     for (int k = 0; k < mr.modes.cols(); ++k)
       m.shapes.push_back(mode_shape(sys, file.model, mr.modes.col(k)));
-  return m;
+  rep.modal = std::move(m);
 }
 
-/// The Cartesian stiffness and compliance at analysis.cartesian's target. Throws
-/// NumericalError when it cannot be computed.
-CartesianReport cartesian_analysis(const AnalysisSettings& a, System& sys) {
+/// The Cartesian stiffness and compliance at analysis.cartesian's target into rep.cartesian; a
+/// failure is recorded in rep.failures.
+void cartesian_analysis(const AnalysisSettings& a, System& sys, SolveReport& rep) {
   const CartesianStiffnessResult cr = cartesian_stiffness(sys, a.cartesian_owner);
-  if (!cr.ok()) throw NumericalError(a.cartesian_where + ": " + cr.message);
+  if (!cr.ok())
+    return record_failure(rep, "cartesian_stiffness", "", cr.status,
+                          a.cartesian_where + ": " + cr.message);
   CartesianReport c;
   c.target = a.cartesian_target;
   c.body = a.cartesian_owner.kind == DofOwner::Kind::body;
   c.K = cr.K;
   c.C = cr.C;
-  return c;
+  rep.cartesian = c;
+}
+
+/// Throws InputError for too many modes, NumericalError for a mechanism asked for a static or
+/// Cartesian analysis (nothing can be computed then but the modes).
+void check_can_run(const ModelFile& file, const RunOptions& options, const System& sys,
+                   const MobilityResult& mob) {
+  const AnalysisSettings& a = file.analysis;
+  if (a.run_modal || options.modes > 0)
+    check_mode_count(file, options, options.modes > 0 ? options.modes : a.modes, sys);
+  if (mob.mobility > 0 && (a.run_static || a.run_cartesian))
+    throw NumericalError(file.source + ": the model is a mechanism, " + mob.summary() +
+                         " (lock, actuate or support these freedoms; static and Cartesian "
+                         "stiffness analyses need a structure)");
+}
+
+/// The static cases, the modes and the Cartesian stiffness asked for, each timed; failures are
+/// recorded in rep.failures, the later analyses run anyway.
+void run_each_analysis(const ModelFile& file, const RunOptions& options, System& sys,
+                       SolveReport& rep) {
+  const AnalysisSettings& a = file.analysis;
+  if (a.run_static) {
+    const auto t = Clock::now();
+    for (const std::string& name : a.static_loads) static_case(file, sys, name, rep);
+    rep.timings_s.emplace_back("static", seconds_since(t));
+  }
+  if (a.run_modal || options.modes > 0) {
+    const auto t = Clock::now();
+    modal_analysis(file, sys, options.modes > 0 ? options.modes : a.modes, options, rep);
+    rep.timings_s.emplace_back("modal", seconds_since(t));
+  }
+  if (a.run_cartesian) {
+    const auto t = Clock::now();
+    cartesian_analysis(a, sys, rep);
+    rep.timings_s.emplace_back("cartesian_stiffness", seconds_since(t));
+  }
 }
 
 }  // namespace
@@ -217,31 +263,12 @@ SolveReport run_analyses(const ModelFile& file, const RunOptions& options) {
   const MobilityResult mob = mobility_of(sys);
   rep.timings_s.emplace_back("mobility", seconds_since(t));
   rep.model = summarize(file, sys, mob);
+  check_can_run(file, options, sys, mob);
 
-  const bool run_modal = a.run_modal || options.modes > 0;
-  const int modes = options.modes > 0 ? options.modes : a.modes;
-  if (run_modal) check_mode_count(file, options, modes, sys);
-  if (mob.mobility > 0 && (a.run_static || a.run_cartesian))
-    throw NumericalError(file.source + ": the model is a mechanism, " + mob.summary() +
-                         " (lock, actuate or support these freedoms; static and Cartesian "
-                         "stiffness analyses need a structure)");
-
-  if (a.run_static) {
-    t = Clock::now();
-    for (const std::string& name : a.static_loads)
-      rep.statics.push_back(static_case(file, sys, name));
-    rep.timings_s.emplace_back("static", seconds_since(t));
-  }
-  if (run_modal) {
-    t = Clock::now();
-    rep.modal = modal_analysis(file, sys, modes, options);
-    rep.timings_s.emplace_back("modal", seconds_since(t));
-  }
-  if (a.run_cartesian) {
-    t = Clock::now();
-    rep.cartesian = cartesian_analysis(a, sys);
-    rep.timings_s.emplace_back("cartesian_stiffness", seconds_since(t));
-  }
+  run_each_analysis(file, options, sys, rep);
+  // Nothing to keep: the first failure is the error, as when it stopped the run.
+  if (!rep.failures.empty() && rep.statics.empty() && !rep.modal && !rep.cartesian)
+    throw NumericalError(rep.failures.front().message);
   rep.transient_skipped = a.has_transient || a.transient.trajectory;
   rep.timings_s.emplace_back("total", seconds_since(t_all));
   return rep;
@@ -346,6 +373,9 @@ std::string format_summary(const SolveReport& r) {
     for (int i = 0; i < 6; ++i) s += (i ? ", " : "") + fmt(r.cartesian->K(i, i));
     s += "] (N/m, N m/rad)\n";
   }
+  for (const auto& f : r.failures)
+    s += (f.load_case.empty() ? f.section : f.section + " '" + f.load_case + "'") + ": failed (" +
+         to_string(f.status) + "), see the error\n";
   if (r.transient) s += transient_lines(*r.transient);
   if (r.trajectory) s += trajectory_lines(*r.trajectory);
   if (r.transient_skipped)
@@ -447,7 +477,10 @@ CommandOutcome solve_command(const SolveCommand& a, const Console& c) {
   SolveReport report = run_analyses(file, ro);
   std::function<std::vector<std::string>()> write;
   if (!a.out.empty()) write = [&] { return write_solve_files(a, file, report); };
-  return finish_command(c, file, report, read_s, write);
+  const CommandOutcome outcome = finish_command(c, file, report, read_s, write);
+  // What succeeded is written; each failure is an error line, and the exit code is 1.
+  for (const auto& f : report.failures) c.err << "pkmfe: error: " << f.message << "\n";
+  return report.failures.empty() ? outcome : CommandOutcome::failed;
 }
 
 }  // namespace pkmfe
