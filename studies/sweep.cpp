@@ -101,10 +101,14 @@ struct Worker {
       const Mat3 Ktt = 0.5 * (ks.K.topLeftCorner<3, 3>() + ks.K.topLeftCorner<3, 3>().transpose());
       Eigen::SelfAdjointEigenSolver<Mat3> es(Ktt, Eigen::EigenvaluesOnly);
       pt.kmin = es.eigenvalues()(0);
-    } else {
+    } else if (ks.status == Status::mechanism || ks.status == Status::not_positive_definite) {
       pt.singular = true;
       pt.kmin = 0.0;
       pt.message = "singular stiffness: " + ks.message;
+    } else {  // ill-conditioned, not finite: no answer, not a singularity (f1 = 0)
+      pt.status = ks.status;
+      pt.message = "cartesian stiffness: " + ks.message;
+      return;
     }
 
     EigenOptions eo;

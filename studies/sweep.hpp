@@ -114,8 +114,9 @@ struct SweepPoint {
   bool reachable = false;
   std::string reason;  ///< why not reachable (inverse kinematics)
   /// Status::ok: computed (an unreachable pose is ok: nothing to compute there). failed: the
-  /// build or refill threw, or the eigensolver failed (see message). not_run: skipped. A
-  /// singular stiffness is not a failure.
+  /// build or refill threw, or the eigensolver failed (see message). ill_conditioned,
+  /// non_finite: the Cartesian stiffness is not reliable (see message), no frequency computed.
+  /// not_run: skipped. A singular stiffness is not a failure.
   Status status = Status::not_run;
   std::string message;
   /// Singular: the Cartesian stiffness could not be computed (mechanism, K not positive

@@ -43,7 +43,15 @@ void Reader::read_family_file(const YAML::Node& root) {
     spec.has_sweep = true;
   }
   if (const YAML::Node tn = root["trajectory"]; tn.IsDefined()) read_trajectory_block(tn, spec);
-  if (const YAML::Node n = root["analysis"]; n.IsDefined()) read_analysis(n);
+  if (const YAML::Node n = root["analysis"]; n.IsDefined()) {
+    read_analysis(n);
+  } else if (!spec.has_sweep && !root["trajectory"].IsDefined()) {
+    // A sweep computes its default modes and a trajectory its response: else nothing is asked.
+    warn(root, "analysis",
+         "nothing to solve: the family file has no analysis block and no sweep or trajectory "
+         "(pkmfe solve computes nothing at the pose; add 'analysis: {modal: ...}' or a sweep "
+         "block, or give pkmfe simulate --t-end)");
+  }
   follow_trajectory(spec);
   out_.family = std::move(spec);
 }

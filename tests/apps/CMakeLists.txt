@@ -261,6 +261,13 @@ if(Python3_Interpreter_FOUND)
                      ${PKMFE_CLI_OUT}/reliability_${case} ${case})
     set_tests_properties(cli.reliability.${case} PROPERTIES LABELS cli TIMEOUT 600)
   endforeach()
+  # One analysis fails after another succeeded: what succeeded is written, the failure is in
+  # results.json and on stderr, exit 1 (check_outcomes.py).
+  add_test(NAME cli.outcomes.modal_fails
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_outcomes.py
+                   $<TARGET_FILE:pkmfe_cli> ${CMAKE_CURRENT_SOURCE_DIR}/outcomes
+                   ${PKMFE_CLI_OUT}/outcomes modal_fails)
+  set_tests_properties(cli.outcomes.modal_fails PROPERTIES LABELS cli)
   # The JSON Schema accepts every example (skipped when python3 lacks jsonschema or yaml).
   add_test(NAME cli.schema
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
@@ -355,3 +362,23 @@ pkmfe_cli_test(numerics.nanometre_element_info 2
 # A 1e300 N load: non-finite results are an error (exit 1), not printed.
 pkmfe_cli_test(numerics.huge_load 1 ARGS "solve|${PKMFE_NUMERICS}/huge_load.yaml"
                STDERR "static load case 'tip_load'|not finite")
+# ---- outcomes: no wrong answer with exit 0 -------------------------------------------------
+set(PKMFE_OUTCOMES ${CMAKE_CURRENT_SOURCE_DIR}/outcomes)
+# The summary says which analysis failed; the static result is still printed.
+pkmfe_cli_test(outcomes.modal_fails_summary 1 ARGS "solve|${PKMFE_OUTCOMES}/modal_fails.yaml"
+               STDOUT "static 'tip_load': tip u = [0, 0, -0.01905] m|cartesian stiffness at node tip|modal: failed (not_positive_definite)"
+               STDERR "pkmfe: error: |modal_fails.yaml: modal analysis: K - sigma M is not positive definite (sigma = 10000)")
+# Every reachable pose of a sweep fails (an ill-conditioned stiffness, not a singularity):
+# the files are written, exit 1.
+pkmfe_cli_test(outcomes.sweep_all_failed 1
+               ARGS "sweep|${PKMFE_OUTCOMES}/sweep_ill_conditioned.yaml|--out|${PKMFE_CLI_OUT}/sweep_all_failed|-q"
+               STDERR "sweep: all 2 reachable poses failed (first: cartesian stiffness: the Cartesian stiffness at platform is not reliable: the stiffness matrix is ill-conditioned")
+# A family file with nothing to solve warns like a structure file.
+pkmfe_cli_test(input.family_no_analysis 0 ARGS "solve|${PKMFE_BAD}/family_no_analysis.yaml"
+               STDERR "family_no_analysis.yaml:2: analysis: nothing to solve: the family file has no analysis block")
+# A 1e4 s undamped simulation of the cantilever: IDA's error test fails at t = 0 (the default
+# dt_out of t_end / 1000 = 10 s caps nothing, the step load excites periods of milliseconds);
+# refused with exit 1, never an exit 0 with truncated histories.
+pkmfe_cli_test(outcomes.simulate_long 1
+               ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml|--t-end|1e4|-q"
+               STDERR "transient analysis: transient: ida failed at t = 0 s")
