@@ -1,6 +1,8 @@
 #include <Eigen/SparseCholesky>
 #include <cmath>
+#include <cstdio>
 #include <pkmfe/solver/detail/constraint_rows.hpp>
+#include <pkmfe/solver/detail/solve_accuracy.hpp>
 #include <pkmfe/solver/detail/stiffness_check.hpp>
 #include <pkmfe/solver/static.hpp>
 
@@ -96,6 +98,46 @@ const char* first_non_finite(const StaticResult& r) {
   return nullptr;
 }
 
+std::string fmt_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+/// res.x for the loads f (full unknowns). Exact formulation: z = K_z \ T' f refined once with
+/// the same factor, the residuals recorded; the seed formulation solves once. False (status and
+/// message set) when the displacements are not finite or the refined residual is above the
+/// limit.
+bool solve_displacements(System& system, const VecX& f, StaticResult& res) {
+  detail::Refinement ref;
+  if (system.options().formulation == Formulation::exact) {
+    VecX z;
+    ref = detail::refined_solve(system.stiffness_factor(), system.K(), system.reduce(f), z);
+    res.x = system.expand(z);
+    res.residual_before = ref.residual_before;
+    res.residual_after = ref.residual_after;
+  } else {
+    res.x = system.static_response(f);
+  }
+  if (!res.x.allFinite()) {
+    res.status = Status::non_finite;
+    res.message = "the displacements are not finite (a non-finite load or stiffness)";
+    return false;
+  }
+  if (!(ref.residual_after <= detail::kResidualLimit)) {
+    const std::string& hint = system.conditioning_hint();
+    res.status = Status::ill_conditioned;
+    res.message =
+        "the static displacements are not reliable: the relative residual ||T'f - K z|| "
+        "/ ||T'f|| is " +
+        fmt_g(ref.residual_after) + " after one step of iterative refinement (" +
+        fmt_g(ref.residual_before) + " before; limit " + fmt_g(detail::kResidualLimit) + ")" +
+        (hint.empty() ? "" : "; likely cause: " + hint);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Vec6 StaticResult::displacement(const System& s, const DofOwner& owner) const {
@@ -120,12 +162,7 @@ StaticResult solve_static(System& system, const LoadCase& load_case) {
     return res;
   }
   const VecX f = system.load_vector(load_case);
-  res.x = system.static_response(f);
-  if (!res.x.allFinite()) {
-    res.status = Status::non_finite;
-    res.message = "the displacements are not finite (a non-finite load or stiffness)";
-    return res;
-  }
+  if (!solve_displacements(system, f, res)) return res;
   res.strain_energy = 0.5 * f.dot(res.x);
 
   // Constraint forces: K x - f = C' lambda over the independent rows.

@@ -10,6 +10,7 @@ namespace pkmfe {
 
 struct StaticResult {
   /// ok; mechanism (zero-stiffness modes, named in the message); not_positive_definite;
+  /// ill_conditioned (the solve's estimated error, or its refined residual, above 1e-6);
   /// invalid_input (no free unknowns); non_finite (displacements not finite); failed
   /// (dependent constraint rows when recovering the constraint forces); not_run.
   Status status = Status::not_run;
@@ -27,6 +28,11 @@ struct StaticResult {
   /// Local end forces of each beam element (beam_end_forces_local).
   std::vector<Vec12> beam_end_forces;
   double strain_energy = 0.0;  ///< 1/2 z' K z = 1/2 f' x, J
+  /// Relative residual ||T'f - K_z z|| / ||T'f|| of the reduced solve before and after its one
+  /// step of iterative refinement (exact formulation; 0 for the seed formulation, which is not
+  /// refined). Above 1e-6 after the step: ill_conditioned.
+  double residual_before = 0.0;
+  double residual_after = 0.0;
 
   /// [u; r] of a node or body reference (m, rad), global axes. Throws ResultError unless ok().
   Vec6 displacement(const System& s, const DofOwner& owner) const;

@@ -28,4 +28,29 @@ double probe_solve_error(const CholmodFactor& factor, const SparseMat& A, bool u
   return std::isfinite(err) ? err : std::numeric_limits<double>::infinity();
 }
 
+namespace {
+
+/// ||b - A x|| / ||b|| (0 for b = 0, +inf when not finite).
+double relative_residual(const SparseMat& A, const VecX& b, const VecX& x) {
+  const double nb = b.norm();
+  if (nb == 0.0) return x.allFinite() ? 0.0 : std::numeric_limits<double>::infinity();
+  const double r = (b - A * x).norm() / nb;
+  return std::isfinite(r) ? r : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+Refinement refined_solve(const CholmodFactor& factor, const SparseMat& A, const VecX& b, VecX& x) {
+  Refinement ref;
+  x = factor.solve(b);
+  const VecX r = b - A * x;
+  ref.residual_before = relative_residual(A, b, x);
+  const VecX dx = factor.solve(r);
+  x += dx;
+  ref.residual_after = relative_residual(A, b, x);
+  const double nx = x.norm();
+  ref.correction = nx > 0.0 ? dx.norm() / nx : 0.0;
+  return ref;
+}
+
 }  // namespace pkmfe::detail

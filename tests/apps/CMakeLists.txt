@@ -376,9 +376,13 @@ pkmfe_cli_test(outcomes.sweep_all_failed 1
 # A family file with nothing to solve warns like a structure file.
 pkmfe_cli_test(input.family_no_analysis 0 ARGS "solve|${PKMFE_BAD}/family_no_analysis.yaml"
                STDERR "family_no_analysis.yaml:2: analysis: nothing to solve: the family file has no analysis block")
-# A 1e4 s undamped simulation of the cantilever: IDA's error test fails at t = 0 (the default
-# dt_out of t_end / 1000 = 10 s caps nothing, the step load excites periods of milliseconds);
-# refused with exit 1, never an exit 0 with truncated histories.
+# A 1e4 s undamped simulation of the cantilever: IDA's error test fails at its first step, at
+# t = 0; refused with exit 1 naming the time, never an exit 0 with truncated histories.
 pkmfe_cli_test(outcomes.simulate_long 1
                ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml|--t-end|1e4|-q"
                STDERR "transient analysis: transient: ida failed at t = 0 s")
+# Two tables named t.csv in two folders, the second with a bad row: the error names the second
+# table and quotes its own line, never the other file's.
+pkmfe_cli_test(input.table_two_files 2 ARGS "info|${PKMFE_BAD}/transient_two_tables.yaml"
+               STDERR "transient_two_tables.yaml:25: analysis.transient.loads[1].history.table: two_tables/bad/t.csv:5: expected a finite factor, got 'one'"
+               ONE_LINE)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/detail/solve_accuracy.hpp>
 
 #include "test_models.hpp"
 
@@ -132,6 +133,46 @@ TEST(SolveAccuracy, DescribeReducedNamesTheUnknown) {
   System sys(m);
   EXPECT_EQ(sys.describe_reduced(2), "node tip uz");
   EXPECT_EQ(sys.describe_reduced(-1), "");
+}
+
+}  // namespace
+}  // namespace pkmfe
+
+namespace pkmfe {
+namespace {
+
+// One step of iterative refinement on the tip-loaded cantilever of the table above: it lowers
+// the residual of an over-refined but acceptable model (500 elements) and does not rescue the
+// 10,000-element one, whose refined residual stays above the limit (the refusal).
+TEST(SolveAccuracy, IterativeRefinementLowersTheResidualAndRefusesTenThousandElements) {
+  const double P = 10.0;
+  const double w_exact = P / (3 * testing::steel().E * testing::test_section().Iy);
+  for (int n : {500, 10000}) {
+    Model m = testing::cantilever(1.0, n);
+    const int tip = *m.find_node("tip");
+    m.add_load_case(testing::point_load("z", tip, Vec3(0, 0, -P)));
+    System sys(m);
+    const VecX b = sys.reduce(sys.load_vector(m.load_cases()[0]));
+    const VecX x0 = sys.stiffness_factor().solve(b);
+    VecX x1;
+    const detail::Refinement ref = detail::refined_solve(sys.stiffness_factor(), sys.K(), b, x1);
+    const auto tip_error = [&](const VecX& z) {
+      return std::abs(sys.expand(z)(sys.dof(DofOwner::node(tip), 2)) / -w_exact - 1);
+    };
+    std::printf("%6d elements: residual %.3g -> %.3g, correction %.3g, tip error %.3g -> %.3g\n", n,
+                ref.residual_before, ref.residual_after, ref.correction, tip_error(x0),
+                tip_error(x1));
+    if (n == 500) {
+      EXPECT_LT(ref.residual_after, 0.5 * ref.residual_before);
+      EXPECT_LE(ref.residual_after, detail::kResidualLimit);
+      const StaticResult r = solve_static(sys, m.load_cases()[0]);
+      ASSERT_TRUE(r.ok()) << r.message;
+      EXPECT_DOUBLE_EQ(r.residual_after, ref.residual_after);
+      EXPECT_LT(tip_error(x1), 1e-5);
+    } else {
+      EXPECT_GT(ref.residual_after, detail::kResidualLimit);
+    }
+  }
 }
 
 }  // namespace
