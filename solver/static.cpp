@@ -105,9 +105,9 @@ std::string fmt_g(double v) {
 }
 
 /// res.x for the loads f (full unknowns). Exact formulation: z = K_z \ T' f refined once with
-/// the same factor, the residuals recorded; the seed formulation solves once. False (status and
-/// message set) when the displacements are not finite or the refined residual is above the
-/// limit.
+/// the same factor, the residuals and the estimated error recorded; the seed formulation solves
+/// once. False (status and message set) when the displacements or their residual are not
+/// finite, or the estimated error of the refined solve is above kSolveErrorLimit.
 bool solve_displacements(System& system, const VecX& f, StaticResult& res) {
   detail::Refinement ref;
   if (system.options().formulation == Formulation::exact) {
@@ -116,6 +116,7 @@ bool solve_displacements(System& system, const VecX& f, StaticResult& res) {
     res.x = system.expand(z);
     res.residual_before = ref.residual_before;
     res.residual_after = ref.residual_after;
+    res.error_after = ref.error_after;
   } else {
     res.x = system.static_response(f);
   }
@@ -124,15 +125,22 @@ bool solve_displacements(System& system, const VecX& f, StaticResult& res) {
     res.message = "the displacements are not finite (a non-finite load or stiffness)";
     return false;
   }
-  if (!(ref.residual_after <= detail::kResidualLimit)) {
+  if (!std::isfinite(ref.error_after)) {
+    res.status = Status::non_finite;
+    res.message =
+        "the residual of the displacements is not finite (the loads overflow double "
+        "precision)";
+    return false;
+  }
+  if (ref.error_after > detail::kSolveErrorLimit) {
     const std::string& hint = system.conditioning_hint();
     res.status = Status::ill_conditioned;
     res.message =
-        "the static displacements are not reliable: the relative residual ||T'f - K z|| "
-        "/ ||T'f|| is " +
-        fmt_g(ref.residual_after) + " after one step of iterative refinement (" +
-        fmt_g(ref.residual_before) + " before; limit " + fmt_g(detail::kResidualLimit) + ")" +
-        (hint.empty() ? "" : "; likely cause: " + hint);
+        "the static displacements are not reliable: their estimated relative error "
+        "after one step of iterative refinement is " +
+        fmt_g(ref.error_after) + " (limit " + fmt_g(detail::kSolveErrorLimit) +
+        "; relative residual " + fmt_g(ref.residual_before) + " before the step, " +
+        fmt_g(ref.residual_after) + " after)" + (hint.empty() ? "" : "; likely cause: " + hint);
     return false;
   }
   return true;

@@ -29,10 +29,12 @@ struct StaticResult {
   std::vector<Vec12> beam_end_forces;
   double strain_energy = 0.0;  ///< 1/2 z' K z = 1/2 f' x, J
   /// Relative residual ||T'f - K_z z|| / ||T'f|| of the reduced solve before and after its one
-  /// step of iterative refinement (exact formulation; 0 for the seed formulation, which is not
-  /// refined). Above 1e-6 after the step: ill_conditioned.
+  /// step of iterative refinement, and the estimated relative error of the refined z (the size
+  /// of the next correction; above 1e-6: ill_conditioned). Exact formulation; 0 for the seed
+  /// formulation, which is not refined.
   double residual_before = 0.0;
   double residual_after = 0.0;
+  double error_after = 0.0;
 
   /// [u; r] of a node or body reference (m, rad), global axes. Throws ResultError unless ok().
   Vec6 displacement(const System& s, const DofOwner& owner) const;

@@ -7,6 +7,7 @@
 #include <pkmfe/solver/detail/system_impl.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <string>
+#include <vector>
 
 namespace pkmfe {
 
@@ -61,16 +62,13 @@ std::string fmt_g(double v) {
   return buf;
 }
 
-}  // namespace
+using MemberMap = std::map<std::string, MemberStats>;
 
-void SystemImpl::check_conditioning() {
-  // The condition number of an Euler beam's stiffness grows like (member length / element
-  // length)^4 (measured: 2,000 elements on a 1 m cantilever lose 2e-4 on f1).
-  warnings.clear();
-  conditioning_hint.clear();
-  std::map<std::string, MemberStats> per_member;
-  for (const auto& e : model->beams()) {
-    const double len = (model->nodes()[e.node_b].x - model->nodes()[e.node_a].x).norm();
+/// Per user beam: its element count, length and shortest element.
+MemberMap member_stats(const Model& model) {
+  MemberMap per_member;
+  for (const auto& e : model.beams()) {
+    const double len = (model.nodes()[e.node_b].x - model.nodes()[e.node_a].x).norm();
     MemberStats& m = per_member[e.member];
     if (m.elements == 0 || len < m.shortest) {
       m.shortest = len;
@@ -79,9 +77,14 @@ void SystemImpl::check_conditioning() {
     ++m.elements;
     m.length += len;
   }
-  // An element far shorter than the model: its stiffness (~ 1/l^3) is beyond what double
-  // precision resolves next to the rest, and it would show as a spurious mechanism.
-  const double lc = characteristic_length(*model);
+  return per_member;
+}
+
+/// Throws InputError for an element far shorter than the model: its stiffness (~ 1/l^3) is
+/// beyond what double precision resolves next to the rest, and it would show as a spurious
+/// mechanism.
+void check_element_lengths(const Model& model, const MemberMap& per_member) {
+  const double lc = characteristic_length(model);
   for (const auto& [name, m] : per_member)
     if (m.shortest < kMinElementLengthRatio * lc)
       throw InputError("beam '" + name + "': element " + std::to_string(m.shortest_index) + " is " +
@@ -89,42 +92,60 @@ void SystemImpl::check_conditioning() {
                        fmt_g(kMinElementLengthRatio) + " of the model's size (" + fmt_g(lc) +
                        " m): its stiffness cannot be resolved in double precision next to "
                        "the others (merge its nodes or join it rigidly)");
+}
+
+/// The likely cause of an ill-conditioned K: the beam with the largest member length /
+/// shortest element length ("" without beams).
+std::string worst_member_hint(const MemberMap& per_member) {
   std::string worst;
   double worst_ratio = 0.0;
-  std::string most;  // the member with the most elements
-  int over = 0;
   for (const auto& [name, m] : per_member) {
-    if (most.empty() || m.elements > per_member.at(most).elements) most = name;
     const double ratio = m.shortest > 0.0 ? m.length / m.shortest : 0.0;
     if (ratio > worst_ratio) {
       worst_ratio = ratio;
       worst = name;
     }
-    if (std::pow(static_cast<double>(m.elements), 4) * 1.4e-17 > 1e-5) ++over;
   }
-  if (!worst.empty())
-    conditioning_hint = "beam '" + worst + "' (member length / shortest element length " +
-                        fmt_g(worst_ratio) + ", K's condition number grows like its 4th power)";
-  if (over == 0) return;
+  if (worst.empty()) return "";
+  return "beam '" + worst + "' (member length / shortest element length " + fmt_g(worst_ratio) +
+         ", K's condition number grows like its 4th power)";
+}
+
+/// The n^4 rule's forecast of the relative loss on the lowest frequencies of a beam in n
+/// elements (measured: 2,000 elements on a 1 m cantilever lose 2e-4 on f1).
+double forecast_loss(int elements) { return std::pow(static_cast<double>(elements), 4) * 1.4e-17; }
+
+/// The warnings for beams cut into more elements than advised (forecast loss above 1e-5): one
+/// sentence for one beam, one summary line for several.
+std::vector<std::string> over_refinement_warnings(const MemberMap& per_member) {
+  std::string most;  // the member with the most elements
+  int over = 0;
+  for (const auto& [name, m] : per_member) {
+    if (most.empty() || m.elements > per_member.at(most).elements) most = name;
+    if (forecast_loss(m.elements) > 1e-5) ++over;
+  }
+  if (over == 0) return {};
   const MemberStats& w = per_member.at(most);
-  const double loss = std::pow(static_cast<double>(w.elements), 4) * 1.4e-17;
-  const std::string advice =
-      ": K's conditioning grows like n^4, expect a relative error of about " +
-      std::to_string(loss) + " on the lowest frequencies";
-  if (over == 1) {
+  if (over == 1)
     for (const auto& [name, m] : per_member)
-      if (std::pow(static_cast<double>(m.elements), 4) * 1.4e-17 > 1e-5)
-        warnings.push_back("beam '" + name + "' is cut into " + std::to_string(m.elements) +
-                           " elements: K's conditioning grows like n^4, expect a relative "
-                           "error of about " +
-                           std::to_string(std::pow(static_cast<double>(m.elements), 4) * 1.4e-17) +
-                           " on the lowest frequencies");
-    return;
-  }
-  warnings.push_back(std::to_string(over) +
-                     " beams are cut into more elements than advised (worst: beam '" + most +
-                     "', " + std::to_string(w.elements) + " elements)" + advice +
-                     " (use fewer elements per beam)");
+      if (forecast_loss(m.elements) > 1e-5)
+        return {"beam '" + name + "' is cut into " + std::to_string(m.elements) +
+                " elements: K's conditioning grows like n^4, expect a relative error of about " +
+                std::to_string(forecast_loss(m.elements)) + " on the lowest frequencies"};
+  return {std::to_string(over) + " beams are cut into more elements than advised (worst: beam '" +
+          most + "', " + std::to_string(w.elements) +
+          " elements): K's conditioning grows like n^4, expect a relative error of about " +
+          std::to_string(forecast_loss(w.elements)) +
+          " on the lowest frequencies (use fewer elements per beam)"};
+}
+
+}  // namespace
+
+void SystemImpl::check_conditioning() {
+  const MemberMap per_member = member_stats(*model);
+  check_element_lengths(*model, per_member);
+  conditioning_hint = worst_member_hint(per_member);
+  warnings = over_refinement_warnings(per_member);
 }
 
 void SystemImpl::fill_numeric() {

@@ -138,7 +138,12 @@ struct ModelFile {
 
 /// Limits that keep a hostile or mistyped file from exhausting memory.
 inline constexpr int kMaxElementsPerBeam = 10000;
-inline constexpr long kMaxElementsTotal = 1000000;
+/// Beam elements per model: a static solve needs about 10 kB per element (measured: a 3D
+/// lattice of 304,920 elements peaks at 2.9 GB resident), so 600,000 stay within about 8 GB with
+/// the fill-in of a 3D structure growing faster than the element count.
+inline constexpr long kMaxElementsTotal = 600000;
+/// Peak resident memory of a static solve per beam element (bytes, measured; see above).
+inline constexpr double kBytesPerElement = 1e4;
 /// Largest model file read, bytes (4 MiB): the YAML parser keeps about 250 bytes per byte of a
 /// file of short scalars ("0,0,0,..."), so 4 MiB stays near 1 GB at worst; real model files
 /// are a few kB (a generated one with 50,000 nodes and beams fits). Only regular files are

@@ -201,7 +201,13 @@ void Reader::read_beams(const YAML::Node& list) {
     total_elements_ += elements;
     if (total_elements_ > kMaxElementsTotal)
       fail(b, p + ".elements",
-           "more than " + std::to_string(kMaxElementsTotal) + " beam elements in the model");
+           "more than " + std::to_string(kMaxElementsTotal) +
+               " beam elements in the model (a solve needs about " +
+               std::to_string(static_cast<long>(kBytesPerElement / 1e3)) +
+               " kB per element: at least " + std::to_string(total_elements_) +
+               " elements need about " +
+               std::to_string(static_cast<long>(total_elements_ * kBytesPerElement / 1e9 + 0.5)) +
+               " GB; the limit keeps a solve within about 8 GB)");
     BeamOrientation orientation;
     if (const YAML::Node u = b["up"]; u.IsDefined()) {
       orientation.up = vec3(u, p + ".up");

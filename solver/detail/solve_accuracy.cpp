@@ -50,6 +50,11 @@ Refinement refined_solve(const CholmodFactor& factor, const SparseMat& A, const 
   ref.residual_after = relative_residual(A, b, x);
   const double nx = x.norm();
   ref.correction = nx > 0.0 ? dx.norm() / nx : 0.0;
+  // The forward error of x: the residual cannot show it (rounding A x leaves about
+  // cond(A) eps ||b|| however good x is), the next correction does.
+  const double next = factor.solve(VecX(b - A * x)).norm();
+  ref.error_after = nx > 0.0 ? next / nx : 0.0;
+  if (!std::isfinite(ref.error_after)) ref.error_after = std::numeric_limits<double>::infinity();
   return ref;
 }
 

@@ -23,17 +23,16 @@ VecX probe_vector(int n);
 struct Refinement {
   double residual_before = 0.0;  ///< ||b - A x0|| / ||b|| of the first solve x0
   double residual_after = 0.0;   ///< ||b - A x1|| / ||b|| after x1 = x0 + A \ (b - A x0)
-  double correction = 0.0;       ///< ||x1 - x0|| / ||x1||: the error of x0 the step removed
+  double correction = 0.0;       ///< ||x1 - x0|| / ||x1||: the estimated error of x0
+  /// ||A \ (b - A x1)|| / ||x1||: the estimated relative error of x1 (the next correction,
+  /// not applied); +inf when not finite.
+  double error_after = 0.0;
 };
 
-/// Relative residual above which a refined static solve is refused (ill_conditioned): a
-/// backward-stable solve leaves about cond(A) eps ||b|| for a smooth response, so this is the
-/// same six digits as kSolveErrorLimit, on the residual the step could not remove.
-constexpr double kResidualLimit = kSolveErrorLimit;
-
 /// x = A \ b with `factor` (which must be ok() and factorise A, full symmetric storage), then
-/// one step of iterative refinement: r = b - A x, x += A \ r. Returns the relative residuals
-/// before and after (+inf when not finite; 0 for b = 0).
+/// one step of iterative refinement: r = b - A x, x += A \ r, and the size of the next
+/// correction as the estimated error of x (three solves, two products with A). The residuals
+/// are +inf when not finite, 0 for b = 0.
 Refinement refined_solve(const CholmodFactor& factor, const SparseMat& A, const VecX& b, VecX& x);
 
 /// ||A \ (A v) - v|| / ||v|| with `factor` (which must be ok() and factorise A). `A` is read as

@@ -142,9 +142,10 @@ namespace pkmfe {
 namespace {
 
 // One step of iterative refinement on the tip-loaded cantilever of the table above: it lowers
-// the residual of an over-refined but acceptable model (500 elements) and does not rescue the
-// 10,000-element one, whose refined residual stays above the limit (the refusal).
-TEST(SolveAccuracy, IterativeRefinementLowersTheResidualAndRefusesTenThousandElements) {
+// the error of an over-refined but acceptable model (500 elements: the tip deflection against
+// P L^3 / (3 E I)) and does not rescue the 10,000-element one, whose estimated error after the
+// step stays above the limit (the refusal).
+TEST(SolveAccuracy, IterativeRefinementLowersTheErrorAndRefusesTenThousandElements) {
   const double P = 10.0;
   const double w_exact = P / (3 * testing::steel().E * testing::test_section().Iy);
   for (int n : {500, 10000}) {
@@ -163,14 +164,18 @@ TEST(SolveAccuracy, IterativeRefinementLowersTheResidualAndRefusesTenThousandEle
                 ref.residual_before, ref.residual_after, ref.correction, tip_error(x0),
                 tip_error(x1));
     if (n == 500) {
-      EXPECT_LT(ref.residual_after, 0.5 * ref.residual_before);
-      EXPECT_LE(ref.residual_after, detail::kResidualLimit);
+      // The residual barely moves (rounding A x leaves cond(A) eps ||b||); the error does.
+      EXPECT_LT(ref.residual_after, ref.residual_before);
+      EXPECT_LT(tip_error(x1), 0.2 * tip_error(x0));
+      EXPECT_NEAR(ref.correction, tip_error(x0), 0.5 * tip_error(x0));  // the step's estimate
+      EXPECT_LE(ref.error_after, detail::kSolveErrorLimit);
       const StaticResult r = solve_static(sys, m.load_cases()[0]);
       ASSERT_TRUE(r.ok()) << r.message;
       EXPECT_DOUBLE_EQ(r.residual_after, ref.residual_after);
       EXPECT_LT(tip_error(x1), 1e-5);
     } else {
-      EXPECT_GT(ref.residual_after, detail::kResidualLimit);
+      EXPECT_GT(ref.error_after, detail::kSolveErrorLimit);
+      EXPECT_GT(tip_error(x1), 1e-2);  // the refused answer is indeed wrong
     }
   }
 }
