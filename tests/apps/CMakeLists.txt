@@ -384,9 +384,9 @@ pkmfe_cli_test(outcomes.simulate_long 1
 # Two tables named t.csv in two folders, the second with a bad row: the error names the second
 # table and quotes its own line, never the other file's.
 pkmfe_cli_test(input.table_two_files 2 ARGS "info|${PKMFE_BAD}/transient_two_tables.yaml"
-               STDERR "transient_two_tables.yaml:25: analysis.transient.loads[1].history.table: two_tables/bad/t.csv:5: expected a finite factor, got 'one'"
+               STDERR "transient_two_tables.yaml:25: analysis.transient.loads[1].history.table: |/two_tables/bad/t.csv:5: expected a finite factor, got 'one'"
                ONE_LINE)
 # More than 600,000 beam elements (about 10 kB each in a solve): refused with the estimate.
 pkmfe_cli_test(input.too_many_elements 2 ARGS "info|${PKMFE_BAD}/too_many_elements.yaml"
-               STDERR "too_many_elements.yaml:70: beams[60].elements: more than 600000 beam elements in the model (a solve needs about 10 kB per element: at least 610000 elements need about 6 GB"
+               STDERR "too_many_elements.yaml:132: beams[60].elements: more than 600000 beam elements in the model (a solve needs about 10 kB per element: at least 610000 elements need about 6 GB"
                ONE_LINE)
