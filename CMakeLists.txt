@@ -27,6 +27,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED CONFIG)  # transient analysis (IDA, CVODE)
 find_package(PNG REQUIRED)  # heat maps of sweeps (io/png)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the input file (io/input/sha256)
+find_package(muparser REQUIRED)  # expressions in model files (io/input/expression)
 
 # Warning flags for our own targets only.
 add_library(pkmfe_warnings INTERFACE)
@@ -74,7 +75,7 @@ add_library(pkmfe_io ${PKMFE_IO_SOURCES})
 add_library(pkmfe::io ALIAS pkmfe_io)
 target_link_libraries(pkmfe_io PUBLIC pkmfe_core
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> PNG::PNG
-                              OpenSSL::Crypto
+                              OpenSSL::Crypto muparser::muparser
                               $<BUILD_INTERFACE:pkmfe_warnings>)
 set_target_properties(pkmfe_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io
                       OUTPUT_NAME pkmfe_io)

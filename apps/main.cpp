@@ -111,6 +111,7 @@ struct Arguments {
   pkmfe::SimulateCommand simulate;
   std::string info_model;
   pkmfe::SweepCommand sweep;
+  std::vector<std::string> set;  ///< --set NAME=VALUE of the chosen subcommand
   CLI::App* solve_cmd = nullptr;
   CLI::App* simulate_cmd = nullptr;
   CLI::App* info_cmd = nullptr;
@@ -135,6 +136,16 @@ void describe_app(CLI::App& app) {
       "130 a sweep stopped with poses left (SIGINT, SIGTERM or --max-poses; --resume).");
   app.require_subcommand(1);
   app.fallthrough();
+}
+
+/// `--set NAME=VALUE` (repeatable) on a subcommand, collected into `set`.
+void add_set(CLI::App* sub, std::vector<std::string>& set) {
+  sub->add_option("--set", set,
+                  "override the parameter NAME of the file with VALUE (a number or an "
+                  "expression; repeatable)")
+      ->type_name("NAME=VALUE")
+      ->expected(1)
+      ->take_all();
 }
 
 /// The `solve` subcommand, parsing into the given arguments.
@@ -241,11 +252,14 @@ CLI::App* add_sweep(CLI::App& app, pkmfe::SweepCommand& wa) {
 }
 
 /// Runs the chosen subcommand's pipeline; the exit code of its outcome.
-int run_command(const Arguments& a) {
+int run_command(Arguments a) {
   const pkmfe::Console console{std::cout, std::cerr, a.quiet, a.verbose};
+  pkmfe::ReadOptions read;
+  for (const std::string& s : a.set) read.set.push_back(pkmfe::parse_parameter_override(s));
+  a.solve.read = a.simulate.read = a.sweep.read = read;
   pkmfe::CommandOutcome outcome = pkmfe::CommandOutcome::done;
   if (*a.solve_cmd) outcome = pkmfe::solve_command(a.solve, console);
-  if (*a.info_cmd) outcome = pkmfe::info_command(a.info_model, console);
+  if (*a.info_cmd) outcome = pkmfe::info_command(a.info_model, read, console);
   if (*a.simulate_cmd) outcome = pkmfe::simulate_command(a.simulate, console);
   if (*a.sweep_cmd) outcome = pkmfe::sweep_command(a.sweep, console);
   return outcome == pkmfe::CommandOutcome::stopped ? kExitStopped : 0;
@@ -283,6 +297,8 @@ int main(int argc, char** argv) {
   args.simulate_cmd = add_simulate(app, args.simulate);
   args.info_cmd = add_info(app, args.info_model);
   args.sweep_cmd = add_sweep(app, args.sweep);
+  for (CLI::App* sub : {args.solve_cmd, args.simulate_cmd, args.info_cmd, args.sweep_cmd})
+    add_set(sub, args.set);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

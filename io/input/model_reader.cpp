@@ -45,6 +45,7 @@ ModelFile Reader::read(const std::string& text) {
     throw InputError(file() + ":" + std::to_string(line) + ": yaml: " + one_line(e.msg));
   }
   out_.source = file();
+  out_.overrides = options_.set;
   out_.sha256 = sha256_hex(text);
   out_.warnings = std::move(warnings());
   return std::move(out_);
@@ -71,8 +72,20 @@ void Reader::read_root(const YAML::Node& root) {
 }  // namespace detail
 
 ModelFile read_model_string(const std::string& yaml, const std::string& name_for_errors) {
-  detail::Reader reader(name_for_errors);
+  return read_model_string(yaml, name_for_errors, ReadOptions{});
+}
+
+ModelFile read_model_string(const std::string& yaml, const std::string& name_for_errors,
+                            const ReadOptions& options) {
+  detail::Reader reader(name_for_errors, options);
   return reader.read(yaml);
+}
+
+ParameterOverride parse_parameter_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("--set: expected NAME=VALUE, got " + detail::quoted_excerpt(text));
+  return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
 namespace {
@@ -113,8 +126,10 @@ std::string read_bounded(const std::string& path) {
 
 }  // namespace
 
-ModelFile read_model_file(const std::string& path) {
-  return read_model_string(read_bounded(path), path);
+ModelFile read_model_file(const std::string& path) { return read_model_file(path, ReadOptions{}); }
+
+ModelFile read_model_file(const std::string& path, const ReadOptions& options) {
+  return read_model_string(read_bounded(path), path, options);
 }
 
 }  // namespace pkmfe

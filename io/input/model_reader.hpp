@@ -125,6 +125,24 @@ struct FamilySpec {
   std::string trajectory_where;  ///< "FILE:LINE: trajectory", the prefix of run-time errors
 };
 
+/// One `--set NAME=VALUE`: VALUE (a number or an expression over the file's parameters)
+/// replaces the value of the parameter NAME (docs/model-format.md "Parameters and
+/// expressions").
+struct ParameterOverride {
+  std::string name;
+  std::string value;
+};
+
+/// How a model file is read.
+struct ReadOptions {
+  /// Parameter overrides, in command-line order (a later one for the same name wins).
+  std::vector<ParameterOverride> set;
+};
+
+/// "NAME=VALUE" (the text of a --set option) split at the first '='. Throws InputError
+/// "--set: expected NAME=VALUE, got 'TEXT'" when there is no '=' or NAME or VALUE is empty.
+ParameterOverride parse_parameter_override(const std::string& text);
+
 /// A model file once read: the Model, what to compute, and where it came from.
 struct ModelFile {
   std::optional<FamilySpec> family;  ///< set for a family file; `model` is then built at its pose
@@ -134,6 +152,11 @@ struct ModelFile {
   std::string sha256;                   ///< SHA-256 of the file's bytes, hex
   std::vector<std::string> user_nodes;  ///< node names as written in `nodes`, in file order
   std::vector<std::string> warnings;    ///< non-fatal remarks ("FILE:LINE: KEY: ...")
+  /// The resolved parameters, SI units: a structure file's `parameters`, or a family file's
+  /// `variables` then the family parameters it sets (in the file or by --set); in file order,
+  /// then those added by --set.
+  std::vector<std::pair<std::string, double>> parameters;
+  std::vector<ParameterOverride> overrides;  ///< the --set options the file was read with
 };
 
 /// Limits that keep a hostile or mistyped file from exhausting memory.
@@ -155,9 +178,13 @@ inline constexpr double kWarnCoordinate = 1000.0;
 /// Reads and validates a model file. Throws InputError (one line, "FILE:LINE: KEY: ...") for
 /// any problem, including a file that does not exist or cannot be read ("FILE: cannot read").
 ModelFile read_model_file(const std::string& path);
+/// Same, with options (--set overrides of parameters).
+ModelFile read_model_file(const std::string& path, const ReadOptions& options);
 
 /// Same, from a string; `name_for_errors` replaces FILE in messages and is stored as `source`.
 ModelFile read_model_string(const std::string& yaml, const std::string& name_for_errors);
+ModelFile read_model_string(const std::string& yaml, const std::string& name_for_errors,
+                            const ReadOptions& options);
 
 /// Edit distance (optimal string alignment: insertions, deletions, substitutions and adjacent
 /// transpositions), used for "did you mean".

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 #include <pkmfe/elements/rigid_body.hpp>
 #include <pkmfe/io/input/detail/reader_checks.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
@@ -119,7 +120,7 @@ std::string Checks::where(const YAML::Node& at, const std::string& key) const {
 }
 
 void Checks::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-  throw InputError(one_line(where(at, key) + ": " + what));
+  throw InputError(one_line(where(at, key) + ": " + what + context_));
 }
 
 void Checks::warn(const YAML::Node& at, const std::string& key, const std::string& what) {
@@ -165,7 +166,39 @@ YAML::Node Checks::required(const YAML::Node& map, const std::string& key,
 
 // ---- scalars ------------------------------------------------------------------------------
 
+namespace {
+
+/// The value of a plain decimal number (the whole scalar), or nothing.
+std::optional<double> plain_number(const std::string& s) {
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return std::nullopt;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+bool Checks::is_expression(const YAML::Node& n) {
+  return n.IsScalar() && !plain_number(n.Scalar());
+}
+
+std::string Checks::shown(const YAML::Node& n, double value) {
+  if (!is_expression(n)) return n.Scalar();
+  return quoted_excerpt(n.Scalar()) + " = " + short_number(value);
+}
+
 double Checks::number(const YAML::Node& n, const std::string& key) const {
+  check_number_form(n, key);
+  const std::string& s = n.Scalar();
+  const std::optional<double> v = plain_number(s);
+  if (!v) return expression(n, key);
+  if (!std::isfinite(*v)) fail(n, key, "must be a finite number, got '" + s + "'");
+  return *v;
+}
+
+void Checks::check_number_form(const YAML::Node& n, const std::string& key) const {
   if (!n.IsScalar()) fail(n, key, "expected a number, got " + describe(n));
   const std::string& s = n.Scalar();
   std::string low;
@@ -179,20 +212,30 @@ double Checks::number(const YAML::Node& n, const std::string& key) const {
     fail(n, key,
          "expected a decimal number, got " + describe(n) +
              " (hexadecimal numbers are not accepted)");
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size()) fail(n, key, "expected a number, got " + describe(n));
-  if (!std::isfinite(v)) fail(n, key, "must be a finite number, got '" + s + "'");
-  return v;
+}
+
+double Checks::expression(const YAML::Node& n, const std::string& key,
+                          const std::string& what) const {
+  const std::string& s = n.Scalar();
+  const bool word = is_identifier(s);
+  if (word && contains(expression_builtins(), s) && s != "pi" && s != "deg")
+    fail(n, key,
+         "expected " + what + ", got " + quoted_excerpt(s) + ": '" + s +
+             "' is a function (call it: " + s + "(...))");
+  try {
+    return evaluate_expression(s, variables_);
+  } catch (const ExpressionError& e) {
+    if (word) fail(n, key, "expected " + what + ", got " + quoted_excerpt(s) + ": " + e.what());
+    fail(n, key, "expression " + quoted_excerpt(s) + ": " + e.what());
+  }
 }
 
 double Checks::positive(const YAML::Node& n, const std::string& key) const {
   const double v = number(n, key);
-  if (!(v > 0.0)) fail(n, key, "must be positive, got " + n.Scalar());
+  if (!(v > 0.0)) fail(n, key, "must be positive, got " + shown(n, v));
   if (v < std::numeric_limits<double>::min())
     fail(n, key,
-         "is too small: " + n.Scalar() + " is a subnormal number (below " +
+         "is too small: " + shown(n, v) + " is a subnormal number (below " +
              short_number(std::numeric_limits<double>::min()) +
              "), which no computation with it survives; check the units (SI)");
   return v;
@@ -200,7 +243,7 @@ double Checks::positive(const YAML::Node& n, const std::string& key) const {
 
 double Checks::non_negative(const YAML::Node& n, const std::string& key) const {
   const double v = number(n, key);
-  if (!(v >= 0.0)) fail(n, key, "must not be negative, got " + n.Scalar());
+  if (!(v >= 0.0)) fail(n, key, "must not be negative, got " + shown(n, v));
   return v;
 }
 
@@ -209,6 +252,7 @@ long Checks::integer(const YAML::Node& n, const std::string& key) const {
   const std::string& s = n.Scalar();
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0])))
     fail(n, key, "expected an integer, got " + describe(n));
+  if (is_expression(n)) return integer_expression(n, key);
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(s.c_str(), &end, 10);
@@ -216,6 +260,20 @@ long Checks::integer(const YAML::Node& n, const std::string& key) const {
   if (errno == ERANGE || v > 1000000000LL || v < -1000000000LL)
     fail(n, key, "integer out of range: " + s);
   return static_cast<long>(v);
+}
+
+long Checks::integer_expression(const YAML::Node& n, const std::string& key) const {
+  check_number_form(n, key);
+  const double v = expression(n, key, "an integer");
+  const double r = std::round(v);
+  if (std::abs(v - r) > 1e-9 * std::max(1.0, std::abs(v)))
+    fail(n, key,
+         "expression " + quoted_excerpt(n.Scalar()) + ": expected an integer, the value is " +
+             short_number(v));
+  if (std::abs(r) > 1e9)
+    fail(n, key,
+         "expression " + quoted_excerpt(n.Scalar()) + ": integer out of range: " + short_number(v));
+  return static_cast<long>(r);
 }
 
 bool Checks::boolean(const YAML::Node& n, const std::string& key) const {

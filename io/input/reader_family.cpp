@@ -27,14 +27,13 @@ std::string pose_text(const Pose& q, int dof) {
 /// `analysis` and `sweep: {x, y, z: [min, max, step], rotation_z: value or list}`.
 void Reader::read_family_file(const YAML::Node& root) {
   check_keys(root, "",
-             {"pkmfe", "name", "description", "family", "parameters", "pose", "analysis", "sweep",
-              "trajectory"});
+             {"pkmfe", "name", "description", "family", "parameters", "variables", "pose",
+              "analysis", "sweep", "trajectory"});
   FamilySpec spec;
   const YAML::Node fn = root["family"];
   const std::string fname = text(fn, "family");
   spec.family = guarded(fn, "family", [&] { return std::shared_ptr<Family>(make_family(fname)); });
-  if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull())
-    read_family_parameters(ps, *spec.family, fname);
+  read_family_parameters(root, *spec.family, fname);
   spec.pose = spec.family->home_pose();
   if (const YAML::Node pn = root["pose"]; pn.IsDefined()) spec.pose = read_pose(pn, spec.pose);
   build_family_model(root, spec, fname);
@@ -48,22 +47,26 @@ void Reader::read_family_file(const YAML::Node& root) {
   out_.family = std::move(spec);
 }
 
-/// `parameters: {name: value}`: each a parameter of the family, set on it.
-void Reader::read_family_parameters(const YAML::Node& ps, Family& family,
-                                    const std::string& fname) const {
-  expect_map(ps, "parameters", "a map of parameter names to numbers");
+/// `variables: {name: value}` (free) and `parameters: {name: value}` (each a parameter of the
+/// family), numbers or expressions over each other and the family's other parameters; resolved
+/// with the --set overrides, then the family parameters written or set are set on it.
+void Reader::read_family_parameters(const YAML::Node& root, Family& family,
+                                    const std::string& fname) {
+  if (const YAML::Node vs = root["variables"]; vs.IsDefined() && !vs.IsNull())
+    collect_parameters(vs, "variables", false, {}, fname);
   Names known;
   for (const auto& q : family.parameters()) known.push_back(q.name);
-  for_each_named(ps, "parameters", "parameter",
-                 [&](const std::string& name, const YAML::Node& key, const YAML::Node& v) {
-                   const std::string kp = "parameters." + name;
-                   if (!contains(known, name))
-                     fail(key, kp,
-                          "unknown parameter '" + name + "' of family '" + fname + "'" +
-                              suggestion(name, known));
-                   const double value = number(v, kp);
-                   guarded(v, kp, [&] { family.set_parameter(name, value); });
-                 });
+  const YAML::Node ps = root["parameters"];
+  if (ps.IsDefined() && !ps.IsNull()) {
+    expect_map(ps, "parameters", "a map of parameter names to numbers");
+    collect_parameters(ps, "parameters", true, known, fname);
+  }
+  add_family_defaults(family);
+  apply_overrides(ps.IsDefined() ? ps : root);
+  resolve_parameters();
+  for (const ParameterEntry& e : params_)
+    if (e.family && e.written)
+      guarded(e.value, e.key, [&] { family.set_parameter(e.name, variables().at(e.name)); });
 }
 
 /// `pose: {position, rotation_z | rpy}`; what is not given stays as in `home`.
@@ -153,7 +156,9 @@ void Reader::read_trajectory_block(const YAML::Node& n, FamilySpec& spec) {
   const std::string p = "trajectory";
   check_trajectory_keys(n, p);
   // Types are right: the spec, its consistency and the path (errors at the line of the key).
-  std::unique_ptr<Trajectory> traj = read_trajectory(n, file(), spec.pose);
+  std::unique_ptr<Trajectory> traj =
+      read_trajectory(n, file(), spec.pose,
+                      [this](const YAML::Node& x, const std::string& k) { return number(x, k); });
   check_trajectory_reachable(n, p, *traj, *spec.family);
   move_duration_ = traj->duration();
   has_trajectory_ = true;

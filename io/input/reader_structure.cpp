@@ -7,9 +7,14 @@ namespace pkmfe::detail {
 
 void Reader::read_structure_file(const YAML::Node& root) {
   reject_family_keys(root);
-  check_keys(root, "",
-             {"pkmfe", "name", "description", "materials", "sections", "nodes", "beams",
-              "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"});
+  check_keys(
+      root, "",
+      {"pkmfe", "name", "description", "parameters", "materials", "sections", "nodes", "beams",
+       "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"});
+  if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull())
+    collect_parameters(ps, "parameters", false, {}, "");
+  apply_overrides(root["parameters"].IsDefined() ? root["parameters"] : root);
+  resolve_parameters();
 
   if (const YAML::Node n = root["name"]; n.IsDefined()) {
     model().name = text(n, "name");
@@ -42,7 +47,7 @@ void Reader::read_structure_file(const YAML::Node& root) {
 
 /// The keys of a family file are errors here, with a hint.
 void Reader::reject_family_keys(const YAML::Node& root) const {
-  for (const char* k : {"parameters", "pose", "sweep", "trajectory"})
+  for (const char* k : {"variables", "pose", "sweep", "trajectory"})
     for (auto it = root.begin(); it != root.end(); ++it)
       if (it->first.IsScalar() && it->first.Scalar() == k)
         fail(it->first, k,

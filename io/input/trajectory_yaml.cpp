@@ -28,7 +28,8 @@ std::string list(const std::vector<std::string>& v) {
 
 class SpecReader {
  public:
-  explicit SpecReader(std::string file) : file_(std::move(file)) {}
+  explicit SpecReader(std::string file, TrajectoryNumber number = {})
+      : file_(std::move(file)), number_(std::move(number)) {}
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const {
@@ -49,6 +50,7 @@ class SpecReader {
 
   double number(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail(n, key, "expected a number");
+    if (number_) return number_(n, key);
     try {
       return n.as<double>();
     } catch (const YAML::Exception&) {
@@ -127,6 +129,7 @@ class SpecReader {
 
  private:
   std::string file_;
+  TrajectoryNumber number_;
 };
 
 }  // namespace
@@ -138,6 +141,11 @@ TrajectorySpec read_trajectory_spec(const YAML::Node& node, const std::string& f
 std::unique_ptr<Trajectory> read_trajectory(const YAML::Node& node, const std::string& file,
                                             const Pose& start) {
   return SpecReader(file).build(node, start);
+}
+
+std::unique_ptr<Trajectory> read_trajectory(const YAML::Node& node, const std::string& file,
+                                            const Pose& start, const TrajectoryNumber& number) {
+  return SpecReader(file, number).build(node, start);
 }
 
 std::unique_ptr<Trajectory> read_trajectory_text(const std::string& text, const std::string& file,

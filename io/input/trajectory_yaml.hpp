@@ -5,6 +5,7 @@
 /// with the reader's one-line form "FILE:LINE: trajectory.KEY: what is wrong".
 ///
 /// The header only forward-declares YAML::Node: including it does not need yaml-cpp.
+#include <functional>
 #include <memory>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/trajectory.hpp>
@@ -26,6 +27,14 @@ TrajectorySpec read_trajectory_spec(const YAML::Node& node, const std::string& f
 /// "trajectory.KEY: ..." errors placed at the line of KEY (or of its parent when missing).
 std::unique_ptr<Trajectory> read_trajectory(const YAML::Node& node, const std::string& file,
                                             const Pose& start);
+
+/// Reads a number of the map (the reader's own, which evaluates expressions over the file's
+/// parameters); it throws InputError "FILE:LINE: KEY: what".
+using TrajectoryNumber = std::function<double(const YAML::Node& node, const std::string& key)>;
+
+/// read_trajectory() with the numbers read by `number`.
+std::unique_ptr<Trajectory> read_trajectory(const YAML::Node& node, const std::string& file,
+                                            const Pose& start, const TrajectoryNumber& number);
 
 /// The same from YAML text whose root map has a `trajectory` key (other keys ignored); lines
 /// are those of the text. For tests and tools.

@@ -218,6 +218,9 @@ ojson meta_json(const SolveReport& r) {
   meta["beam"] = to_string(r.system.beam);
   meta["input"] = r.model.source;
   meta["input_sha256"] = r.sha256;
+  ojson parameters = ojson::object();  // the resolved values used, SI units
+  for (const auto& [name, value] : r.parameters) parameters[name] = value;
+  meta["parameters"] = parameters;
   meta["threads"] = r.threads;
   ojson timings = ojson::object();
   for (const auto& [name, sec] : r.timings_s) timings[name] = sec;

@@ -5,7 +5,12 @@
 namespace pkmfe {
 
 CommandOutcome info_command(const std::string& model, const Console& console) {
-  const ModelFile file = read_model_file(model);
+  return info_command(model, ReadOptions{}, console);
+}
+
+CommandOutcome info_command(const std::string& model, const ReadOptions& read,
+                            const Console& console) {
+  const ModelFile file = read_model_file(model, read);
   console.warn(file.warnings);
   const ModelSummary summary = inspect_model(file);
   console.print(format_info(summary, file.analysis));

@@ -145,6 +145,8 @@ struct SolveReport {
   std::string version;
   SystemOptions system;  ///< what the System was built with (formulation, mass, beam)
   std::string sha256;
+  /// The resolved parameters of the file (ModelFile::parameters), SI units.
+  std::vector<std::pair<std::string, double>> parameters;
   int threads = 1;
   std::vector<std::string> node_names;  ///< Model::nodes() order (mode shapes are in it)
   std::vector<std::string> body_names;  ///< Model::bodies() order

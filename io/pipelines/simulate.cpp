@@ -515,7 +515,7 @@ std::vector<std::string> write_simulate_files(const SimulateCommand& a, const Mo
 CommandOutcome simulate_command(const SimulateCommand& a, const Console& c) {
   const auto t0 = Clock::now();
   c.note("reading " + a.model);
-  const ModelFile file = read_model_file(a.model);
+  const ModelFile file = read_model_file(a.model, a.read);
   const double read_s = seconds_since(t0);
   c.warn(file.warnings);
   std::optional<OutputLock> lock;  // one run at a time in a.out

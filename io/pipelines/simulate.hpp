@@ -45,6 +45,7 @@ SolveReport run_simulation(const ModelFile& file, const SimulateOptions& options
 /// The arguments of `pkmfe simulate MODEL`.
 struct SimulateCommand {
   std::string model;                 ///< model file path
+  ReadOptions read;                  ///< --set overrides of the file's parameters
   std::string out;                   ///< result directory (created); empty: no files
   std::vector<std::string> formats;  ///< "json", "csv", "svg"; empty: all three
   std::string method;                ///< "ida", "cvode", "modal"; empty: the file's

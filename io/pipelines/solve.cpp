@@ -95,6 +95,7 @@ SolveReport report_of(const ModelFile& file) {
   rep.version = version_string;
   rep.system = a.system;
   rep.sha256 = file.sha256;
+  rep.parameters = file.parameters;
   rep.warnings = file.warnings;
   for (const auto& n : file.model.nodes()) rep.node_names.push_back(n.name);
   for (const auto& b : file.model.bodies()) rep.body_names.push_back(b.name);
@@ -427,7 +428,7 @@ std::vector<std::string> write_solve_files(const SolveCommand& a, const ModelFil
 CommandOutcome solve_command(const SolveCommand& a, const Console& c) {
   const auto t0 = Clock::now();
   c.note("reading " + a.model);
-  const ModelFile file = read_model_file(a.model);
+  const ModelFile file = read_model_file(a.model, a.read);
   const double read_s = seconds_since(t0);
   c.warn(file.warnings);
   c.note("read " + std::to_string(file.model.nodes().size()) + " nodes, " +

@@ -64,6 +64,7 @@ std::string format_info(const ModelSummary& summary, const AnalysisSettings& ana
 /// The arguments of `pkmfe solve MODEL`.
 struct SolveCommand {
   std::string model;                 ///< model file path
+  ReadOptions read;                  ///< --set overrides of the file's parameters
   std::string out;                   ///< result directory (created); empty: no files
   std::vector<std::string> formats;  ///< "json", "csv"; empty: both
   bool vtk = false;                  ///< also the VTK files (mode shapes, static deflections)

@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 
 /// Reads the model file and checks that it is a family file with a sweep grid.
 ModelFile read_family_file(const SweepCommand& a, const Console& c) {
-  ModelFile file = read_model_file(a.model);
+  ModelFile file = read_model_file(a.model, a.read);
   c.warn(file.warnings);
   if (!file.family)
     throw InputError(a.model +
@@ -84,6 +84,8 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
   for (const FamilyParameter& p : file.family->family->parameters())
     header.parameters +=
         (header.parameters.empty() ? "" : " ") + p.name + "=" + format_exact(p.value);
+  for (const auto& [name, value] : file.parameters)  // variables (and --set) count too
+    header.parameters += " " + name + "=" + format_exact(value);
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
   header.formulation = to_string(file.analysis.system.formulation);
@@ -156,6 +158,8 @@ std::string resume_command(const SweepCommand& a) {
   if (a.modes > 0) cmd += " --modes " + std::to_string(a.modes);
   if (a.threads > 0) cmd += " --threads " + std::to_string(a.threads);
   if (a.images != "both") cmd += " --images " + a.images;
+  for (const ParameterOverride& o : a.read.set)
+    cmd += " --set " + shell_word(o.name + "=" + o.value);
   return cmd;
 }
 

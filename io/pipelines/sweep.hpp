@@ -10,6 +10,7 @@
 /// Nothing here prints but to the Console it is given; signal handlers are the caller's (it
 /// passes a stop_signal poll and a guard around the computation).
 #include <functional>
+#include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/pipelines/command.hpp>
 #include <string>
 
@@ -18,6 +19,7 @@ namespace pkmfe {
 /// The arguments of `pkmfe sweep MODEL`.
 struct SweepCommand {
   std::string model;              ///< family file with a 'sweep:' grid
+  ReadOptions read;               ///< --set overrides of the file's parameters
   std::string out = "sweep";      ///< output directory (created)
   int threads = 0;                ///< worker threads; 0: all cores
   int modes = 0;                  ///< frequencies per pose; 0: analysis.modal.modes or 3

@@ -76,6 +76,33 @@ pkmfe_cli_test(simulate.family_step 0
 pkmfe_cli_test(simulate_help 0 ARGS "simulate|--help"
                STDOUT "--out|--method|--t-end|--dt-out|--modes|--vtk|--format")
 
+# ---- parameters, expressions and --set ----------------------------------------------------
+# param_cantilever.yaml is cantilever.yaml written with parameters: the same tip deflection;
+# --set L=2 multiplies it by 8 (w = F L^3 / (3 E I)).
+pkmfe_cli_test(solve.param_cantilever 0 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml"
+               STDOUT "tip u = [0, 0, -0.01905] m|8.355 8.355")
+pkmfe_cli_test(solve.param_cantilever_set 0
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=2|--set|n=2*20"
+               STDOUT "tip u = [0, 0, -0.1524] m")
+pkmfe_cli_test(info.param_cantilever_set 0
+               ARGS "info|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|n=10"
+               STDOUT "beams 1 (10 elements)")
+pkmfe_cli_test(bad.set_unknown 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|Lx=2"
+               STDERR "param_cantilever.yaml:12: --set Lx: unknown parameter 'Lx' (did you mean 'L'?)"
+               ONE_LINE)
+pkmfe_cli_test(bad.set_expression 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=2*"
+               STDERR "--set L: expression '2*': Unexpected end of expression" ONE_LINE)
+pkmfe_cli_test(bad.set_form 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L"
+               STDERR "--set: expected NAME=VALUE, got 'L'" ONE_LINE)
+pkmfe_cli_test(bad.set_not_integer 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|n=L*20.5"
+               STDERR "param_cantilever.yaml:26: beams[0].elements: expression 'n': expected an integer, the value is 20.5"
+               ONE_LINE)
+foreach(sub solve simulate info sweep)
+  pkmfe_cli_test(${sub}_set_help 0 ARGS "${sub}|--help" STDOUT "--set NAME=VALUE")
+endforeach()
+
 pkmfe_cli_test(version 0 ARGS "--version" STDOUT "pkmfe ${PROJECT_VERSION}")
 pkmfe_cli_test(help 0 ARGS "--help" STDOUT "Examples:|pkmfe solve|Exit codes")
 pkmfe_cli_test(solve_help 0 ARGS "solve|--help" STDOUT "--out|--format|--vtk|--modes|--threads")
@@ -242,6 +269,11 @@ if(Python3_Interpreter_FOUND)
                      ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
     set_tests_properties(cli.trajectory.${name} PROPERTIES LABELS cli)
   endforeach()
+  # meta.parameters and --set through the binary: the tip deflection follows w ~ L^3, I ~ h^3.
+  add_test(NAME cli.parameters
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_params.py
+                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/parameters)
+  set_tests_properties(cli.parameters PROPERTIES LABELS cli)
   add_test(NAME cli.results_csv
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.py
                    $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/tripod_3rps.yaml

@@ -17,16 +17,28 @@
 
 namespace pkmfe::detail {
 
+/// One parameter of the file (or a family's parameter), before it is resolved.
+struct ParameterEntry {
+  std::string name;
+  YAML::Node value;     ///< the scalar (a markless node for --set and family defaults)
+  std::string key;      ///< "parameters.L", "variables.x" or "--set L"
+  bool family = false;  ///< a parameter of the family (set on it when written or overridden)
+  bool written = true;  ///< in the file or set by --set (false: a family default)
+};
+
 /// Reads one model file; every check throws InputError "FILE:LINE: KEY: what" (Checks).
 class Reader : public Checks {
  public:
-  explicit Reader(std::string file) : Checks(std::move(file)) {}
+  explicit Reader(std::string file, ReadOptions options = {})
+      : Checks(std::move(file)), options_(std::move(options)) {}
 
   /// Parses `text` (the file's bytes) and reads it; the warnings end in ModelFile::warnings.
   ModelFile read(const std::string& text);
 
  private:
   ModelFile out_;
+  ReadOptions options_;
+  std::vector<ParameterEntry> params_;
   std::map<std::string, Material> materials_;
   std::map<std::string, Section> sections_;
   Names material_names_, section_names_, body_names_, load_names_;
@@ -40,6 +52,22 @@ class Reader : public Checks {
   // ---- model_reader.cpp: the root ------------------------------------------------------------
   /// `pkmfe: 1`, then a structure file or a family file.
   void read_root(const YAML::Node& root);
+
+  // ---- reader_parameters.cpp: parameters, --set, their resolution ---------------------------
+  /// The entries of a `parameters` (or `variables`) block: identifiers that are not built-in
+  /// names, each a number or an expression; `family_names` non-empty: a family's parameters
+  /// block, whose names must be among them.
+  void collect_parameters(const YAML::Node& block, const std::string& path, bool family,
+                          const Names& family_names, const std::string& family_name);
+  /// A family's parameters the file does not set, as defaults usable in expressions.
+  void add_family_defaults(const Family& family);
+  /// options_.set applied to params_ (an unknown name is an error with a suggestion).
+  void apply_overrides(const YAML::Node& root);
+  /// Every entry evaluated in dependency order into variables() and out_.parameters (cycles,
+  /// unknown names and bad values are errors at the entry).
+  void resolve_parameters();
+  /// The order in which params_ can be evaluated (Kahn), or a "cycle: a -> b -> a" error.
+  std::vector<std::size_t> parameter_order();
 
   // ---- reader_structure.cpp: a file of nodes, beams, ... -------------------------------------
   /// A file that spells its structure out: materials ... loads, then analysis; the Model is
@@ -83,7 +111,7 @@ class Reader : public Checks {
 
   // ---- reader_family.cpp: a family file and its trajectory ----------------------------------
   void read_family_file(const YAML::Node& root);
-  void read_family_parameters(const YAML::Node& ps, Family& family, const std::string& fname) const;
+  void read_family_parameters(const YAML::Node& root, Family& family, const std::string& fname);
   Pose read_pose(const YAML::Node& pn, const Pose& home) const;
   void build_family_model(const YAML::Node& root, const FamilySpec& spec, const std::string& fname);
   SweepGrid read_sweep(const YAML::Node& sw, const Pose& pose) const;

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/input/detail/expression.hpp>
 #include <pkmfe/models/model.hpp>
 #include <set>
 #include <string>
@@ -47,6 +48,11 @@ class Checks {
   const std::string& file() const { return file_; }
   /// The warnings collected so far.
   std::vector<std::string>& warnings() { return warnings_; }
+  /// The variables of expressions (the file's parameters, a repeat's copy variables).
+  const Variables& variables() const { return variables_; }
+  Variables& variables() { return variables_; }
+  /// Appended to every error message (e.g. " (in copy 2 of repeat 'leg')"); "" by default.
+  void set_context(std::string context) { context_ = std::move(context); }
 
   // ---- messages -----------------------------------------------------------------------------
   /// "FILE:LINE: key" at node `at` (line 1 when the node has no position).
@@ -92,13 +98,28 @@ class Checks {
 
   // ---- scalars ------------------------------------------------------------------------------
   /// A finite decimal number (no .nan/.inf, no hexadecimal, no leading blanks, the whole
-  /// scalar).
+  /// scalar), or else an expression over variables() (expression.hpp): "expression 'TEXT':
+  /// why" when it cannot be evaluated ("expected a number, got 'WORD': unknown name ..." for a
+  /// lone unknown word).
   double number(const YAML::Node& n, const std::string& key) const;
+  /// The forms number() refuses before it tries an expression: not a scalar, .nan and .inf,
+  /// leading blanks, hexadecimal.
+  void check_number_form(const YAML::Node& n, const std::string& key) const;
+  /// The value of the scalar `n` as an expression (number() for what is not a plain number).
+  /// `what` ("a number", "an integer") names what was expected in the message for a lone word.
+  double expression(const YAML::Node& n, const std::string& key,
+                    const std::string& what = "a number") const;
+  /// True when the scalar `n` is written as an expression (not a plain number).
+  static bool is_expression(const YAML::Node& n);
+  /// The scalar as written, followed by " = value" when it is an expression (for messages).
+  static std::string shown(const YAML::Node& n, double value);
   /// A number > 0 and not subnormal (>= DBL_MIN, about 2.2e-308).
   double positive(const YAML::Node& n, const std::string& key) const;
   double non_negative(const YAML::Node& n, const std::string& key) const;
-  /// A decimal integer in [-1e9, 1e9].
+  /// A decimal integer in [-1e9, 1e9], or an expression whose value is within 1e-9 (relative)
+  /// of one (then rounded to it).
   long integer(const YAML::Node& n, const std::string& key) const;
+  long integer_expression(const YAML::Node& n, const std::string& key) const;
   bool boolean(const YAML::Node& n, const std::string& key) const;
   /// A non-empty scalar (a name).
   std::string text(const YAML::Node& n, const std::string& key) const;
@@ -124,6 +145,8 @@ class Checks {
  private:
   std::string file_;
   std::vector<std::string> warnings_;
+  Variables variables_;
+  std::string context_;
 };
 
 }  // namespace pkmfe::detail

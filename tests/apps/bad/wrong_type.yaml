@@ -1,6 +1,6 @@
 pkmfe: 1
 materials:
-  steel: {E: stiff, nu: 0.3, rho: 7850}
+  steel: {E: [210e9], nu: 0.3, rho: 7850}
 sections:
   rod: {shape: circle, d: 0.02}
 nodes:

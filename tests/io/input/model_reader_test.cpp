@@ -300,7 +300,8 @@ TEST(ReaderErrorTest, FamilyKeysAndNotImplementedYet) {
                      "belongs to a family file");
   expect_input_error(with_extra("pose: {position: [0, 0, 0]}\n"), 19, "pose",
                      "belongs to a family file");
-  expect_input_error(with_extra("parameters: {}\n"), 19, "parameters", "belongs to a family file");
+  // `parameters` is a structure file's block of free parameters too; `variables` is a family's.
+  expect_input_error(with_extra("variables: {}\n"), 19, "variables", "belongs to a family file");
   expect_input_error(with_extra("  transient: {t_end: 1}\n"), 19, "analysis.transient.loads",
                      "nothing would move");
   expect_input_error(with_extra("  formulation: sead\n"), 19, "analysis.formulation",
