@@ -41,7 +41,7 @@ Joint Reader::joint_ends(const YAML::Node& j, const std::string& p, const Names&
   check_keys(j, p,
              {"name", "type", "nodes", "axis", "axes", "actuation", "stiffness", "real", "mass"});
   Joint joint;
-  joint.name = text(required(j, "name", p), p + ".name");
+  joint.name = defined_name(text(required(j, "name", p), p + ".name"));
   if (contains(joint_names, joint.name))
     fail(j["name"], p + ".name", "duplicate joint name '" + joint.name + "'");
   const YAML::Node tn = required(j, "type", p);
@@ -49,6 +49,10 @@ Joint Reader::joint_ends(const YAML::Node& j, const std::string& p, const Names&
   if (const YAML::Node r = j["real"]; r.IsDefined()) {
     if (joint.type != JointType::flexure) fail(r, p + ".real", "only flexure joints take 'real'");
     joint.flexure_real = boolean(r, p + ".real");
+    if (joint.flexure_real && rotated())
+      fail(r, p + ".real",
+           "a real flexure's stiffness is given in global axes and is not turned with the copy; "
+           "write it outside the repeat");
   }
   const YAML::Node nn = required(j, "nodes", p);
   std::tie(joint.node_a, joint.node_b) = node_pair(nn, p + ".nodes");
@@ -94,7 +98,7 @@ void Reader::read_joint_axes(const YAML::Node& j, const std::string& p, Joint& j
   for (std::size_t k = 0; k < axis_nodes.size(); ++k) {
     const Vec3 a = vec3(axis_nodes[k], axis_keys[k]);
     if (a.norm() < 1e-12) fail(axis_nodes[k], axis_keys[k], "joint axis has zero length");
-    joint.axes.push_back(a);
+    joint.axes.push_back(turn(a));
   }
   if (joint.type == JointType::universal &&
       joint.axes[0].normalized().cross(joint.axes[1].normalized()).norm() < 1e-6)
@@ -195,7 +199,7 @@ void Reader::read_joint_mass(const YAML::Node& n, const std::string& p, JointMas
     expect_map(s, sp, "a map {m, J}");
     check_keys(s, sp, {"m", "J"});
     jm.m = non_negative(required(s, "m", sp), sp + ".m");
-    if (const YAML::Node J = s["J"]; J.IsDefined()) jm.J = inertia(J, sp + ".J");
+    if (const YAML::Node J = s["J"]; J.IsDefined()) jm.J = turn(inertia(J, sp + ".J"));
   };
   side("left", a);
   side("right", b);

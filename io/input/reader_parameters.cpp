@@ -60,7 +60,7 @@ void Reader::apply_overrides(const YAML::Node& root) {
       if (known.empty()) hint = " (the file has no parameters)";
       fail(root, key, "unknown parameter '" + clean_key(o.name) + "'" + hint);
     }
-    it->value = YAML::Node(o.value);
+    it->value.reset(YAML::Node(o.value));  // operator= would assign into the tree
     it->key = key;
     it->written = true;
   }

@@ -10,11 +10,12 @@ void Reader::read_structure_file(const YAML::Node& root) {
   check_keys(
       root, "",
       {"pkmfe", "name", "description", "parameters", "materials", "sections", "nodes", "beams",
-       "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"});
+       "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "repeat", "analysis"});
   if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull())
     collect_parameters(ps, "parameters", false, {}, "");
   apply_overrides(root["parameters"].IsDefined() ? root["parameters"] : root);
   resolve_parameters();
+  if (const YAML::Node n = root["repeat"]; n.IsDefined()) read_repeats(n);
 
   if (const YAML::Node n = root["name"]; n.IsDefined()) {
     model().name = text(n, "name");
@@ -26,15 +27,24 @@ void Reader::read_structure_file(const YAML::Node& root) {
 
   if (const YAML::Node n = root["materials"]; n.IsDefined()) read_materials(n);
   if (const YAML::Node n = root["sections"]; n.IsDefined()) read_sections(n);
+  // Each kind of item: the file's own, then every repeat's copies (docs "Repetition").
   const YAML::Node nodes = required(root, "nodes", "");
   read_nodes(nodes);
+  for_each_copy("nodes", [&](const YAML::Node& n) { read_nodes(n); });
   if (const YAML::Node n = root["beams"]; n.IsDefined()) read_beams(n);
+  for_each_copy("beams", [&](const YAML::Node& n) { read_beams(n); });
   if (const YAML::Node n = root["rigid_bodies"]; n.IsDefined()) read_bodies(n);
+  for_each_copy("rigid_bodies", [&](const YAML::Node& n) { read_bodies(n); });
   if (const YAML::Node n = root["joints"]; n.IsDefined()) read_joints(n);
+  for_each_copy("joints", [&](const YAML::Node& n) { read_joints(n); });
   if (const YAML::Node n = root["springs"]; n.IsDefined()) read_springs(n);
   if (const YAML::Node n = root["supports"]; n.IsDefined()) read_supports(n);
+  for_each_copy("supports", [&](const YAML::Node& n) { read_supports(n); });
   if (const YAML::Node n = root["masses"]; n.IsDefined()) read_masses(n);
+  for_each_copy("masses", [&](const YAML::Node& n) { read_masses(n); });
   if (const YAML::Node n = root["loads"]; n.IsDefined()) read_loads(n);
+  for_each_copy("loads", [&](const YAML::Node& n) { read_loads(n); });
+  add_pending_loads(root);
   if (const YAML::Node n = root["analysis"]; n.IsDefined()) {
     read_analysis(n);
   } else {
@@ -137,9 +147,10 @@ void Reader::read_nodes(const YAML::Node& map) {
   for_each_named(map, "nodes", "node",
                  [&](const std::string& name, const YAML::Node& key, const YAML::Node& x) {
                    const std::string p = "nodes." + name;
-                   const Vec3 pos = node_position(x, p);
-                   guarded(key, p, [&] { return model().add_node(name, pos); });
-                   out_.user_nodes.push_back(name);
+                   const Vec3 pos = place(node_position(x, p));
+                   const std::string copy = defined_name(name);
+                   guarded(key, p, [&] { return model().add_node(copy, pos); });
+                   out_.user_nodes.push_back(copy);
                  });
 }
 
@@ -175,8 +186,8 @@ void Reader::read_beams(const YAML::Node& list) {
     std::string p = item("beams", i);
     expect_map(b, p, "a map {name, nodes, section, material, ...}");
     check_keys(b, p, {"name", "nodes", "section", "material", "elements", "up", "roll"});
-    const std::string name =
-        b["name"].IsDefined() ? text(b["name"], p + ".name") : "beam" + std::to_string(i + 1);
+    const std::string name = defined_name(b["name"].IsDefined() ? text(b["name"], p + ".name")
+                                                                : "beam" + std::to_string(i + 1));
     if (!names.insert(name).second)
       fail(b["name"], p + ".name", "duplicate beam name '" + name + "'");
     const std::pair<int, int> ends = node_pair(required(b, "nodes", p), p + ".nodes");
@@ -209,7 +220,7 @@ void Reader::read_beams(const YAML::Node& list) {
            "more than " + std::to_string(kMaxElementsTotal) + " beam elements in the model");
     BeamOrientation orientation;
     if (const YAML::Node u = b["up"]; u.IsDefined()) {
-      orientation.up = vec3(u, p + ".up");
+      orientation.up = turn(vec3(u, p + ".up"));
       if (orientation.up.norm() == 0.0) fail(u, p + ".up", "'up' has zero length");
     }
     if (const YAML::Node r = b["roll"]; r.IsDefined()) orientation.roll = number(r, p + ".roll");
@@ -231,7 +242,7 @@ void Reader::read_bodies(const YAML::Node& list) {
     expect_map(b, p, "a map {name, mass, com, inertia, nodes, fixed}");
     check_keys(b, p, {"name", "mass", "com", "inertia", "nodes", "fixed"});
     RigidBody body;
-    body.name = text(required(b, "name", p), p + ".name");
+    body.name = defined_name(text(required(b, "name", p), p + ".name"));
     if (contains(body_names_, body.name))
       fail(b["name"], p + ".name", "duplicate rigid body name '" + body.name + "'");
     if (const YAML::Node f = b["fixed"]; f.IsDefined()) body.fixed = boolean(f, p + ".fixed");
@@ -251,7 +262,7 @@ void Reader::read_bodies(const YAML::Node& list) {
       fail(b, p + ".mass", "missing required key 'mass' (only fixed bodies may omit it)");
     }
     if (const YAML::Node c = b["com"]; c.IsDefined()) {
-      body.com = vec3(c, p + ".com");
+      body.com = place(vec3(c, p + ".com"));
     } else if (!body.nodes.empty()) {
       Vec3 sum = Vec3::Zero();
       for (int node : body.nodes) sum += model().nodes()[node].x;
@@ -260,7 +271,7 @@ void Reader::read_bodies(const YAML::Node& list) {
       fail(b, p + ".com", "missing required key 'com' (a body without nodes needs its com)");
     }
     if (const YAML::Node in = b["inertia"]; in.IsDefined())
-      body.inertia = inertia(in, p + ".inertia");
+      body.inertia = turn(inertia(in, p + ".inertia"));
     guarded(b, p, [&] { return model().add_rigid_body(body); });
     body_names_.push_back(body.name);
   }
@@ -283,6 +294,7 @@ void Reader::read_supports(const YAML::Node& map) {
             if (f != 0 && f != 1) fail(v[d], item(p, d), "expected 0 or 1");
             fixed[d] = f == 1;
           }
+          check_mask_turns(fixed, v, p);
         } else {
           fail(v, p,
                "expected fixed, pinned or [ux, uy, uz, rx, ry, rz] of 0/1, got " + describe(v));
@@ -301,7 +313,8 @@ void Reader::read_masses(const YAML::Node& map) {
                    check_keys(v, p, {"m", "J"});
                    const double m = non_negative(required(v, "m", p), p + ".m");
                    Mat3 J = Mat3::Zero();
-                   if (const YAML::Node jn = v["J"]; jn.IsDefined()) J = inertia(jn, p + ".J");
+                   if (const YAML::Node jn = v["J"]; jn.IsDefined())
+                     J = turn(inertia(jn, p + ".J"));
                    guarded(key, p, [&] { model().add_point_mass(node, m, J); });
                  });
 }
@@ -313,39 +326,63 @@ void Reader::read_loads(const YAML::Node& list) {
     const std::string p = item("loads", i);
     expect_map(l, p, "a map {name, forces, gravity}");
     check_keys(l, p, {"name", "forces", "gravity"});
-    LoadCase lc;
-    lc.name = text(required(l, "name", p), p + ".name");
-    if (contains(load_names_, lc.name))
-      fail(l["name"], p + ".name", "duplicate load case name '" + lc.name + "'");
-    if (const YAML::Node f = l["forces"]; f.IsDefined()) {
-      expect_list(f, p + ".forces", "a list of {node, F, M}");
-      for (std::size_t k = 0; k < f.size(); ++k) {
-        const YAML::Node e = f[k];
-        const std::string fp = item(p + ".forces", k);
-        expect_map(e, fp, "a map {node, F, M}");
-        check_keys(e, fp, {"node", "body", "F", "M"});
-        PointLoad pl;
-        const YAML::Node nn = e["node"], bn = e["body"];
-        if (nn.IsDefined() == bn.IsDefined())
-          fail(e, fp + ".node", "give exactly one of 'node' or 'body'");
-        pl.target =
-            nn.IsDefined() ? owner_ref(nn, fp + ".node", false) : owner_ref(bn, fp + ".body", true);
-        if (const YAML::Node F = e["F"]; F.IsDefined()) pl.F = vec3(F, fp + ".F");
-        if (const YAML::Node M = e["M"]; M.IsDefined()) pl.M = vec3(M, fp + ".M");
-        if (!e["F"].IsDefined() && !e["M"].IsDefined())
-          fail(e, fp + ".F", "missing required key 'F' (or 'M')");
-        lc.loads.push_back(pl);
-      }
+    const std::string name = text(required(l, "name", p), p + ".name");
+    LoadCase* lc = nullptr;
+    for (LoadCase& c : pending_loads_)
+      if (c.name == name) lc = &c;
+    if (lc && !copy_) fail(l["name"], p + ".name", "duplicate load case name '" + name + "'");
+    if (!lc) {
+      // A repeat's case of a new name is created once, its copies' forces added to it.
+      pending_loads_.push_back(LoadCase{});
+      lc = &pending_loads_.back();
+      lc->name = name;
     }
-    if (const YAML::Node g = l["gravity"]; g.IsDefined()) lc.gravity = vec3(g, p + ".gravity");
-    guarded(l, p, [&] { return model().add_load_case(lc); });
+    if (const YAML::Node f = l["forces"]; f.IsDefined()) read_point_loads(f, p, *lc);
+    if (const YAML::Node g = l["gravity"]; g.IsDefined()) {
+      if (copy_)
+        fail(g, p + ".gravity",
+             "gravity is global: give it in the load case '" + name + "' outside the repeat");
+      lc->gravity = vec3(g, p + ".gravity");
+    }
+  }
+}
+
+/// `forces: [{node | body, F, M}]` of a load case, added to `lc` (turned in a rotated copy).
+void Reader::read_point_loads(const YAML::Node& f, const std::string& p, LoadCase& lc) {
+  expect_list(f, p + ".forces", "a list of {node, F, M}");
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const YAML::Node e = f[k];
+    const std::string fp = item(p + ".forces", k);
+    expect_map(e, fp, "a map {node, F, M}");
+    check_keys(e, fp, {"node", "body", "F", "M"});
+    PointLoad pl;
+    const YAML::Node nn = e["node"], bn = e["body"];
+    if (nn.IsDefined() == bn.IsDefined())
+      fail(e, fp + ".node", "give exactly one of 'node' or 'body'");
+    pl.target =
+        nn.IsDefined() ? owner_ref(nn, fp + ".node", false) : owner_ref(bn, fp + ".body", true);
+    if (const YAML::Node F = e["F"]; F.IsDefined()) pl.F = turn(vec3(F, fp + ".F"));
+    if (const YAML::Node M = e["M"]; M.IsDefined()) pl.M = turn(vec3(M, fp + ".M"));
+    if (!e["F"].IsDefined() && !e["M"].IsDefined())
+      fail(e, fp + ".F", "missing required key 'F' (or 'M')");
+    lc.loads.push_back(pl);
+  }
+}
+
+/// The load cases read (with the repeats' forces), added to the Model in file order.
+void Reader::add_pending_loads(const YAML::Node& root) {
+  const YAML::Node list = root["loads"];
+  for (std::size_t i = 0; i < pending_loads_.size(); ++i) {
+    const LoadCase& lc = pending_loads_[i];
+    const YAML::Node at = list.IsDefined() && list.IsSequence() && i < list.size() ? list[i] : root;
+    guarded(at, item("loads", i), [&] { return model().add_load_case(lc); });
     load_names_.push_back(lc.name);
   }
 }
 
 // ---- references -----------------------------------------------------------------------------
 int Reader::node_ref(const YAML::Node& n, const std::string& key) {
-  const std::string name = text(n, key);
+  const std::string name = node_name(text(n, key));
   const auto i = model().find_node(name);
   if (!i) {
     std::string hint = suggestion(name, out_.user_nodes);
@@ -357,9 +394,9 @@ int Reader::node_ref(const YAML::Node& n, const std::string& key) {
 DofOwner Reader::owner_ref(const YAML::Node& n, const std::string& key, bool body_only) {
   const std::string name = text(n, key);
   if (!body_only) {
-    if (const auto i = model().find_node(name)) return DofOwner::node(*i);
+    if (const auto i = model().find_node(node_name(name))) return DofOwner::node(*i);
   }
-  if (const auto b = model().find_body(name)) return DofOwner::body(*b);
+  if (const auto b = model().find_body(body_name(name))) return DofOwner::body(*b);
   Names all = body_names_;
   if (!body_only) all.insert(all.end(), out_.user_nodes.begin(), out_.user_nodes.end());
   fail(n, key,

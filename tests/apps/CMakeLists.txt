@@ -99,6 +99,15 @@ pkmfe_cli_test(bad.set_not_integer 2
                ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|n=L*20.5"
                STDERR "param_cantilever.yaml:26: beams[0].elements: expression 'n': expected an integer, the value is 20.5"
                ONE_LINE)
+# Repetition: the tripod's three legs from one template; its sway modes come in equal pairs.
+pkmfe_cli_test(solve.tripod_repeat 0
+               ARGS "solve|${PKMFE_EXAMPLES}/tripod_repeat.yaml|--out|${PKMFE_CLI_OUT}/tripod_repeat"
+               STDOUT "31 nodes, 24 beam elements, 4 rigid bodies, 3 joints|mobility 0|modal: 8 modes (Hz): 133.3 133.3 167.4 372 391.3 391.3 612.2 612.2")
+pkmfe_cli_test(info.tripod_repeat_set 0 ARGS "info|${PKMFE_EXAMPLES}/tripod_repeat.yaml|--set|H=0.6"
+               STDOUT "mobility 0")
+pkmfe_cli_test(bad.repeat_mask 2 ARGS "solve|${PKMFE_BAD}/repeat_mask.yaml"
+               STDERR "repeat_mask.yaml:17: supports.rim: this restraint mask is not turned with the copy|(in copy 2 of 4 of repeat 'spoke', repeat[0].supports)"
+               ONE_LINE)
 foreach(sub solve simulate info sweep)
   pkmfe_cli_test(${sub}_set_help 0 ARGS "${sub}|--help" STDOUT "--set NAME=VALUE")
 endforeach()

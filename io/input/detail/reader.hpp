@@ -8,6 +8,8 @@
 /// (reader_transient.cpp); CSV tables are read by tables.cpp.
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+#include <functional>
 #include <map>
 #include <optional>
 #include <pkmfe/io/input/detail/reader_checks.hpp>
@@ -26,6 +28,30 @@ struct ParameterEntry {
   bool written = true;  ///< in the file or set by --set (false: a family default)
 };
 
+/// One entry of `repeat` (docs/model-format.md "Repetition"): a group of items written once
+/// and read `copies` times.
+struct RepeatGroup {
+  YAML::Node node;   ///< the entry (its nodes, beams, ... are the templates)
+  std::string path;  ///< "repeat[i]"
+  std::string name;
+  std::string index = "k";  ///< the copy index variable, 1..copies
+  int copies = 0;
+  bool rotate = false;  ///< `about` given: copy k is turned about axis through point
+  Vec3 axis = Vec3::UnitZ(), point = Vec3::Zero();
+  YAML::Node angle;  ///< rad, an expression per copy (default 2 pi (k - 1) / copies)
+  bool has_angle = false;
+  std::vector<std::pair<std::string, YAML::Node>> each;  ///< per-copy values (lists)
+  Names nodes, bodies;  ///< the group's own names as written (references to them are local)
+};
+
+/// The copy being read: its group, index and rigid motion x -> R (x - point) + point.
+struct CopyContext {
+  const RepeatGroup* group = nullptr;
+  int k = 0;
+  Mat3 R = Mat3::Identity();
+  Vec3 point = Vec3::Zero();
+};
+
 /// Reads one model file; every check throws InputError "FILE:LINE: KEY: what" (Checks).
 class Reader : public Checks {
  public:
@@ -39,6 +65,9 @@ class Reader : public Checks {
   ModelFile out_;
   ReadOptions options_;
   std::vector<ParameterEntry> params_;
+  std::vector<RepeatGroup> repeats_;
+  const CopyContext* copy_ = nullptr;    ///< while a repeat's copy is read
+  std::vector<LoadCase> pending_loads_;  ///< top-level cases, completed by the repeats' forces
   std::map<std::string, Material> materials_;
   std::map<std::string, Section> sections_;
   Names material_names_, section_names_, body_names_, load_names_;
@@ -69,6 +98,30 @@ class Reader : public Checks {
   /// The order in which params_ can be evaluated (Kahn), or a "cycle: a -> b -> a" error.
   std::vector<std::size_t> parameter_order();
 
+  // ---- reader_repeat.cpp: repetition -------------------------------------------------------
+  void read_repeats(const YAML::Node& list);
+  RepeatGroup read_repeat(const YAML::Node& g, const std::string& p);
+  void read_repeat_about(const YAML::Node& a, const std::string& p, RepeatGroup& group);
+  void read_repeat_each(const YAML::Node& e, const std::string& p, RepeatGroup& group);
+  /// Calls read(group[key]) for every copy of every group that has `key`, with the copy's
+  /// variables, rotation, names and error context set.
+  void for_each_copy(const char* key, const std::function<void(const YAML::Node&)>& read);
+  /// The copy's variables (index, each) added to variables(); its rotation.
+  CopyContext enter_copy(const RepeatGroup& g, int k);
+  /// A name defined in the file: in a copy, with {index} replaced by k, or NAME_k.
+  std::string defined_name(const std::string& written) const;
+  /// A reference: in a copy, a name of the group's own is the copy's name; others stay.
+  std::string node_name(const std::string& written) const;
+  std::string body_name(const std::string& written) const;
+  /// Positions (R (x - point) + point), directions (R v) and tensors (R J R^T) of a copy.
+  Vec3 place(const Vec3& x) const;
+  Vec3 turn(const Vec3& v) const;
+  Mat3 turn(const Mat3& J) const;
+  bool rotated() const;
+  /// In a rotated copy, a restraint mask must map onto itself under R.
+  void check_mask_turns(const std::array<bool, 6>& fixed, const YAML::Node& at,
+                        const std::string& key) const;
+
   // ---- reader_structure.cpp: a file of nodes, beams, ... -------------------------------------
   /// A file that spells its structure out: materials ... loads, then analysis; the Model is
   /// validated at the end.
@@ -88,6 +141,9 @@ class Reader : public Checks {
   void read_supports(const YAML::Node& map);
   void read_masses(const YAML::Node& map);
   void read_loads(const YAML::Node& list);
+  void read_point_loads(const YAML::Node& f, const std::string& p, LoadCase& lc);
+  /// The cases read into pending_loads_, added to the Model (after the repeats' forces).
+  void add_pending_loads(const YAML::Node& at);
   /// References by name, with suggestions.
   int node_ref(const YAML::Node& n, const std::string& key);
   DofOwner owner_ref(const YAML::Node& n, const std::string& key, bool body_only);

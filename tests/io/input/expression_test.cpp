@@ -65,7 +65,8 @@ TEST(ExpressionTest, MuparserExtrasAreRefused) {
   // part of it.
   EXPECT_NE(reason("_pi").find("unknown name '_pi' (did you mean 'pi'?)"), std::string::npos);
   EXPECT_NE(reason("_e").find("unknown name '_e'"), std::string::npos);
-  EXPECT_NE(reason("ln(2)").find("unknown function 'ln' (log is the natural logarithm)"), std::string::npos);
+  EXPECT_NE(reason("ln(2)").find("unknown function 'ln' (log is the natural logarithm)"),
+            std::string::npos);
   EXPECT_NE(reason("sum(1, 2)").find("unknown function 'sum'"), std::string::npos);
   EXPECT_NE(reason("log10(2)").find("unknown function 'log10'"), std::string::npos);
   EXPECT_NE(reason("1 ? 2 : 3").find("'?' is not part of the expression language"),
