@@ -1,5 +1,6 @@
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <pkmfe/elements/error.hpp>
@@ -84,8 +85,12 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
   for (const FamilyParameter& p : file.family->family->parameters())
     header.parameters +=
         (header.parameters.empty() ? "" : " ") + p.name + "=" + format_exact(p.value);
-  for (const auto& [name, value] : file.parameters)  // variables (and --set) count too
-    header.parameters += " " + name + "=" + format_exact(value);
+  // The file's variables count too (the family's parameters are above, --set included).
+  const auto& family_parameters = file.family->family->parameters();
+  for (const auto& [name, value] : file.parameters)
+    if (std::none_of(family_parameters.begin(), family_parameters.end(),
+                     [&](const FamilyParameter& q) { return q.name == name; }))
+      header.parameters += " " + name + "=" + format_exact(value);
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
   header.formulation = to_string(file.analysis.system.formulation);
