@@ -66,36 +66,39 @@ void Reader::apply_overrides(const YAML::Node& root) {
   }
 }
 
+std::vector<std::size_t> Reader::parameter_dependencies(std::size_t i) {
+  const ParameterEntry& e = params_[i];
+  check_number_form(e.value, e.key);
+  if (!is_expression(e.value)) return {};
+  std::vector<std::string> names;
+  try {
+    names = expression_names(e.value.Scalar());
+  } catch (const ExpressionError& x) {
+    fail(e.value, e.key, "expression " + quoted_excerpt(e.value.Scalar()) + ": " + x.what());
+  }
+  std::vector<std::size_t> deps;
+  for (const std::string& u : names) {
+    const auto it = std::find_if(params_.begin(), params_.end(),
+                                 [&](const ParameterEntry& q) { return q.name == u; });
+    if (it == params_.end()) {
+      for (const ParameterEntry& q : params_) variables()[q.name] = 0.0;
+      number(e.value, e.key);  // the unknown-name message (with a suggestion), as anywhere
+      fail(e.value, e.key, "unknown name '" + u + "'");
+    }
+    deps.push_back(static_cast<std::size_t>(it - params_.begin()));
+  }
+  return deps;
+}
+
 std::vector<std::size_t> Reader::parameter_order() {
   const std::size_t n = params_.size();
-  std::map<std::string, std::size_t> index;
-  for (std::size_t i = 0; i < n; ++i) index[params_[i].name] = i;
-  Names known;
-  for (const ParameterEntry& e : params_) known.push_back(e.name);
   std::vector<std::vector<std::size_t>> deps(n), users(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const ParameterEntry& e = params_[i];
-    check_number_form(e.value, e.key);
-    if (!is_expression(e.value)) continue;
-    std::vector<std::string> names;
-    try {
-      names = expression_names(e.value.Scalar());
-    } catch (const ExpressionError& x) {
-      fail(e.value, e.key, "expression " + quoted_excerpt(e.value.Scalar()) + ": " + x.what());
-    }
-    for (const std::string& u : names) {
-      const auto it = index.find(u);
-      if (it == index.end()) {
-        for (const std::string& k : known) variables()[k] = 0.0;
-        number(e.value, e.key);  // the unknown-name message (with a suggestion), as anywhere
-        fail(e.value, e.key, "unknown name '" + u + "'");
-      }
-      deps[i].push_back(it->second);
-      users[it->second].push_back(i);
-    }
+    deps[i] = parameter_dependencies(i);
+    for (std::size_t d : deps[i]) users[d].push_back(i);
   }
   std::vector<std::size_t> missing(n), order;
-  std::deque<std::size_t> ready;
+  std::deque<std::size_t> ready;  // Kahn's algorithm, in file order where free
   for (std::size_t i = 0; i < n; ++i)
     if ((missing[i] = deps[i].size()) == 0) ready.push_back(i);
   while (!ready.empty()) {
@@ -105,12 +108,17 @@ std::vector<std::size_t> Reader::parameter_order() {
     for (std::size_t u : users[i])
       if (--missing[u] == 0) ready.push_back(u);
   }
-  if (order.size() == n) return order;
-  // A cycle: follow unresolved dependencies from the first unresolved entry until one repeats.
+  if (order.size() != n) report_cycle(deps, missing);
+  return order;
+}
+
+void Reader::report_cycle(const std::vector<std::vector<std::size_t>>& deps,
+                          const std::vector<std::size_t>& missing) const {
+  // Follow unresolved dependencies from the first unresolved entry until one repeats.
   std::size_t at = 0;
   while (missing[at] == 0) ++at;
   std::vector<std::size_t> path;
-  std::vector<int> seen(n, -1);
+  std::vector<int> seen(params_.size(), -1);
   while (seen[at] < 0) {
     seen[at] = static_cast<int>(path.size());
     path.push_back(at);

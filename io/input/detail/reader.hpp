@@ -97,6 +97,11 @@ class Reader : public Checks {
   void resolve_parameters();
   /// The order in which params_ can be evaluated (Kahn), or a "cycle: a -> b -> a" error.
   std::vector<std::size_t> parameter_order();
+  /// The entries params_[i]'s expression uses (syntax and unknown names are errors).
+  std::vector<std::size_t> parameter_dependencies(std::size_t i);
+  /// "cycle: a -> b -> a" at the first entry of a cycle among the unresolved entries.
+  [[noreturn]] void report_cycle(const std::vector<std::vector<std::size_t>>& deps,
+                                 const std::vector<std::size_t>& missing) const;
 
   // ---- reader_repeat.cpp: repetition -------------------------------------------------------
   void read_repeats(const YAML::Node& list);
