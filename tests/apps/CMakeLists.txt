@@ -92,6 +92,42 @@ pkmfe_cli_test(simulate.family_step 0
 pkmfe_cli_test(simulate_help 0 ARGS "simulate|--help"
                STDOUT "--out|--method|--t-end|--dt-out|--modes|--vtk|--format")
 
+# ---- parameters, expressions and --set ----------------------------------------------------
+# param_cantilever.yaml is cantilever.yaml written with parameters: the same tip deflection;
+# --set L=2 multiplies it by 8 (w = F L^3 / (3 E I)).
+pkmfe_cli_test(solve.param_cantilever 0 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml"
+               STDOUT "tip u = [0, 0, -0.01905] m|8.355 8.355")
+pkmfe_cli_test(solve.param_cantilever_set 0
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=2|--set|n=2*20"
+               STDOUT "tip u = [0, 0, -0.1524] m")
+pkmfe_cli_test(info.param_cantilever_set 0
+               ARGS "info|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|n=10"
+               STDOUT "beams 1 (10 elements)")
+pkmfe_cli_test(bad.set_unknown 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|Lx=2"
+               STDERR "param_cantilever.yaml:12: --set Lx: unknown parameter 'Lx' (did you mean 'L'?)"
+               ONE_LINE)
+pkmfe_cli_test(bad.set_expression 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=2*"
+               STDERR "--set L: expression '2*': Unexpected end of expression" ONE_LINE)
+pkmfe_cli_test(bad.set_form 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L"
+               STDERR "--set: expected NAME=VALUE, got 'L'" ONE_LINE)
+pkmfe_cli_test(bad.set_not_integer 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|n=L*20.5"
+               STDERR "param_cantilever.yaml:26: beams[0].elements: expression 'n': expected an integer, the value is 20.5"
+               ONE_LINE)
+# Repetition: the tripod's three legs from one template; its sway modes come in equal pairs.
+pkmfe_cli_test(solve.tripod_repeat 0
+               ARGS "solve|${PKMFE_EXAMPLES}/tripod_repeat.yaml|--out|${PKMFE_CLI_OUT}/tripod_repeat"
+               STDOUT "31 nodes, 24 beam elements, 4 rigid bodies, 3 joints|mobility 0|modal: 8 modes (Hz): 133.3 133.3 167.4 372 391.3 391.3 612.2 612.2")
+pkmfe_cli_test(info.tripod_repeat_set 0 ARGS "info|${PKMFE_EXAMPLES}/tripod_repeat.yaml|--set|H=0.6"
+               STDOUT "mobility 0")
+pkmfe_cli_test(bad.repeat_mask 2 ARGS "solve|${PKMFE_BAD}/repeat_mask.yaml"
+               STDERR "repeat_mask.yaml:17: supports.rim: this restraint mask is not turned with the copy|(in copy 2 of 4 of repeat 'spoke', repeat[0].supports)"
+               ONE_LINE)
+foreach(sub solve simulate info sweep)
+  pkmfe_cli_test(${sub}_set_help 0 ARGS "${sub}|--help" STDOUT "--set NAME=VALUE")
+endforeach()
+
 pkmfe_cli_test(version 0 ARGS "--version" STDOUT "pkmfe ${PROJECT_VERSION}")
 pkmfe_cli_test(help 0 ARGS "--help" STDOUT "Examples:|pkmfe solve|Exit codes")
 pkmfe_cli_test(solve_help 0 ARGS "solve|--help" STDOUT "--out|--format|--vtk|--modes|--threads")
@@ -260,6 +296,9 @@ if(Python3_Interpreter_FOUND)
                       ARGS ${PKMFE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/schonflies_move_${name}.yaml
                            ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
   endforeach()
+  # meta.parameters and --set through the binary: the tip deflection follows w ~ L^3, I ~ h^3.
+  pkmfe_python_test(parameters check_params.py
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/parameters)
   pkmfe_python_test(results_csv check_csv.py
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/tripod_3rps.yaml ${PKMFE_CLI_OUT}/csv_tripod)
   # Kinematic indices in results.json and in the sweep's CSV, JSON and maps (docs/indices.md).
@@ -278,11 +317,9 @@ if(Python3_Interpreter_FOUND)
   endforeach()
   # One analysis fails after another succeeded: what succeeded is written, the failure is in
   # results.json and on stderr, exit 1 (check_outcomes.py).
-  add_test(NAME cli.outcomes.modal_fails
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_outcomes.py
-                   $<TARGET_FILE:pkmfe_cli> ${CMAKE_CURRENT_SOURCE_DIR}/outcomes
-                   ${PKMFE_CLI_OUT}/outcomes modal_fails)
-  set_tests_properties(cli.outcomes.modal_fails PROPERTIES LABELS cli)
+  pkmfe_python_test(outcomes.modal_fails check_outcomes.py
+                    ARGS ${PKMFE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/outcomes
+                         ${PKMFE_CLI_OUT}/outcomes modal_fails)
   # The JSON Schema accepts every example (skipped when python3 lacks jsonschema or yaml).
   pkmfe_python_test(schema check_schema.py SKIP_RETURN_CODE 77
                     ARGS ${PROJECT_SOURCE_DIR}/docs/schema/pkmfe-model.schema.json

@@ -8,6 +8,7 @@
 /// (reader_transient.cpp); CSV tables are read by tables.cpp.
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -18,16 +19,55 @@
 
 namespace pkmfe::detail {
 
+/// One parameter of the file (or a family's parameter), before it is resolved.
+struct ParameterEntry {
+  std::string name;
+  YAML::Node value;     ///< the scalar (a markless node for --set and family defaults)
+  std::string key;      ///< "parameters.L", "variables.x" or "--set L"
+  bool family = false;  ///< a parameter of the family (set on it when written or overridden)
+  bool written = true;  ///< in the file or set by --set (false: a family default)
+};
+
+/// One entry of `repeat` (docs/model-format.md "Repetition"): a group of items written once
+/// and read `copies` times.
+struct RepeatGroup {
+  YAML::Node node;   ///< the entry (its nodes, beams, ... are the templates)
+  std::string path;  ///< "repeat[i]"
+  std::string name;
+  std::string index = "k";  ///< the copy index variable, 1..copies
+  int copies = 0;
+  bool rotate = false;  ///< `about` given: copy k is turned about axis through point
+  Vec3 axis = Vec3::UnitZ(), point = Vec3::Zero();
+  YAML::Node angle;  ///< rad, an expression per copy (default 2 pi (k - 1) / copies)
+  bool has_angle = false;
+  std::vector<std::pair<std::string, YAML::Node>> each;  ///< per-copy values (lists)
+  Names nodes, bodies;  ///< the group's own names as written (references to them are local)
+};
+
+/// The copy being read: its group, index and rigid motion x -> R (x - point) + point.
+struct CopyContext {
+  const RepeatGroup* group = nullptr;
+  int k = 0;
+  Mat3 R = Mat3::Identity();
+  Vec3 point = Vec3::Zero();
+};
+
 /// Reads one model file; every check throws InputError "FILE:LINE: KEY: what" (Checks).
 class Reader : public Checks {
  public:
-  explicit Reader(std::string file) : Checks(std::move(file)) {}
+  explicit Reader(std::string file, ReadOptions options = {})
+      : Checks(std::move(file)), options_(std::move(options)) {}
 
   /// Parses `text` (the file's bytes) and reads it; the warnings end in ModelFile::warnings.
   ModelFile read(const std::string& text);
 
  private:
   ModelFile out_;
+  ReadOptions options_;
+  std::vector<ParameterEntry> params_;
+  std::vector<RepeatGroup> repeats_;
+  const CopyContext* copy_ = nullptr;    ///< while a repeat's copy is read
+  std::vector<LoadCase> pending_loads_;  ///< top-level cases, completed by the repeats' forces
   std::map<std::string, Material> materials_;
   std::map<std::string, Section> sections_;
   Names material_names_, section_names_, body_names_, load_names_;
@@ -41,6 +81,51 @@ class Reader : public Checks {
   // ---- model_reader.cpp: the root ------------------------------------------------------------
   /// `pkmfe: 1`, then a structure file or a family file.
   void read_root(const YAML::Node& root);
+
+  // ---- reader_parameters.cpp: parameters, --set, their resolution ---------------------------
+  /// The entries of a `parameters` (or `variables`) block: identifiers that are not built-in
+  /// names, each a number or an expression; `family_names` non-empty: a family's parameters
+  /// block, whose names must be among them.
+  void collect_parameters(const YAML::Node& block, const std::string& path, bool family,
+                          const Names& family_names, const std::string& family_name);
+  /// A family's parameters the file does not set, as defaults usable in expressions.
+  void add_family_defaults(const Family& family);
+  /// options_.set applied to params_ (an unknown name is an error with a suggestion).
+  void apply_overrides(const YAML::Node& root);
+  /// Every entry evaluated in dependency order into variables() and out_.parameters (cycles,
+  /// unknown names and bad values are errors at the entry).
+  void resolve_parameters();
+  /// The order in which params_ can be evaluated (Kahn), or a "cycle: a -> b -> a" error.
+  std::vector<std::size_t> parameter_order();
+  /// The entries params_[i]'s expression uses (syntax and unknown names are errors).
+  std::vector<std::size_t> parameter_dependencies(std::size_t i);
+  /// "cycle: a -> b -> a" at the first entry of a cycle among the unresolved entries.
+  [[noreturn]] void report_cycle(const std::vector<std::vector<std::size_t>>& deps,
+                                 const std::vector<std::size_t>& missing) const;
+
+  // ---- reader_repeat.cpp: repetition -------------------------------------------------------
+  void read_repeats(const YAML::Node& list);
+  RepeatGroup read_repeat(const YAML::Node& g, const std::string& p);
+  void read_repeat_about(const YAML::Node& a, const std::string& p, RepeatGroup& group);
+  void read_repeat_each(const YAML::Node& e, const std::string& p, RepeatGroup& group);
+  /// Calls read(group[key]) for every copy of every group that has `key`, with the copy's
+  /// variables, rotation, names and error context set.
+  void for_each_copy(const char* key, const std::function<void(const YAML::Node&)>& read);
+  /// The copy's variables (index, each) added to variables(); its rotation.
+  CopyContext enter_copy(const RepeatGroup& g, int k);
+  /// A name defined in the file: in a copy, with {index} replaced by k, or NAME_k.
+  std::string defined_name(const std::string& written) const;
+  /// A reference: in a copy, a name of the group's own is the copy's name; others stay.
+  std::string node_name(const std::string& written) const;
+  std::string body_name(const std::string& written) const;
+  /// Positions (R (x - point) + point), directions (R v) and tensors (R J R^T) of a copy.
+  Vec3 place(const Vec3& x) const;
+  Vec3 turn(const Vec3& v) const;
+  Mat3 turn(const Mat3& J) const;
+  bool rotated() const;
+  /// In a rotated copy, a restraint mask must map onto itself under R.
+  void check_mask_turns(const std::array<bool, 6>& fixed, const YAML::Node& at,
+                        const std::string& key) const;
 
   // ---- reader_structure.cpp: a file of nodes, beams, ... -------------------------------------
   /// A file that spells its structure out: materials ... loads, then analysis; the Model is
@@ -61,6 +146,9 @@ class Reader : public Checks {
   void read_supports(const YAML::Node& map);
   void read_masses(const YAML::Node& map);
   void read_loads(const YAML::Node& list);
+  void read_point_loads(const YAML::Node& f, const std::string& p, LoadCase& lc);
+  /// The cases read into pending_loads_, added to the Model (after the repeats' forces).
+  void add_pending_loads(const YAML::Node& at);
   /// References by name, with suggestions.
   int node_ref(const YAML::Node& n, const std::string& key);
   DofOwner owner_ref(const YAML::Node& n, const std::string& key, bool body_only);
@@ -84,7 +172,7 @@ class Reader : public Checks {
 
   // ---- reader_family.cpp: a family file and its trajectory ----------------------------------
   void read_family_file(const YAML::Node& root);
-  void read_family_parameters(const YAML::Node& ps, Family& family, const std::string& fname) const;
+  void read_family_parameters(const YAML::Node& root, Family& family, const std::string& fname);
   Pose read_pose(const YAML::Node& pn, const Pose& home) const;
   void build_family_model(const YAML::Node& root, const FamilySpec& spec, const std::string& fname);
   SweepGrid read_sweep(const YAML::Node& sw, const Pose& pose) const;
