@@ -46,12 +46,13 @@ if(NOT EXISTS ${PKMFE_BUILD_INCLUDE}/pkmfe)
 endif()
 configure_file(cmake/version.hpp.in ${PKMFE_GENERATED_INCLUDE}/pkmfe/version.hpp @ONLY)
 
-# pkmfe::core: elements, models, solver, studies (Eigen in its headers; CHOLMOD, Spectra and
+# pkmfe::core: elements, models, solver, kinematics, studies (Eigen in its headers; CHOLMOD, Spectra and
 # SUNDIALS behind them).
 file(GLOB_RECURSE PKMFE_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/elements/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/models/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/solver/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/studies/*.cpp)
 add_library(pkmfe_core ${PKMFE_CORE_SOURCES})
 add_library(pkmfe::core ALIAS pkmfe_core)
@@ -124,7 +125,7 @@ endif()
 
 # ---- install and package config ---------------------------------------------------------------
 # Headers (PKMFE_PRIVATE_HEADERS above are left out).
-foreach(dir elements solver models studies io)
+foreach(dir elements solver models kinematics studies io)
   set(_excl)
   foreach(h ${PKMFE_PRIVATE_HEADERS})
     if(h MATCHES "^${dir}/(.*)$")

@@ -29,3 +29,9 @@ target_link_libraries(pkmfe_bench_case_study PRIVATE pkmfe::pkmfe benchmark::ben
 add_test(NAME bench_case_study_smoke
          COMMAND pkmfe_bench_case_study --smoke --refine=1 --threads=1)
 set_tests_properties(bench_case_study_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Inverse kinematics per pose: generic Newton (mechanism files) vs the families' closed forms.
+add_executable(pkmfe_bench_kinematics bench_kinematics.cpp)
+target_link_libraries(pkmfe_bench_kinematics PRIVATE pkmfe::pkmfe pkmfe_warnings)
+add_test(NAME bench_kinematics_smoke COMMAND pkmfe_bench_kinematics --smoke)
+set_tests_properties(bench_kinematics_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

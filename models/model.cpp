@@ -278,6 +278,15 @@ void Model::set_body_inertial(int body, double mass, const Vec3& com, const Mat3
   b.inertia = inertia;
 }
 
+void Model::set_beam_orientation(int element, const BeamOrientation& orientation) {
+  BeamElement& e = beams_.at(element);
+  const std::string ctx = "beam " + quoted(e.member) + " element " +
+                          std::to_string(e.index_in_member + 1) + ": orientation";
+  check_finite(orientation.up, ctx + ": up");
+  if (!std::isfinite(orientation.roll)) throw InputError(ctx + ": roll is not finite");
+  e.orientation = orientation;
+}
+
 void Model::validate() const {
   for (const auto& e : beams_) {
     try {

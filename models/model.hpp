@@ -174,6 +174,10 @@ class Model {
   void set_node_position(int node, const Vec3& x);
   void set_joint_axes(int joint, const std::vector<Vec3>& axes);
   void set_body_inertial(int body, double mass, const Vec3& com, const Mat3& inertia);
+  /// Orientation of beam element `element` (its `up` in global axes and roll, rad): a link
+  /// that turns carries its beams' local axes with it. Throws InputError for a non-finite
+  /// `up` or roll; an `up` parallel to the beam is found by validate().
+  void set_beam_orientation(int element, const BeamOrientation& orientation);
 
   /// Whole-model checks that individual add_* calls cannot make: every joint's nodes still
   /// coincide, beams have non-zero length. Throws InputError naming the item.

@@ -6,6 +6,7 @@ file(GLOB_RECURSE PKMFE_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/elements/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/solver/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/models/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/kinematics/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/studies/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/io/*_test.cpp)
 add_executable(pkmfe_tests ${PKMFE_TEST_SOURCES})

@@ -6,10 +6,12 @@
 namespace pkmfe::detail {
 
 void Reader::read_structure_file(const YAML::Node& root) {
-  reject_family_keys(root);
-  check_keys(root, "",
-             {"pkmfe", "name", "description", "materials", "sections", "nodes", "beams",
-              "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "analysis"});
+  const bool mechanism = root["mechanism"].IsDefined();
+  if (!mechanism) reject_family_keys(root);
+  Names keys{"pkmfe",        "name",   "description", "materials", "sections", "nodes", "beams",
+             "rigid_bodies", "joints", "springs",     "supports",  "masses",   "loads", "analysis"};
+  if (mechanism) keys.insert(keys.end(), {"mechanism", "pose", "sweep", "trajectory"});
+  check_keys(root, "", keys);
 
   if (const YAML::Node n = root["name"]; n.IsDefined()) {
     model().name = text(n, "name");
@@ -30,14 +32,16 @@ void Reader::read_structure_file(const YAML::Node& root) {
   if (const YAML::Node n = root["supports"]; n.IsDefined()) read_supports(n);
   if (const YAML::Node n = root["masses"]; n.IsDefined()) read_masses(n);
   if (const YAML::Node n = root["loads"]; n.IsDefined()) read_loads(n);
+  if (mechanism) read_mechanism_file(root);
   if (const YAML::Node n = root["analysis"]; n.IsDefined()) {
     read_analysis(n);
-  } else {
+  } else if (!mechanism || !(out_.family->has_sweep || out_.family->trajectory)) {
     warn(root, "analysis",
          "nothing to solve: the file has no analysis block (pkmfe solve computes nothing; add "
          "'analysis: {static: ..., modal: ...}', or give pkmfe simulate --t-end)");
   }
   guarded(root, "model", [&] { model().validate(); });
+  if (mechanism) follow_trajectory(*out_.family);
 }
 
 /// The keys of a family file are errors here, with a hint.
@@ -47,8 +51,9 @@ void Reader::reject_family_keys(const YAML::Node& root) const {
       if (it->first.IsScalar() && it->first.Scalar() == k)
         fail(it->first, k,
              std::string("'") + k +
-                 "' belongs to a family file: add 'family: NAME' and drop nodes, beams, ... "
-                 "(docs/model-format.md)");
+                 "' belongs to a family file (add 'family: NAME' and drop nodes, beams, ...) "
+                 "or a mechanism file (add 'mechanism: {platform, task, actuated}'; "
+                 "docs/model-format.md)");
 }
 
 // ---- structure ------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/pipelines/info.hpp>
 #include <pkmfe/io/pipelines/solve.hpp>
+#include <pkmfe/kinematics/mechanism_family.hpp>
 
 namespace pkmfe {
 
@@ -9,6 +10,9 @@ CommandOutcome info_command(const std::string& model, const Console& console) {
   console.warn(file.warnings);
   const ModelSummary summary = inspect_model(file);
   console.print(format_info(summary, file.analysis));
+  if (file.family)
+    if (const auto* m = dynamic_cast<const MechanismFamily*>(file.family->family.get()))
+      console.print(mechanism_summary(*m));
   return CommandOutcome::done;
 }
 

@@ -193,6 +193,21 @@ pkmfe_cli_test(bad.modes_option 2
                STDERR "--modes: 1000 modes requested" ONE_LINE)
 pkmfe_cli_test(bad.no_subcommand 2 ARGS "" STDERR "subcommand")
 
+# ---- mechanism files (docs/model-format.md "Mechanism files") ---------------------------------
+set(PKMFE_MECH ${PKMFE_EXAMPLES}/mechanism_3rps.yaml)
+pkmfe_cli_test(solve.mechanism_3rps 0
+               ARGS "solve|${PKMFE_MECH}|--out|${PKMFE_CLI_OUT}/mechanism_3rps"
+               STDOUT "mobility 0|modal: 6 modes")
+pkmfe_cli_test(info.mechanism_3rps 0 ARGS "info|${PKMFE_MECH}"
+               STDOUT "mechanism: platform 'platform', task [z, rx, ry], actuated [p1, p2, p3]|rigid mobility: 3 with the actuators free (task 3, idle 0), 0 with the actuators locked")
+pkmfe_cli_test(sweep.mechanism_3rps 0
+               ARGS "sweep|${PKMFE_MECH}|--out|${PKMFE_CLI_OUT}/mechanism_3rps_sweep|--threads|2")
+pkmfe_cli_test(bad.mechanism_unreachable 2 ARGS "solve|${PKMFE_BAD}/mechanism_unreachable.yaml"
+               STDERR "mechanism_unreachable.yaml:83: pose: unreachable: joint 'p1' at" ONE_LINE)
+pkmfe_cli_test(bad.mechanism_unknown_joint 2 ARGS "solve|${PKMFE_BAD}/mechanism_unknown_joint.yaml"
+               STDERR "mechanism_unknown_joint.yaml:79: mechanism.actuated[2]: no joint 'p33'" ONE_LINE)
+pkmfe_cli_test(bad.mechanism_task 2 ARGS "info|${PKMFE_BAD}/mechanism_task.yaml"
+               STDERR "mechanism_task.yaml:76: mechanism: mechanism.task: 'x' is not a freedom of the platform" ONE_LINE)
 # ---- pkmfe sweep ------------------------------------------------------------------------------
 # A sweep needs a family file with a grid: an explicit model, or a family file without 'sweep:',
 # is an input error naming the file.

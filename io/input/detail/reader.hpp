@@ -3,7 +3,8 @@
 /// The model reader proper (private to io/input): the Model under construction plus the
 /// bookkeeping for messages. Its parts are defined one concept per file: the facade
 /// (model_reader.cpp), the structure (reader_structure.cpp), joints and springs
-/// (reader_joints.cpp), family files and their trajectory (reader_family.cpp), the analysis
+/// (reader_joints.cpp), family files and their trajectory (reader_family.cpp), mechanism files
+/// (reader_mechanism.cpp), the analysis
 /// block (reader_analysis.cpp) and analysis.transient with its load histories
 /// (reader_transient.cpp); CSV tables are read by tables.cpp.
 #include <yaml-cpp/yaml.h>
@@ -12,6 +13,7 @@
 #include <optional>
 #include <pkmfe/io/input/detail/reader_checks.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/kinematics/mechanism.hpp>
 #include <string>
 #include <utility>
 
@@ -93,6 +95,13 @@ class Reader : public Checks {
                                   const Family& fam) const;
   /// With a trajectory: `pkmfe simulate` follows it (defaults without analysis.transient).
   void follow_trajectory(const FamilySpec& spec);
+
+  // ---- reader_mechanism.cpp: a structure file declared a mechanism --------------------------
+  /// `mechanism`, then `pose` (the Model moved there), `sweep` and `trajectory`: the file
+  /// becomes a family file of a MechanismFamily (out_.family).
+  void read_mechanism_file(const YAML::Node& root);
+  MechanismSpec read_mechanism_spec(const YAML::Node& mn) const;
+  void check_sweep_task(const YAML::Node& sw, const SweepGrid& grid, const MechanismSpec& ms) const;
 
   // ---- reader_analysis.cpp: the analysis block ----------------------------------------------
   void read_analysis(const YAML::Node& a);
