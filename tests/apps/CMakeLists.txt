@@ -207,7 +207,7 @@ pkmfe_cli_test(bad.mechanism_unreachable 2 ARGS "solve|${PKMFE_BAD}/mechanism_un
 pkmfe_cli_test(bad.mechanism_unknown_joint 2 ARGS "solve|${PKMFE_BAD}/mechanism_unknown_joint.yaml"
                STDERR "mechanism_unknown_joint.yaml:79: mechanism.actuated[2]: no joint 'p33'" ONE_LINE)
 pkmfe_cli_test(bad.mechanism_task 2 ARGS "info|${PKMFE_BAD}/mechanism_task.yaml"
-               STDERR "mechanism_task.yaml:76: mechanism: mechanism.task: 'x' is not a freedom of the platform" ONE_LINE)
+               STDERR "mechanism_task.yaml:77: mechanism: mechanism.task: 'x' is not a freedom of the platform" ONE_LINE)
 # ---- pkmfe sweep ------------------------------------------------------------------------------
 # A sweep needs a family file with a grid: an explicit model, or a family file without 'sweep:',
 # is an input error naming the file.
