@@ -35,7 +35,8 @@ TEST(MechanismReader, PosesTheModel) {
   const Vec3 rpy = Pose{plat.com, mech->solve(f.family->pose).pose.rotation}.rpy();
   EXPECT_NEAR(rpy.x(), 0.05, 1e-12);
   EXPECT_NEAR(rpy.y(), -0.03, 1e-12);
-  // Each leg's length |platform_i - base_i| grew by its actuator's slide.
+  // Each leg's length |platform_i - base_i| grew by its actuator's slide; the slide is node_a's
+  // (the lower tube's) relative to node_b's (the rod's) along the axis, so it is negative.
   const PositionResult r = mech->solve(f.family->pose);
   for (int i = 1; i <= 3; ++i) {
     const std::string k = std::to_string(i);
@@ -44,15 +45,16 @@ TEST(MechanismReader, PosesTheModel) {
       return (m.nodes()[*m.find_node("platform" + k)].x - m.nodes()[*m.find_node("base" + k)].x)
           .norm();
     };
-    EXPECT_NEAR(length(f.model) - length(ref), r.actuators(i - 1), 1e-12);
+    EXPECT_NEAR(length(f.model) - length(ref), -r.actuators(i - 1), 1e-12);
   }
   EXPECT_TRUE(f.family->has_sweep);
   EXPECT_EQ(f.family->sweep.nz(), 6);
 }
 
 TEST(MechanismReader, TrajectoryIsAccepted) {
-  const std::string text =
-      example() + "trajectory: {type: line, to: {position: [0, 0, 0.54]}, law: scurve}\n";
+  const std::string text = example() +
+                           "trajectory: {type: line, to: {position: [0, 0, 0.54]}, law: scurve, "
+                           "vmax: 0.1, amax: 1, jmax: 50}\n";
   const ModelFile f = read_model_string(text, "m.yaml");
   ASSERT_TRUE(f.family && f.family->trajectory);
   EXPECT_TRUE(f.analysis.transient.trajectory);
