@@ -6,11 +6,13 @@
 namespace pkmfe::detail {
 
 void Reader::read_structure_file(const YAML::Node& root) {
-  reject_family_keys(root);
-  check_keys(
-      root, "",
-      {"pkmfe", "name", "description", "parameters", "materials", "sections", "nodes", "beams",
-       "rigid_bodies", "joints", "springs", "supports", "masses", "loads", "repeat", "analysis"});
+  const bool mechanism = root["mechanism"].IsDefined();
+  if (!mechanism) reject_family_keys(root);
+  Names keys{"pkmfe",  "name",  "description",  "parameters", "materials", "sections",
+             "nodes",  "beams", "rigid_bodies", "joints",     "springs",   "supports",
+             "masses", "loads", "repeat",       "analysis"};
+  if (mechanism) keys.insert(keys.end(), {"mechanism", "pose", "sweep", "trajectory"});
+  check_keys(root, "", keys);
   if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull())
     collect_parameters(ps, "parameters", false, {}, "");
   apply_overrides(root["parameters"].IsDefined() ? root["parameters"] : root);
@@ -45,14 +47,16 @@ void Reader::read_structure_file(const YAML::Node& root) {
   if (const YAML::Node n = root["loads"]; n.IsDefined()) read_loads(n);
   for_each_copy("loads", [&](const YAML::Node& n) { read_loads(n); });
   add_pending_loads(root);
+  if (mechanism) read_mechanism_file(root);
   if (const YAML::Node n = root["analysis"]; n.IsDefined()) {
     read_analysis(n);
-  } else {
+  } else if (!mechanism || !(out_.family->has_sweep || out_.family->trajectory)) {
     warn(root, "analysis",
          "nothing to solve: the file has no analysis block (pkmfe solve computes nothing; add "
          "'analysis: {static: ..., modal: ...}', or give pkmfe simulate --t-end)");
   }
   guarded(root, "model", [&] { model().validate(); });
+  if (mechanism) follow_trajectory(*out_.family);
 }
 
 /// The keys of a family file are errors here, with a hint.
@@ -62,8 +66,9 @@ void Reader::reject_family_keys(const YAML::Node& root) const {
       if (it->first.IsScalar() && it->first.Scalar() == k)
         fail(it->first, k,
              std::string("'") + k +
-                 "' belongs to a family file: add 'family: NAME' and drop nodes, beams, ... "
-                 "(docs/model-format.md)");
+                 "' belongs to a family file (add 'family: NAME' and drop nodes, beams, ...) "
+                 "or a mechanism file (add 'mechanism: {platform, task, actuated}'; "
+                 "docs/model-format.md)");
 }
 
 // ---- structure ------------------------------------------------------------------------------
