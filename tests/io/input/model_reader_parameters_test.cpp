@@ -188,7 +188,7 @@ TEST(ReaderParametersTest, ExpressionsEverywhere) {
   // Integers and numbers of the analysis block, and a family file's parameters, pose, sweep.
   const std::string yaml = replace_line(kParam, 20, "  modal: {modes: n/2}");
   const ModelFile f = read_model_string(yaml, "p.yaml");
-  EXPECT_EQ(f.analysis.modes, 6);
+  EXPECT_EQ(f.analysis.modal.modes, 6);
   const std::string family =
       "pkmfe: 1\n"
       "family: schonflies_4leg\n"
