@@ -21,6 +21,7 @@
 ///   sweep/threads:T            run_sweep over the grid of examples/schonflies_sweep.yaml (3
 ///                              modes and the Cartesian stiffness per pose, as `pkmfe sweep`),
 ///                              one iteration; counter poses_per_s.
+///   sweep_modes:10/threads:T   the same grid with 10 modes per pose (the design-loop case).
 /// Extra options (stripped before Google Benchmark sees the arguments):
 ///   --refine=1,2,4,8   element multipliers (default 1,2,4,8)
 ///   --threads=1,2      sweep threads (default 1,2)
@@ -193,7 +194,8 @@ void bm_pose(benchmark::State& state, int r) {
   state.counters["f10_Hz"] = f10;
 }
 
-void bm_sweep(benchmark::State& state, int threads, bool smoke) {
+/// modes = 0: the file's (3), as `pkmfe sweep`; else that many modes per pose.
+void bm_sweep(benchmark::State& state, int threads, int modes, bool smoke) {
   const pkmfe::ModelFile file =
       pkmfe::read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/schonflies_sweep.yaml");
   const pkmfe::FamilySpec& spec = *file.family;
@@ -201,7 +203,7 @@ void bm_sweep(benchmark::State& state, int threads, bool smoke) {
   if (smoke) grid.z.max = grid.z.min;  // one z-slice
   pkmfe::SweepOptions so;
   so.threads = threads;
-  so.modes = file.analysis.run_modal ? file.analysis.modes : 3;
+  so.modes = modes > 0 ? modes : (file.analysis.run_modal ? file.analysis.modes : 3);
   pkmfe::SweepResult res;
   for (auto _ : state) {
     const auto t0 = Clock::now();
@@ -214,6 +216,11 @@ void bm_sweep(benchmark::State& state, int threads, bool smoke) {
   state.counters["poses_per_s"] = res.poses_per_s;
   state.counters["threads"] = res.threads;
   state.counters["rebuilds"] = res.rebuilds;
+  state.counters["modes"] = so.modes;
+  double f1_sum = 0.0;  // a checksum of the results (equal across builds to 1e-9 relative)
+  for (const pkmfe::SweepPoint& pt : res.points)
+    if (pt.valid()) f1_sum += pt.f1();
+  state.counters["f1_sum_Hz"] = f1_sum;
 }
 
 std::vector<int> split_ints(const std::string& s) {
@@ -259,11 +266,14 @@ void register_all(const Settings& s) {
       b->MinTime(r >= 8 ? 2.0 : 1.0);
     }
   }
-  for (int t : s.threads) {
-    auto* b = benchmark::RegisterBenchmark(("sweep/threads:" + std::to_string(t)).c_str(), bm_sweep,
-                                           t, s.smoke);
-    b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
-  }
+  for (int modes : {0, 10})
+    for (int t : s.threads) {
+      const std::string name =
+          modes == 0 ? "sweep/threads:" + std::to_string(t)
+                     : "sweep_modes:" + std::to_string(modes) + "/threads:" + std::to_string(t);
+      auto* b = benchmark::RegisterBenchmark(name.c_str(), bm_sweep, t, modes, s.smoke);
+      b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
+    }
 }
 
 }  // namespace

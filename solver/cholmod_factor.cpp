@@ -7,11 +7,16 @@
 /// - The upper triangle of the Eigen matrix is copied once into a persistent cholmod_sparse
 ///   (stype = 1, packed, sorted). factorize() refreshes only its x array, checking the pattern
 ///   on the fly (one O(nnz) pass), so a per-pose refactorisation allocates nothing in our code.
-/// - Solves go through cholmod_solve2 with persistent X/Y/E workspace.
+/// - Solves go through cholmod_solve2 with persistent X/Y/E workspace; the half-solves of a
+///   simplicial LL' factor (the shift-invert operator) use Eigen's sparse triangular solves on a
+///   view of CHOLMOD's L instead (no CHOLMOD call, no copy), a supernodal one does the
+///   permutation here and calls cholmod_solve2 once per half.
+/// - Method::automatic is CHOLMOD_AUTO with supernodal_switch = kSupernodalSwitch.
 /// - CHOLMOD never prints (Common->print = 0); its messages are recorded by an error handler
 ///   into thread-local storage and attached to the exceptions we throw.
 #include <cholmod.h>
 
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -45,13 +50,16 @@ std::string take_cholmod_message() {
 }  // namespace
 
 struct CholmodFactor::Impl {
-  explicit Impl(Kind k) : kind(k) {
+  Impl(Kind k, Method m) : kind(k) {
     cholmod_start(&common);
     common.print = 0;
     common.error_handler = &record_cholmod_error;
     common.quick_return_if_not_posdef = 1;
     if (kind == Kind::llt) {
-      common.supernodal = CHOLMOD_SUPERNODAL;
+      common.supernodal = m == Method::simplicial   ? CHOLMOD_SIMPLICIAL
+                          : m == Method::supernodal ? CHOLMOD_SUPERNODAL
+                                                    : CHOLMOD_AUTO;
+      common.supernodal_switch = kSupernodalSwitch;
       common.final_ll = 1;
     } else {
       common.supernodal = CHOLMOD_SIMPLICIAL;
@@ -130,6 +138,41 @@ struct CholmodFactor::Impl {
     std::copy(xs, xs + n, y);
   }
 
+  /// Eigen view of a simplicial factor's L (n x n, lower, diagonal first in each column).
+  Eigen::Map<const Eigen::SparseMatrix<double, Eigen::ColMajor, int>> simplicial_L() const {
+    return {n,
+            n,
+            static_cast<Eigen::Index>(L->nzmax),
+            static_cast<const int*>(L->p),
+            static_cast<const int*>(L->i),
+            static_cast<const double*>(L->x),
+            static_cast<const int*>(L->nz)};
+  }
+
+  /// y = L^{-1} P x (x, y may alias).
+  void linv_p(const double* x, double* y) {
+    const int* perm = static_cast<const int*>(L->Perm);
+    for (int k = 0; k < n; ++k) work[k] = x[perm != nullptr ? perm[k] : k];
+    if (L->is_super) {
+      solve_system(CHOLMOD_L, work.data(), y);
+      return;
+    }
+    simplicial_L().triangularView<Eigen::Lower>().solveInPlace(work);
+    std::copy(work.data(), work.data() + n, y);
+  }
+
+  /// x = P' L^{-T} y (x, y may alias).
+  void pt_ltinv(const double* y, double* x) {
+    if (L->is_super) {
+      solve_system(CHOLMOD_Lt, y, work.data());
+    } else {
+      std::copy(y, y + n, work.data());
+      simplicial_L().transpose().triangularView<Eigen::Upper>().solveInPlace(work);
+    }
+    const int* perm = static_cast<const int*>(L->Perm);
+    for (int k = 0; k < n; ++k) x[perm != nullptr ? perm[k] : k] = work[k];
+  }
+
   /// A cholmod_dense header over caller memory (column-major n x ncol); CHOLMOD only reads B.
   void make_dense_view(const double* data, int ncol, cholmod_dense* B) const {
     B->nrow = static_cast<std::size_t>(n);
@@ -150,27 +193,64 @@ struct CholmodFactor::Impl {
   cholmod_dense* Y = nullptr;  ///< solve2 workspace
   cholmod_dense* E = nullptr;  ///< solve2 workspace
   int n = 0;
+  Eigen::VectorXd work;                      ///< n, for the half-solves
+  std::unique_ptr<CholmodFactor> companion;  ///< companion_ldlt()
   bool ok = false;
   int failed_column = -1;
   int failed_dof = -1;
   int analyses = 0;
 };
 
-CholmodFactor::CholmodFactor(Kind kind) : kind_(kind), impl_(std::make_unique<Impl>(kind)) {}
+CholmodFactor::CholmodFactor(Kind kind)
+    : kind_(kind), impl_(std::make_unique<Impl>(kind, Method::automatic)) {}
 CholmodFactor::~CholmodFactor() = default;
 CholmodFactor::CholmodFactor(CholmodFactor&& other) noexcept
-    : kind_(other.kind_), impl_(std::move(other.impl_)) {}
+    : kind_(other.kind_), method_(other.method_), impl_(std::move(other.impl_)) {}
 CholmodFactor& CholmodFactor::operator=(CholmodFactor&& other) noexcept {
   if (this != &other) {
     kind_ = other.kind_;
+    method_ = other.method_;
     impl_ = std::move(other.impl_);
   }
   return *this;
 }
 
 CholmodFactor::Impl& CholmodFactor::impl() {
-  if (!impl_) impl_ = std::make_unique<Impl>(kind_);  // moved-from: behave like a new object
+  // moved-from: behave like a new object
+  if (!impl_) impl_ = std::make_unique<Impl>(kind_, method_);
   return *impl_;
+}
+
+void CholmodFactor::set_method(Method method) {
+  if (method == method_ && impl_) return;
+  method_ = method;
+  impl_ = std::make_unique<Impl>(kind_, method_);
+}
+
+CholmodFactor::Method CholmodFactor::method() const { return method_; }
+
+bool CholmodFactor::supernodal() const {
+  return impl_ && impl_->L != nullptr && impl_->L->is_super != 0;
+}
+
+int CholmodFactor::negative_pivots() const {
+  if (kind_ != Kind::ldlt || !ok()) return -1;
+  const cholmod_factor* L = impl_->L;
+  const int* Lp = static_cast<const int*>(L->p);
+  const int* Li = static_cast<const int*>(L->i);
+  const double* Lx = static_cast<const double*>(L->x);
+  int negative = 0;
+  for (int j = 0; j < impl_->n; ++j) {
+    if (Li[Lp[j]] != j) return -1;  // not CHOLMOD's simplicial layout (diagonal first)
+    if (Lx[Lp[j]] < 0.0) ++negative;
+  }
+  return negative;
+}
+
+CholmodFactor& CholmodFactor::companion_ldlt() {
+  Impl& d = impl();
+  if (!d.companion) d.companion = std::make_unique<CholmodFactor>(Kind::ldlt);
+  return *d.companion;
 }
 
 void CholmodFactor::analyze(const SparseMat& A) {
@@ -183,8 +263,16 @@ void CholmodFactor::analyze(const SparseMat& A) {
   d.failed_dof = -1;
   if (d.L != nullptr) cholmod_free_factor(&d.L, &d.common);
   d.build_upper(A);
+  d.work.resize(d.n);
+  if (kind_ == Kind::llt && method_ == Method::automatic)
+    d.common.supernodal = d.n <= kSimplicialMaxRows ? CHOLMOD_AUTO : CHOLMOD_SUPERNODAL;
   d.L = cholmod_analyze(d.A, &d.common);
   if (d.L == nullptr || d.common.status < CHOLMOD_OK)
+    throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
+  // A simplicial llt factor is computed as L L' directly (not L D L' converted afterwards).
+  if (kind_ == Kind::llt && !d.L->is_super &&
+      !cholmod_change_factor(CHOLMOD_PATTERN, /*to_ll=*/1, /*to_super=*/0, /*to_packed=*/1,
+                             /*to_monotonic=*/1, d.L, &d.common))
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
   ++d.analyses;
 }
@@ -265,17 +353,13 @@ MatX CholmodFactor::solve(const MatX& B) const {
 void CholmodFactor::apply_Linv_P(const double* x, double* y) const {
   require_ok("apply_Linv_P");
   if (kind_ != Kind::llt) throw std::logic_error("CholmodFactor::apply_Linv_P needs Kind::llt");
-  Impl& d = *impl_;
-  d.solve_system(CHOLMOD_P, x, y);  // y = P x
-  d.solve_system(CHOLMOD_L, y, y);  // y = L^{-1} y
+  impl_->linv_p(x, y);
 }
 
 void CholmodFactor::apply_Pt_Ltinv(const double* y, double* x) const {
   require_ok("apply_Pt_Ltinv");
   if (kind_ != Kind::llt) throw std::logic_error("CholmodFactor::apply_Pt_Ltinv needs Kind::llt");
-  Impl& d = *impl_;
-  d.solve_system(CHOLMOD_Lt, y, x);  // x = L^{-T} y
-  d.solve_system(CHOLMOD_Pt, x, x);  // x = P' x
+  impl_->pt_ltinv(y, x);
 }
 
 }  // namespace pkmfe

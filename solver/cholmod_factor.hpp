@@ -23,9 +23,25 @@ namespace pkmfe {
 class CholmodFactor {
  public:
   enum class Kind {
-    llt,  ///< supernodal L L' (requires positive definite)
+    llt,  ///< L L' (requires positive definite); supernodal or simplicial, see Method
     ldlt  ///< simplicial L D L' (symmetric indefinite without pivoting)
   };
+  /// How an llt factor is stored and computed (ldlt is always simplicial).
+  enum class Method {
+    automatic,   ///< simplicial when rows <= kSimplicialMaxRows and flops / nnz(L) <
+                 ///< kSupernodalSwitch (small, sparse factors), else supernodal
+    simplicial,  ///< CHOLMOD's up-looking simplicial factorisation (column by column)
+    supernodal   ///< CHOLMOD's supernodal factorisation (dense BLAS blocks)
+  };
+  /// Crossover of Method::automatic, in flops of the factorisation per entry of L (CHOLMOD's
+  /// Common->supernodal_switch). Measured (docs/performance.md, "Factorisation method"):
+  /// simplicial is faster below it (robot legs, long frames: tiny supernodes), supernodal above
+  /// it (3D blocks: large dense supernodes).
+  static constexpr double kSupernodalSwitch = 40.0;
+  /// Method::automatic is supernodal above this many rows whatever the flop ratio: the gain of
+  /// the simplicial method is the per-call overhead of small supernodes, and large factors
+  /// keep the supernodal arithmetic (and its round-off) they always had.
+  static constexpr int kSimplicialMaxRows = 1000;
 
   explicit CholmodFactor(Kind kind = Kind::llt);
   ~CholmodFactor();
@@ -33,6 +49,12 @@ class CholmodFactor {
   CholmodFactor& operator=(CholmodFactor&&) noexcept;
   CholmodFactor(const CholmodFactor&) = delete;
   CholmodFactor& operator=(const CholmodFactor&) = delete;
+
+  /// The method of the next analyze() (default automatic). Changing it drops the analysis.
+  void set_method(Method method);
+  Method method() const;
+  /// Whether the current analysis is supernodal (false: simplicial or nothing analysed).
+  bool supernodal() const;
 
   /// Symbolic analysis of A's pattern. Throws InputError if A is not square, NumericalError if
   /// CHOLMOD fails (e.g. out of memory).
@@ -58,6 +80,14 @@ class CholmodFactor {
   Kind kind() const;
   /// Number of symbolic analyses done so far (to check that the analysis is reused).
   int analysis_count() const;
+  /// Kind::ldlt only, after a successful factorize(A): the number of negative entries of D in
+  /// P A P' = L D L'. By Sylvester's law of inertia this is the number of negative eigenvalues
+  /// of A (a Sturm count when A = K - s M), as far as the factorisation without pivoting is
+  /// accurate. -1 when there is no successful factorisation or for Kind::llt.
+  int negative_pivots() const;
+  /// A Kind::ldlt factor kept with this object (created on first use, same thread rules), for
+  /// Sturm counts on the same pattern as this factor's matrix without a second owner.
+  CholmodFactor& companion_ldlt();
 
   /// x = A^{-1} b. Requires ok() (throws NumericalError otherwise; InputError on a size
   /// mismatch).
@@ -69,6 +99,8 @@ class CholmodFactor {
   /// the shift-invert eigen operator S = L^{-1} P M P' L^{-T}, which is symmetric even when M is
   /// only semi-definite. x and y are arrays of rows() doubles and may alias. Requires ok();
   /// throws std::logic_error for Kind::ldlt (its L is unit-diagonal, D would be skipped).
+  /// A simplicial factor is applied in place with Eigen's sparse triangular solves on a view of
+  /// CHOLMOD's L (no CHOLMOD call, no copy); a supernodal one with one cholmod_solve2 call each.
   void apply_Linv_P(const double* x, double* y) const;
   void apply_Pt_Ltinv(const double* y, double* x) const;
 
@@ -77,6 +109,7 @@ class CholmodFactor {
   Impl& impl();  ///< creates a fresh Impl in a moved-from object
   void require_ok(const char* where) const;
   Kind kind_;
+  Method method_ = Method::automatic;
   std::unique_ptr<Impl> impl_;
 };
 

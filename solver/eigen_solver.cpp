@@ -340,6 +340,31 @@ void recover_missing_modes(const ShiftInvertOp& op, const EigenOptions& o, std::
   }
 }
 
+/// The missing-mode check's first, cheap stage: a Sturm count. With the k lowest eigenvalues
+/// found, lambda_k the largest, the shift s = lambda_k + kSturmGap (lambda_k - sigma) lies just
+/// above them; by Sylvester's law of inertia the number of negative pivots of the L D L'
+/// factorisation of K - s M is the number of eigenvalues below s. If it is exactly k, no
+/// eigenvalue below lambda_k was missed and the deflation passes are not needed (true). Any
+/// other outcome (more: a missed copy, or lambda_{k+1} within the gap; fewer, or a zero pivot:
+/// the count without pivoting is not trustworthy at this shift) returns false, and the caller
+/// runs the deflation passes as before. Records the count and the shift in r.
+bool sturm_count_confirms(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
+                          const std::vector<double>& nu, CholmodFactor& factor, EigenResult& r) {
+  const int k = o.modes;
+  if (static_cast<int>(nu.size()) != k || !(nu.back() > 0.0)) return false;
+  const double lambda_k = o.shift + 1.0 / nu.back();
+  const double s = lambda_k + kSturmGap * (lambda_k - o.shift);
+  if (!std::isfinite(s)) return false;
+  // Same stored pattern as K - sigma M (the union of K's and M's), so the companion's
+  // analysis is made once per structure.
+  const SparseMat As = (K - s * M).triangularView<Eigen::Upper>();
+  CholmodFactor& ldlt = factor.companion_ldlt();
+  r.sturm_shift = s;
+  if (!ldlt.factorize(As)) return false;
+  r.sturm_count = ldlt.negative_pivots();
+  return r.sturm_count == k;
+}
+
 EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
                          CholmodFactor& factor) {
   EigenResult r;
@@ -381,7 +406,8 @@ EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOpti
   std::vector<VecX> Y;
   bool converged = lanczos_pass(op, k, ncv, o, random_start(n, 1), nu, Y, r.iterations);
 
-  if (converged && o.check_missing_modes) recover_missing_modes(op, o, nu, Y, r);
+  if (converged && o.check_missing_modes && !sturm_count_confirms(K, M, o, nu, factor, r))
+    recover_missing_modes(op, o, nu, Y, r);
   r.operator_solves = op.applications();
 
   VecX nuv(static_cast<Eigen::Index>(nu.size()));

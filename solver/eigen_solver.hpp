@@ -27,10 +27,13 @@ struct EigenOptions {
   int dense_threshold = 64;
   bool force_dense = false;
   bool force_sparse = false;
-  /// Sparse path: after convergence, run Lanczos on the operator deflated by the modes found
-  /// and add any eigenvalue it finds among the wanted ones. A single-vector Lanczos process
-  /// can miss copies of a repeated eigenvalue (symmetric structures, identical legs); this
-  /// pass catches them at the cost of about one short extra Lanczos run.
+  /// Sparse path: after convergence, check that no eigenvalue below the highest one found was
+  /// missed. A single-vector Lanczos process can miss copies of a repeated eigenvalue
+  /// (symmetric structures, identical legs). First a Sturm count (one L D L' factorisation of
+  /// K - s M, s just above the highest eigenvalue found: see kSturmGap); only when it does not
+  /// equal `modes` (a missed mode, a cluster at the top of the wanted range, or an unreliable
+  /// count), Lanczos on the operator deflated by the modes found, adding any eigenvalue it
+  /// finds among the wanted ones (about one short extra Lanczos run per missed copy).
   bool check_missing_modes = true;
 
   /// Throws InputError("<key>: <what is wrong> (got <value>)") for settings no problem can take:
@@ -39,6 +42,12 @@ struct EigenOptions {
   /// on the problem's size n (modes <= n, ncv <= n) are checked by solve_generalized_eigs.
   void validate() const;
 };
+
+/// Relative gap of the missing-mode check's Sturm shift above the highest eigenvalue found,
+/// s = lambda_k + kSturmGap (lambda_k - shift): wide enough that lambda_k's own pivot has a
+/// reliable sign, narrow enough that lambda_{k+1} rarely falls below s (then the deflation
+/// passes run).
+inline constexpr double kSturmGap = 1e-3;
 
 struct EigenResult {
   /// ok; invalid_input (sizes, modes, options, a factor of the wrong kind, or more modes than M
@@ -59,6 +68,13 @@ struct EigenResult {
   int operator_solves = 0;   ///< applications of the shift-inverted operator (all passes)
   int deflation_passes = 0;  ///< Lanczos passes of the missing-mode check (sparse path)
   int recovered_modes = 0;   ///< modes found by those passes that the first pass had missed
+  /// The missing-mode check's Sturm count (sparse path): the number of eigenvalues below
+  /// sturm_shift (negative pivots of the L D L' factorisation of K - sturm_shift M); -1 when
+  /// not made (check off, Lanczos not converged, or the factorisation met a zero pivot).
+  /// Equal to the number of modes: no mode below the highest one returned was missed, and no
+  /// deflation pass ran (deflation_passes = 0); otherwise the deflation passes ran.
+  int sturm_count = -1;
+  double sturm_shift = 0.0;  ///< s = lambda_k + kSturmGap (lambda_k - shift), rad^2/s^2
   bool dense = false;        ///< which path was used
 };
 

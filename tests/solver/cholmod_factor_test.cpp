@@ -180,11 +180,27 @@ TEST(CholmodFactor, LdltHandlesIndefiniteAndDetectsZeroPivot) {
   EXPECT_EQ(h.failed_column(), 0);
 }
 
-TEST(CholmodFactor, SplitTriangularSolvesComposeToInverse) {
+class CholmodFactorMethods : public ::testing::TestWithParam<CholmodFactor::Method> {};
+
+INSTANTIATE_TEST_SUITE_P(Cholmod, CholmodFactorMethods,
+                         ::testing::Values(CholmodFactor::Method::automatic,
+                                           CholmodFactor::Method::simplicial,
+                                           CholmodFactor::Method::supernodal),
+                         [](const auto& info) {
+                           return info.param == CholmodFactor::Method::automatic    ? "automatic"
+                                  : info.param == CholmodFactor::Method::simplicial ? "simplicial"
+                                                                                    : "supernodal";
+                         });
+
+TEST_P(CholmodFactorMethods, SplitTriangularSolvesComposeToInverse) {
   const int n = 9;
   const SparseMat A = random_spd(n, 3, 0.3, 11);
   CholmodFactor f(CholmodFactor::Kind::llt);
+  f.set_method(GetParam());
   ASSERT_TRUE(f.compute(A));
+  if (GetParam() != CholmodFactor::Method::automatic) {
+    EXPECT_EQ(f.supernodal(), GetParam() == CholmodFactor::Method::supernodal);
+  }
   MatX Ainv_split(n, n);
   MatX G(n, n);  // G = L^{-1} P, so G' G = A^{-1} and G A G' = I
   VecX y(n);
@@ -210,6 +226,108 @@ TEST(CholmodFactor, SplitTriangularSolvesComposeToInverse) {
   f.apply_Linv_P(z.data(), z.data());
   f.apply_Pt_Ltinv(z.data(), z.data());
   EXPECT_LT((z - Ainv.col(2)).norm(), 1e-12 * Ainv.norm());
+}
+
+/// Dense SPD n x n matrix stored sparse (every entry), with a random well-conditioned spectrum.
+SparseMat dense_spd(int n, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  MatX B(n, n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) B(i, j) = val(gen);
+  const MatX A = B * B.transpose() + n * MatX::Identity(n, n);
+  return A.sparseView(0.0, 0.0);
+}
+
+/// Tridiagonal SPD chain (second difference plus a diagonal shift): a factor without fill.
+SparseMat chain_spd(int n) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, 2.5);
+    if (i + 1 < n) {
+      t.emplace_back(i, i + 1, -1.0);
+      t.emplace_back(i + 1, i, -1.0);
+    }
+  }
+  SparseMat A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+TEST(CholmodFactor, AutomaticMethodChoosesByFlopsPerFactorEntry) {
+  // A chain has 1 off-diagonal per column of L (about 2 flops per entry): simplicial. A dense
+  // 200 x 200 matrix has n^3 / 3 flops over n^2 / 2 entries (~130 per entry): supernodal.
+  CholmodFactor chain(CholmodFactor::Kind::llt);
+  ASSERT_TRUE(chain.compute(chain_spd(500)));  // 500 <= kSimplicialMaxRows
+  EXPECT_FALSE(chain.supernodal());
+  CholmodFactor dense(CholmodFactor::Kind::llt);
+  ASSERT_TRUE(dense.compute(dense_spd(200, 5)));
+  EXPECT_TRUE(dense.supernodal());
+}
+
+TEST(CholmodFactor, SimplicialAndSupernodalAgreeOnBothSidesOfTheCrossover) {
+  // The same solves and half-solves to round-off, whichever side of kSupernodalSwitch the matrix
+  // lies on (the random sparse one below it, the dense one above it).
+  for (const SparseMat& A : {random_spd(600, 4, 0.5, 31), dense_spd(150, 32)}) {
+    const int n = static_cast<int>(A.rows());
+    CholmodFactor simp(CholmodFactor::Kind::llt), sup(CholmodFactor::Kind::llt);
+    simp.set_method(CholmodFactor::Method::simplicial);
+    sup.set_method(CholmodFactor::Method::supernodal);
+    ASSERT_TRUE(simp.compute(A));
+    ASSERT_TRUE(sup.compute(A));
+    EXPECT_FALSE(simp.supernodal());
+    EXPECT_TRUE(sup.supernodal());
+    const VecX b = random_vec(n, 33);
+    const VecX xs = simp.solve(b), xp = sup.solve(b);
+    EXPECT_LT(rel_residual(A, xs, b), 1e-13);
+    EXPECT_LT((xs - xp).norm(), 1e-12 * xp.norm());
+    VecX ys(n), yp(n), zs(n), zp(n);
+    simp.apply_Linv_P(b.data(), ys.data());
+    sup.apply_Linv_P(b.data(), yp.data());
+    EXPECT_LT((ys - yp).norm(), 1e-12 * yp.norm());  // same ordering: the same L
+    simp.apply_Pt_Ltinv(ys.data(), zs.data());
+    sup.apply_Pt_Ltinv(yp.data(), zp.data());
+    EXPECT_LT((zs - xp).norm(), 1e-12 * xp.norm());
+    EXPECT_LT((zp - xp).norm(), 1e-12 * xp.norm());
+  }
+}
+
+TEST(CholmodFactor, NegativePivotsCountTheEigenvaluesBelowTheShift) {
+  // Sturm count on the fixed-free chain (k = m = 1): lambda_j = 4 sin^2((2j-1) pi / (4n+2)).
+  const int n = 60;
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < n; ++i) {
+    t.emplace_back(i, i, i + 1 < n ? 2.0 : 1.0);
+    if (i + 1 < n) {
+      t.emplace_back(i, i + 1, -1.0);
+      t.emplace_back(i + 1, i, -1.0);
+    }
+  }
+  SparseMat K(n, n);
+  K.setFromTriplets(t.begin(), t.end());
+  SparseMat I(n, n);
+  I.setIdentity();
+  const double pi = 3.14159265358979323846;
+  auto lambda = [&](int j) {
+    const double s = std::sin((2.0 * j - 1.0) * pi / (4.0 * n + 2.0));
+    return 4.0 * s * s;
+  };
+  CholmodFactor f(CholmodFactor::Kind::ldlt);
+  for (int below : {0, 1, 2, 7, 30, 59, 60}) {
+    // s halfway between lambda_below and lambda_{below + 1}
+    const double lo = below == 0 ? -1.0 : lambda(below);
+    const double hi = below == n ? 5.0 : lambda(below + 1);
+    const double s = 0.5 * (lo + hi);
+    const SparseMat A = K - s * I;
+    ASSERT_TRUE(f.factorize(A)) << "s = " << s;
+    EXPECT_EQ(f.negative_pivots(), below) << "s = " << s;
+  }
+  EXPECT_EQ(f.analysis_count(), 1);
+  CholmodFactor llt(CholmodFactor::Kind::llt);
+  ASSERT_TRUE(llt.compute(K));
+  EXPECT_EQ(llt.negative_pivots(), -1);  // only an L D L' factor has a D to count
+  EXPECT_EQ(llt.companion_ldlt().kind(), CholmodFactor::Kind::ldlt);
+  EXPECT_EQ(&llt.companion_ldlt(), &llt.companion_ldlt());  // kept, not re-created
 }
 
 TEST(CholmodFactor, LdltRefusesSplitSolves) {

@@ -201,6 +201,13 @@ TEST(EigenSolver, RepeatedEigenvaluesMissedByOneLanczosPassAreRecovered) {
   expect_relative(r.eigenvalues, want, 1e-9, "recovered copies");
   expect_mass_normalised(r, M, 1e-9, 1e-8, "recovered copies");
   EXPECT_GE(r.deflation_passes, 1);
+  // The Sturm count just above the highest eigenvalue of the first pass counts both copies of
+  // every pair below it (the analytic count), more than the 3 modes: that is what sent the
+  // check on to the deflation passes.
+  int pairs_below = 0;
+  while (fixed_free_lambda(pairs_below + 1, nc, 1.0, 1.0) < r.sturm_shift) ++pairs_below;
+  EXPECT_EQ(r.sturm_count, 2 * pairs_below);
+  EXPECT_GT(r.sturm_count, modes);
   RecordProperty("recovered_modes", r.recovered_modes);
 
   // Without the check the result may lack copies; then the check must have recovered them.
@@ -358,6 +365,51 @@ TEST(EigenSolver, SparseAndDensePathsAgreeOnALattice) {
   const EigenResult many = solve_generalized_eigs(K, M, o);
   EXPECT_TRUE(many.dense);
   EXPECT_TRUE(many.ok()) << many.message;
+}
+
+TEST(EigenSolver, SturmCountStandsInForTheDeflationPassOnASimpleSpectrum) {
+  // The random lattice's spectrum is simple: the Sturm count just above the 12th eigenvalue is
+  // 12 (checked against the dense spectrum), so no deflation pass runs, and the result is the
+  // one of the first Lanczos pass, bitwise (the check changes nothing it does not add).
+  SparseMat K, M;
+  lattice(8, 7, 6, 21, K, M);  // 336 dofs
+  const EigenResult r = solve_generalized_eigs(K, M, options(12, false));
+  ASSERT_TRUE(r.ok()) << r.message;
+  const VecX all = dense_reference(dense_sym(K), dense_sym(M));
+  int below = 0;
+  while (below < all.size() && all(below) < r.sturm_shift) ++below;
+  EXPECT_EQ(r.sturm_count, below);
+  EXPECT_EQ(r.sturm_count, 12);
+  EXPECT_EQ(r.deflation_passes, 0);
+  EXPECT_GT(r.sturm_shift, r.eigenvalues(11));
+  EigenOptions plain = options(12, false);
+  plain.check_missing_modes = false;
+  const EigenResult p = solve_generalized_eigs(K, M, plain);
+  ASSERT_TRUE(p.ok()) << p.message;
+  EXPECT_EQ(p.sturm_count, -1);
+  EXPECT_EQ((r.eigenvalues - p.eigenvalues).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(r.operator_solves, p.operator_solves);
+}
+
+TEST(EigenSolver, SimplicialAndSupernodalFactorsGiveTheSameModes) {
+  // The shift-invert solve on either CHOLMOD method, forced: the same eigenvalues to 1e-9, and
+  // those of Eigen's dense solver.
+  SparseMat K, M;
+  lattice(9, 8, 7, 23, K, M);  // 504 dofs
+  CholmodFactor simp(CholmodFactor::Kind::llt), sup(CholmodFactor::Kind::llt);
+  simp.set_method(CholmodFactor::Method::simplicial);
+  sup.set_method(CholmodFactor::Method::supernodal);
+  const EigenResult rs = solve_generalized_eigs(K, M, options(10, false), simp);
+  const EigenResult rp = solve_generalized_eigs(K, M, options(10, false), sup);
+  ASSERT_TRUE(rs.ok()) << rs.message;
+  ASSERT_TRUE(rp.ok()) << rp.message;
+  EXPECT_FALSE(simp.supernodal());
+  EXPECT_TRUE(sup.supernodal());
+  expect_relative(rs.eigenvalues, rp.eigenvalues, 1e-9, "simplicial vs supernodal");
+  expect_relative(rs.eigenvalues, dense_reference(dense_sym(K), dense_sym(M)).head(10), 1e-9,
+                  "simplicial vs dense");
+  for (int i = 0; i < 10; ++i)
+    EXPECT_NEAR(std::abs(rs.eigenvectors.col(i).dot(M * rp.eigenvectors.col(i))), 1.0, 1e-7);
 }
 
 TEST(EigenSolver, ReusedFactorGivesScaledEigenvaluesForScaledK) {
