@@ -19,6 +19,22 @@ function(pkmfe_cli_test name rc)
   set_tests_properties(cli.${name} PROPERTIES LABELS cli)
 endfunction()
 
+# pkmfe_bad_input_tests(PREFIX COMMAND FILE_PREFIX CASE...), each CASE "name|line|key|what": the
+# test cli.PREFIX<name> runs `pkmfe COMMAND bad/FILE_PREFIX<name>.yaml` and expects exit 2 and
+# one stderr line "bad/FILE_PREFIX<name>.yaml:<line>: <key>: ..." holding <what>.
+function(pkmfe_bad_input_tests prefix command file_prefix)
+  foreach(case IN LISTS ARGN)
+    string(REPLACE "|" ";" f "${case}")
+    list(GET f 0 name)
+    list(GET f 1 line)
+    list(GET f 2 key)
+    list(GET f 3 what)
+    set(file ${PKMFE_BAD}/${file_prefix}${name}.yaml)
+    pkmfe_cli_test(${prefix}${name} 2 ARGS "${command}|${file}"
+                   STDERR "${file}:${line}: ${key}: |${what}" ONE_LINE)
+  endforeach()
+endfunction()
+
 # ---- the examples ---------------------------------------------------------------------------
 foreach(ex cantilever portal_frame two_beams_pinned four_bar tripod_3rps)
   pkmfe_cli_test(solve.${ex} 0
@@ -81,7 +97,7 @@ pkmfe_cli_test(help 0 ARGS "--help" STDOUT "Examples:|pkmfe solve|Exit codes")
 pkmfe_cli_test(solve_help 0 ARGS "solve|--help" STDOUT "--out|--format|--vtk|--modes|--threads")
 
 # ---- bad input: exit 2, one line with file:line and the key ---------------------------------
-# name  line  key  what
+# name|line|key|what (pkmfe_bad_input_tests)
 set(PKMFE_BAD_CASES
     "malformed|9|yaml|malformed YAML"
     "version|1|pkmfe|unsupported format version 2"
@@ -108,15 +124,7 @@ set(PKMFE_BAD_CASES
     "modes_zero|18|analysis.modal.modes|at least 1"
     "modes_too_many|18|analysis.modal.modes|independent dofs"
     "family|3|materials|unknown key")
-foreach(case IN LISTS PKMFE_BAD_CASES)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(bad.${name} 2 ARGS "solve|${PKMFE_BAD}/${name}.yaml"
-                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(bad. solve "" ${PKMFE_BAD_CASES})
 
 # Bad transient blocks, through `pkmfe simulate` (the reader checks them for `solve` too).
 set(PKMFE_BAD_TRANSIENT
@@ -131,15 +139,7 @@ set(PKMFE_BAD_TRANSIENT
     "table_missing|20|analysis.transient.loads[0].history.table|cannot read table"
     "table_bad_row|20|analysis.transient.loads[0].history.table|transient_bad_row.csv:5: expected a finite factor, got 'one'"
     "no_t_end|18|analysis.transient.t_end|required (or --t-end)")
-foreach(case IN LISTS PKMFE_BAD_TRANSIENT)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(bad.transient_${name} 2 ARGS "simulate|${PKMFE_BAD}/transient_${name}.yaml"
-                 STDERR "${PKMFE_BAD}/transient_${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(bad.transient_ simulate "transient_" ${PKMFE_BAD_TRANSIENT})
 # Bad trajectories and trajectory keys (family files), through `pkmfe simulate`.
 set(PKMFE_BAD_TRAJECTORY
     "unknown_type|5|trajectory.type|unknown value 'lien' (did you mean 'line'?)"
@@ -147,15 +147,7 @@ set(PKMFE_BAD_TRAJECTORY
     "t_end|9|analysis.transient.t_end|not allowed with a trajectory: the simulated time is the move (0.221 s) plus settle_window"
     "explicit|13|trajectory|'trajectory' belongs to a family file"
     "unreachable|6|trajectory.to|the end pose (t = 1.02 s: position [0.9, 0, -0.7] m, rotation_z 0 rad) is unreachable: leg1")
-foreach(case IN LISTS PKMFE_BAD_TRAJECTORY)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(bad.trajectory_${name} 2 ARGS "simulate|${PKMFE_BAD}/trajectory_${name}.yaml"
-                 STDERR "${PKMFE_BAD}/trajectory_${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(bad.trajectory_ simulate "trajectory_" ${PKMFE_BAD_TRAJECTORY})
 # No transient block and no --t-end; a --dt-out larger than the file's t_end; too many modes.
 pkmfe_cli_test(bad.simulate_no_transient 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml"
                STDERR "cantilever.yaml: analysis.transient: the model has no transient analysis"
@@ -210,63 +202,84 @@ pkmfe_cli_test(sweep.bad_max_poses 2
                ARGS "sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--max-poses|0" STDERR "--max-poses")
 pkmfe_cli_test(sweep_help 0 ARGS "sweep|--help"
                STDOUT "--resume|--max-poses|--images|time-sliced batch jobs")
+# The Delta, planar 3-RRR and H4 families: solve at the example's pose, and a sweep over each
+# example's small grid (every pose reachable and solved).
+foreach(ex_n delta:75 rrr3_planar:75 h4:81)
+  string(REPLACE ":" ";" ex_n ${ex_n})
+  list(GET ex_n 0 ex)
+  list(GET ex_n 1 n)
+  pkmfe_cli_test(solve.${ex} 0 ARGS "solve|${PKMFE_EXAMPLES}/${ex}.yaml"
+                 STDOUT "mobility 0|modal: 6 modes|static 'fx_1000N': platform u")
+  pkmfe_cli_test(sweep.${ex} 0
+                 ARGS "sweep|${PKMFE_EXAMPLES}/${ex}.yaml|--out|${PKMFE_CLI_OUT}/sweep_${ex}|--images|svg|--threads|2"
+                 STDOUT "${n} poses (${n} reachable, 0 singular, 0 failed)|Omega_1")
+endforeach()
+pkmfe_cli_test(info.rrr3_planar_butterfly 0 ARGS "info|${PKMFE_EXAMPLES}/rrr3_planar_butterfly.yaml"
+               STDOUT "trajectory ida, move 5 s + settle window 0.2 s (pkmfe simulate)")
+pkmfe_cli_test(bad.delta_rotated 2
+               ARGS "solve|${CMAKE_CURRENT_SOURCE_DIR}/bad/delta_rotated.yaml"
+               STDERR "delta_rotated.yaml:|platform rotated: a Delta platform only translates"
+               ONE_LINE)
 pkmfe_cli_test(sweep.svg_only 0
                ARGS "-q|sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--out|${PKMFE_CLI_OUT}/sweep_svg|--images|svg|--threads|2")
 
 # ---- VTK files parsed back with a real XML parser and compared with results.json -------------
 find_package(Python3 COMPONENTS Interpreter)
+# pkmfe_python_test(NAME SCRIPT [LABELS l...] [TIMEOUT s] [SKIP_RETURN_CODE c] ARGS a...): the
+# test cli.NAME runs `python3 SCRIPT a...` (SCRIPT in this directory), labels cli and LABELS.
+function(pkmfe_python_test name script)
+  cmake_parse_arguments(T "" "TIMEOUT;SKIP_RETURN_CODE" "LABELS;ARGS" ${ARGN})
+  add_test(NAME cli.${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${T_ARGS})
+  set(labels cli ${T_LABELS})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "${labels}")
+  if(T_TIMEOUT)
+    set_tests_properties(cli.${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
+  if(T_SKIP_RETURN_CODE)
+    set_tests_properties(cli.${name} PROPERTIES SKIP_RETURN_CODE ${T_SKIP_RETURN_CODE})
+  endif()
+endfunction()
 if(Python3_Interpreter_FOUND)
+  set(PKMFE_EXE $<TARGET_FILE:pkmfe_cli>)
   foreach(ex cantilever tripod_3rps)
-    add_test(NAME cli.vtk.${ex}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_vtk.py
-                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/${ex}.yaml
-                     ${PKMFE_CLI_OUT}/vtk_${ex})
-    set_tests_properties(cli.vtk.${ex} PROPERTIES LABELS "cli;vtk")
+    pkmfe_python_test(vtk.${ex} check_vtk.py LABELS vtk
+                      ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/${ex}.yaml ${PKMFE_CLI_OUT}/vtk_${ex})
   endforeach()
   # The transient files of both examples, parsed back, and the physics of the responses.
   foreach(ex cantilever_step cantilever_release)
-    add_test(NAME cli.transient.${ex}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_transient.py
-                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/${ex}.yaml
-                     ${PKMFE_CLI_OUT}/transient_${ex})
-    set_tests_properties(cli.transient.${ex} PROPERTIES LABELS cli)
+    pkmfe_python_test(transient.${ex} check_transient.py
+                      ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/${ex}.yaml ${PKMFE_CLI_OUT}/transient_${ex})
   endforeach()
   # The trajectory response's files parsed back, its summary recomputed from the record.
   foreach(case "short|unsettled" "settled|settled")
     string(REPLACE "|" ";" f "${case}")
     list(GET f 0 name)
     list(GET f 1 expect)
-    add_test(NAME cli.trajectory.${name}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_trajectory.py
-                     $<TARGET_FILE:pkmfe_cli> ${CMAKE_CURRENT_SOURCE_DIR}/schonflies_move_${name}.yaml
-                     ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
-    set_tests_properties(cli.trajectory.${name} PROPERTIES LABELS cli)
+    pkmfe_python_test(trajectory.${name} check_trajectory.py
+                      ARGS ${PKMFE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/schonflies_move_${name}.yaml
+                           ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
   endforeach()
-  add_test(NAME cli.results_csv
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_csv.py
-                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/tripod_3rps.yaml
-                   ${PKMFE_CLI_OUT}/csv_tripod)
-  set_tests_properties(cli.results_csv PROPERTIES LABELS cli)
+  pkmfe_python_test(results_csv check_csv.py
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/tripod_3rps.yaml ${PKMFE_CLI_OUT}/csv_tripod)
+  # Kinematic indices in results.json and in the sweep's CSV, JSON and maps (docs/indices.md).
+  pkmfe_python_test(kinematics check_kinematics.py
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_home.yaml
+                         ${CMAKE_CURRENT_SOURCE_DIR}/stewart_sweep_small.yaml
+                         ${PKMFE_CLI_OUT}/kinematics)
   # Interrupted (--max-poses, SIGINT, SIGTERM, SIGKILL) and resumed sweeps equal one run.
-  add_test(NAME cli.sweep_resume
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_resume.py
-                   $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
-                   ${PKMFE_CLI_OUT}/sweep_resume)
-  set_tests_properties(cli.sweep_resume PROPERTIES LABELS cli TIMEOUT 600)
+  pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
+                         ${PKMFE_CLI_OUT}/sweep_resume)
   # No wrong answer with exit 0, no lost work, no file outside --out (check_reliability.py).
   foreach(case names no_success options lock partial temporaries schedule)
-    add_test(NAME cli.reliability.${case}
-             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_reliability.py
-                     $<TARGET_FILE:pkmfe_cli> ${PKMFE_EXAMPLES}
-                     ${PKMFE_CLI_OUT}/reliability_${case} ${case})
-    set_tests_properties(cli.reliability.${case} PROPERTIES LABELS cli TIMEOUT 600)
+    pkmfe_python_test(reliability.${case} check_reliability.py TIMEOUT 600
+                      ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/reliability_${case} ${case})
   endforeach()
   # The JSON Schema accepts every example (skipped when python3 lacks jsonschema or yaml).
-  add_test(NAME cli.schema
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_schema.py
-                   ${PROJECT_SOURCE_DIR}/docs/schema/pkmfe-model.schema.json
-                   ${PKMFE_EXAMPLES} ${PKMFE_BAD})
-  set_tests_properties(cli.schema PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
+  pkmfe_python_test(schema check_schema.py SKIP_RETURN_CODE 77
+                    ARGS ${PROJECT_SOURCE_DIR}/docs/schema/pkmfe-model.schema.json
+                         ${PKMFE_EXAMPLES} ${PKMFE_BAD})
 endif()
 
 # ---- input reliability: bounded, range-checked input (docs/reliability.md) -------------
@@ -291,18 +304,9 @@ pkmfe_cli_test(input.t_end_option 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.
                STDERR "cantilever.yaml: --t-end: the simulated time 1e+12 s is longer than the maximum of 1e+06 s"
                ONE_LINE)
 set(PKMFE_INPUT_CASES
-    "transient_output_count|simulate|19|analysis.transient.dt_out|t_end / dt_out = 1e+300 s / 1e-300 s gives inf output times (at most 1000000)"
-    "transient_t_end_max|simulate|18|analysis.transient.t_end|the simulated time 1e+12 s is longer than the maximum of 1e+06 s")
-foreach(case IN LISTS PKMFE_INPUT_CASES)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 command)
-  list(GET f 2 line)
-  list(GET f 3 key)
-  list(GET f 4 what)
-  pkmfe_cli_test(input.${name} 2 ARGS "${command}|${PKMFE_BAD}/${name}.yaml"
-                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+    "transient_output_count|19|analysis.transient.dt_out|t_end / dt_out = 1e+300 s / 1e-300 s gives inf output times (at most 1000000)"
+    "transient_t_end_max|18|analysis.transient.t_end|the simulated time 1e+12 s is longer than the maximum of 1e+06 s")
+pkmfe_bad_input_tests(input. simulate "" ${PKMFE_INPUT_CASES})
 # Clear messages: too deep a nesting, a coordinate or a number out of range, hexadecimal numbers.
 set(PKMFE_INPUT_MESSAGES
     "deep_nesting|3|yaml|the nesting is too deep: lists and maps more than 500 levels inside each other"
@@ -310,15 +314,7 @@ set(PKMFE_INPUT_MESSAGES
     "subnormal_E|3|materials.steel.E|is too small: 1e-310 is a subnormal number"
     "hex_number|3|materials.steel.E|expected a decimal number, got '0x1p40' (hexadecimal numbers are not accepted)"
     "transient_table_hex|20|analysis.transient.loads[0].history.table|transient_hex.csv:3: expected a finite time, got '0x1p-4' (hexadecimal numbers are not accepted)")
-foreach(case IN LISTS PKMFE_INPUT_MESSAGES)
-  string(REPLACE "|" ";" f "${case}")
-  list(GET f 0 name)
-  list(GET f 1 line)
-  list(GET f 2 key)
-  list(GET f 3 what)
-  pkmfe_cli_test(input.${name} 2 ARGS "info|${PKMFE_BAD}/${name}.yaml"
-                 STDERR "${PKMFE_BAD}/${name}.yaml:${line}: ${key}: |${what}" ONE_LINE)
-endforeach()
+pkmfe_bad_input_tests(input. info "" ${PKMFE_INPUT_MESSAGES})
 # A UTF-8 byte order mark at the start of a table is skipped.
 pkmfe_cli_test(input.table_bom 0 ARGS "info|${PKMFE_BAD}/transient_table_bom.yaml"
                STDOUT "transient ida to 0.5 s, 1 loads")
