@@ -102,7 +102,10 @@ struct Worker {
       const Mat3 Ktt = 0.5 * (ks.K.topLeftCorner<3, 3>() + ks.K.topLeftCorner<3, 3>().transpose());
       Eigen::SelfAdjointEigenSolver<Mat3> es(Ktt, Eigen::EigenvaluesOnly);
       pt.kmin = es.eigenvalues()(0);
-    } else if (ks.status == Status::mechanism || ks.status == Status::not_positive_definite) {
+    } else if (ks.status == Status::mechanism || ks.status == Status::not_positive_definite ||
+               ks.status == Status::invalid_input) {
+      // invalid_input: some directions at the target are rigidly constrained (a singular
+      // compliance); flagged with the reason, as a stiffness that cannot be mapped.
       pt.singular = true;
       pt.kmin = 0.0;
       pt.message = "singular stiffness: " + ks.message;
