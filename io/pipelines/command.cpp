@@ -28,6 +28,17 @@ void print_solver_notes(const Console& console, const ModelFile& file, const Sol
     console.note("  " + name + ": " + std::to_string(sec) + " s");
 }
 
+CommandStart start_command(const std::string& model, const ReadOptions& read,
+                           const std::string& out, const Console& console) {
+  const auto t0 = std::chrono::steady_clock::now();
+  console.note("reading " + model);
+  CommandStart start{read_model_file(model, read), 0.0, nullptr};
+  start.read_s = seconds_since(t0);
+  console.warn(start.file.warnings);
+  if (!out.empty()) start.lock = std::make_unique<OutputLock>(out);
+  return start;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -6,7 +6,10 @@
 /// outcomes and errors to exit codes.
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <ostream>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/io/output/output_lock.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -38,6 +41,20 @@ enum class CommandOutcome {
   stopped,  ///< a sweep stopped with poses left (signal or --max-poses), resumable
   failed,   ///< some analyses failed (named on stderr); what succeeded was written (exit 1)
 };
+
+/// The common start of a command that reads one model file and may write into an output
+/// directory: the file read (its warnings printed), the time the read took, and the directory
+/// locked for the whole run (one run at a time per directory).
+struct CommandStart {
+  ModelFile file;
+  double read_s = 0.0;               ///< s spent reading the file
+  std::unique_ptr<OutputLock> lock;  ///< held until the command ends; null without an output dir
+};
+
+/// Reads `model` with `read` ("reading MODEL" noted), prints its warnings, and locks `out`
+/// unless it is empty. Throws InputError for a bad file or a directory in use.
+CommandStart start_command(const std::string& model, const ReadOptions& read,
+                           const std::string& out, const Console& console);
 
 /// After a run: the solver's warnings (those of the reader were printed when it read the file)
 /// and, with verbose, the timings.

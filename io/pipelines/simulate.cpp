@@ -523,13 +523,9 @@ std::vector<std::string> write_simulate_files(const SimulateCommand& a, const Mo
 }  // namespace
 
 CommandOutcome simulate_command(const SimulateCommand& a, const Console& c) {
-  const auto t0 = Clock::now();
-  c.note("reading " + a.model);
-  const ModelFile file = read_model_file(a.model, a.read);
-  const double read_s = seconds_since(t0);
-  c.warn(file.warnings);
-  std::optional<OutputLock> lock;  // one run at a time in a.out
-  if (!a.out.empty()) lock.emplace(a.out);
+  const CommandStart start = start_command(a.model, a.read, a.out, c);
+  const ModelFile& file = start.file;
+  const double read_s = start.read_s;
 
   SimulateOptions so = simulate_options(a);
   // Fails early (before building anything) for a missing t_end or a bad --dt-out.

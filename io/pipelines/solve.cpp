@@ -459,16 +459,12 @@ std::vector<std::string> write_solve_files(const SolveCommand& a, const ModelFil
 }  // namespace
 
 CommandOutcome solve_command(const SolveCommand& a, const Console& c) {
-  const auto t0 = Clock::now();
-  c.note("reading " + a.model);
-  const ModelFile file = read_model_file(a.model, a.read);
-  const double read_s = seconds_since(t0);
-  c.warn(file.warnings);
+  const CommandStart start = start_command(a.model, a.read, a.out, c);
+  const ModelFile& file = start.file;
+  const double read_s = start.read_s;
   c.note("read " + std::to_string(file.model.nodes().size()) + " nodes, " +
          std::to_string(file.model.beams().size()) + " beam elements in " + std::to_string(read_s) +
          " s");
-  std::optional<OutputLock> lock;  // one run at a time in a.out
-  if (!a.out.empty()) lock.emplace(a.out);
 
   RunOptions ro;
   ro.modes = a.modes;
