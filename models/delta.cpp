@@ -187,15 +187,10 @@ IkResult Delta::inverse_kinematics(const Pose& pose) const {
     r.reason = "platform rotated: a Delta platform only translates";
     return r;
   }
-  r.reachable = true;
-  for (int i = 0; i < 3; ++i) {
+  collect_legs(r, 3, [&](int i) {
     const LegState s = solve_leg(i, pose);
-    r.q(i) = s.q;
-    if (!s.ok && r.reachable) {
-      r.reachable = false;
-      r.reason = s.reason;
-    }
-  }
+    return LegOutcome{s.q, s.ok, s.reason};
+  });
   return r;
 }
 

@@ -217,4 +217,11 @@ std::unique_ptr<Family> make_family(const std::string& n) {
   throw InputError("unknown family " + quoted(n) + " (known: " + known + ")");
 }
 
+std::string Family::z_rotation_problem(const Mat3& R, const std::string& tilted) {
+  if ((R.transpose() * R - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0.0)
+    return "rotation is not a rotation matrix";
+  if (std::hypot(R(0, 2), R(1, 2)) > 1e-9) return tilted;
+  return "";
+}
+
 }  // namespace pkmfe

@@ -153,6 +153,30 @@ class Family {
   /// Throws InputError "<family>: pose unreachable: <reason>" unless reachable.
   IkResult require_reachable(const Pose& pose) const;
 
+  /// One leg's inverse kinematics, as collect_legs() gathers it.
+  struct LegOutcome {
+    double q = 0.0;  ///< the leg's actuated coordinate (m or rad)
+    bool ok = false;
+    std::string reason;  ///< why not, when !ok
+  };
+  /// r.q(i) = solve(i).q for each of `legs` legs (r.q already sized); r is reachable unless a
+  /// leg is not, with the first failing leg's reason.
+  template <class Solve>
+  static void collect_legs(IkResult& r, int legs, Solve&& solve) {
+    r.reachable = true;
+    for (int i = 0; i < legs; ++i) {
+      const LegOutcome s = solve(i);
+      r.q(i) = s.q;
+      if (!s.ok && r.reachable) {
+        r.reachable = false;
+        r.reason = s.reason;
+      }
+    }
+  }
+  /// "" when R is a rotation about z only (to 1e-9); otherwise why not: "rotation is not a
+  /// rotation matrix", or `tilted` when R also turns the z axis.
+  static std::string z_rotation_problem(const Mat3& R, const std::string& tilted);
+
  private:
   std::vector<FamilyParameter> params_;
 };

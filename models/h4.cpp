@@ -167,23 +167,16 @@ IkResult H4::inverse_kinematics(const Pose& pose) const {
     return r;
   }
   const Mat3& R = pose.rotation;
-  if ((R.transpose() * R - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0.0) {
-    r.reason = "rotation is not a rotation matrix";
+  if (const std::string why =
+          z_rotation_problem(R, "platform tilted: an H4 pose rotates about z only");
+      !why.empty()) {
+    r.reason = why;
     return r;
   }
-  if (std::hypot(R(0, 2), R(1, 2)) > 1e-9) {
-    r.reason = "platform tilted: an H4 pose rotates about z only";
-    return r;
-  }
-  r.reachable = true;
-  for (int i = 0; i < 4; ++i) {
+  collect_legs(r, 4, [&](int i) {
     const ChainState s = solve_chain(i, pose);
-    r.q(i) = s.q;
-    if (!s.ok && r.reachable) {
-      r.reachable = false;
-      r.reason = s.reason;
-    }
-  }
+    return LegOutcome{s.q, s.ok, s.reason};
+  });
   return r;
 }
 

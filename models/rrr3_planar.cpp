@@ -173,15 +173,10 @@ IkResult Rrr3Planar::inverse_kinematics(const Pose& pose) const {
     r.reason = "pose out of the plane: a planar 3-RRR moves in z = 0 and rotates about z only";
     return r;
   }
-  r.reachable = true;
-  for (int i = 0; i < 3; ++i) {
+  collect_legs(r, 3, [&](int i) {
     const LegState s = solve_leg(i, pose);
-    r.q(i) = s.theta;
-    if (!s.ok && r.reachable) {
-      r.reachable = false;
-      r.reason = s.reason;
-    }
-  }
+    return LegOutcome{s.theta, s.ok, s.reason};
+  });
   return r;
 }
 
