@@ -46,6 +46,7 @@ flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,$sani
        -isystem /usr/include/suitesparse)
 # The reader builds family models and validates sweep grids: it needs the whole library.
 sources=(io/input/*.cpp models/*.cpp elements/*.cpp solver/*.cpp solver/detail/*.cpp studies/*.cpp
+         kinematics/*.cpp
          tests/fuzz/model_reader_fuzz.cpp)
 objects=()
 pids=()
@@ -53,7 +54,7 @@ for src in "${sources[@]}"; do
   obj="$out/obj/$(echo "$src" | tr / _).o"
   objects+=("$obj")
   if [ ! -f "$obj" ] || [ "$src" -nt "$obj" ] ||
-     [ -n "$(find io models elements solver studies -name '*.hpp' -newer "$obj" -print -quit)" ]; then
+     [ -n "$(find io models elements solver studies kinematics -name '*.hpp' -newer "$obj" -print -quit)" ]; then
     "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
     pids+=($!)
     # at most two compilers at a time
@@ -61,7 +62,7 @@ for src in "${sources[@]}"; do
   fi
 done
 for p in "${pids[@]}"; do wait "$p"; done
-"$cxx" -fsanitize=fuzzer,$sanitize -fno-sanitize-recover=all "${objects[@]}" -lyaml-cpp -lcholmod \
+"$cxx" -fsanitize=fuzzer,$sanitize -fno-sanitize-recover=all "${objects[@]}" -lyaml-cpp -lmuparser -lcholmod \
   -lsundials_ida -lsundials_cvode -lsundials_nvecserial -lcrypto -lpthread \
   -o "$out/model_reader_fuzz"
 
