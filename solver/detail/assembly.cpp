@@ -1,3 +1,4 @@
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <map>
 #include <pkmfe/elements/beam.hpp>
@@ -233,6 +234,11 @@ void deformation_gram(const Model& m, const SystemOptions& o, const Block& b, do
       Mat12 Me;
       int n = 0;
       element_matrices(m, o, b, Ge, Me, n);
+      // |K| = V |L| V' (positive semi-definite, the same null space): a negative stiffness
+      // (possible from code) must not cancel the other blocks' Gram and fake a free motion.
+      Eigen::SelfAdjointEigenSolver<Mat12> es(Ge);
+      Ge = es.eigenvectors() * es.eigenvalues().cwiseAbs().asDiagonal() *
+           es.eigenvectors().transpose();
       const double s = Ge.cwiseAbs().maxCoeff();
       if (s > 0.0) Ge /= s;
       break;

@@ -385,5 +385,30 @@ TEST(Static, SuccessfulSolveIsOk) {
   EXPECT_NO_THROW(r.displacement(sys, DofOwner::node(tip)));
 }
 
+// A real failed factorisation: a spring to ground of -10 times the tip's bending stiffness
+// 3 E I / L^3 along z makes K indefinite (the library accepts any symmetric spring; the model
+// reader refuses negative ones). The solve must refuse with not_positive_definite (not call it
+// a mechanism, as it did), name the column where the factorisation failed, and its accessors must
+// throw, never crash.
+TEST(Static, AnIndefiniteStiffnessIsRefusedNamingTheUnknown) {
+  const double L = 1.0;
+  Model m = cantilever(L, 4);
+  const int tip = *m.find_node("tip");
+  Spring sp;
+  sp.name = "negative";
+  sp.node_a = tip;
+  sp.k(2, 2) = -10.0 * 3.0 * steel().E * test_section().Iy / (L * L * L);
+  m.add_spring(sp);
+  m.add_load_case(point_load("z", tip, Vec3(0, 0, -1.0)));
+  System sys(m);
+  const StaticResult r = solve_static(sys, m.load_cases()[0]);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status, Status::not_positive_definite) << r.message;
+  EXPECT_NE(r.message.find("not positive definite"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("failed at reduced column"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("node beam."), std::string::npos) << r.message;  // a node named
+  EXPECT_THROW(r.displacement(sys, DofOwner::node(tip)), ResultError);
+}
+
 }  // namespace
 }  // namespace pkmfe
