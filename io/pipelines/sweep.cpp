@@ -87,10 +87,12 @@ SweepPartialHeader partial_header(const SweepCommand& a, const ModelFile& file, 
         (header.parameters.empty() ? "" : " ") + p.name + "=" + format_exact(p.value);
   // The file's variables count too (the family's parameters are above, --set included).
   const auto& family_parameters = file.family->family->parameters();
-  for (const auto& [name, value] : file.parameters)
+  for (const auto& entry : file.parameters) {
+    const std::string& name = entry.first;  // (a structured binding cannot be captured in C++17)
     if (std::none_of(family_parameters.begin(), family_parameters.end(),
                      [&](const FamilyParameter& q) { return q.name == name; }))
-      header.parameters += " " + name + "=" + format_exact(value);
+      header.parameters += " " + name + "=" + format_exact(entry.second);
+  }
   header.grid = sweep_grid_signature(file.family->sweep);
   header.modes = modes;
   header.formulation = to_string(file.analysis.system.formulation);
