@@ -307,21 +307,7 @@ void add_leg_joints(Model& m, int i, const LegState& s, const LegNodes& k, Actua
   const Vec3 swing = s.u.cross(s.e).normalized();  // normal to the rod, fixed in the rod
   const int top[2][2] = {{k.rod1a, k.bar1}, {k.rod2a, k.bar2}};
   const int bottom[2][2] = {{k.plat1, k.rod1b}, {k.plat2, k.rod2b}};
-  for (int r = 0; r < 2; ++r) {
-    Joint U;
-    U.name = n + "U" + std::to_string(r + 1);
-    U.type = JointType::universal;
-    U.node_a = top[r][0];
-    U.node_b = top[r][1];
-    U.axes = {s.e, swing};
-    m.add_joint(U);
-    Joint S;
-    S.name = n + "S" + std::to_string(r + 1);
-    S.type = JointType::spherical;
-    S.node_a = bottom[r][0];
-    S.node_b = bottom[r][1];
-    m.add_joint(S);
-  }
+  add_rod_pair_joints(m, n, top, bottom, s.e, swing);
 }
 
 }  // namespace

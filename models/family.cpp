@@ -224,4 +224,23 @@ std::string Family::z_rotation_problem(const Mat3& R, const std::string& tilted)
   return "";
 }
 
+void add_rod_pair_joints(Model& m, const std::string& prefix, const int top[2][2],
+                         const int bottom[2][2], const Vec3& bar_axis, const Vec3& swing) {
+  for (int r = 0; r < 2; ++r) {
+    Joint U;
+    U.name = prefix + "U" + std::to_string(r + 1);
+    U.type = JointType::universal;
+    U.node_a = top[r][0];
+    U.node_b = top[r][1];
+    U.axes = {bar_axis, swing};
+    m.add_joint(U);
+    Joint S;
+    S.name = prefix + "S" + std::to_string(r + 1);
+    S.type = JointType::spherical;
+    S.node_a = bottom[r][0];
+    S.node_b = bottom[r][1];
+    m.add_joint(S);
+  }
+}
+
 }  // namespace pkmfe

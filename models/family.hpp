@@ -187,6 +187,13 @@ std::unique_ptr<Family> make_family(const std::string& name);
 /// Names known to make_family().
 std::vector<std::string> family_names();
 
+/// The joints of a parallelogram's two rods (Delta, H4): rod r's top end (top[r][0]) joins
+/// top[r][1] by a universal joint with axes {bar_axis, swing} (which blocks the rod's idle spin
+/// about its own axis) and its bottom end bottom[r][1] joins bottom[r][0] by a spherical joint;
+/// named "<prefix>U1", "<prefix>U2", "<prefix>S1", "<prefix>S2".
+void add_rod_pair_joints(Model& m, const std::string& prefix, const int top[2][2],
+                         const int bottom[2][2], const Vec3& bar_axis, const Vec3& swing);
+
 /// A family's moving platform at `pose`: a rigid body `name` of `mass` (kg), its centre of mass
 /// at pose.position, its inertia diag(`inertia_diag`) (kg m^2, platform axes) turned to global
 /// axes by pose.rotation (and symmetrised); no attached nodes yet.
