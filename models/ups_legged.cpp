@@ -1,0 +1,347 @@
+#include <cmath>
+#include <limits>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/ups_legged.hpp>
+
+namespace pkmfe {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Params = std::vector<FamilyParameter>;
+
+std::string leg(int i) { return "leg" + std::to_string(i + 1); }
+
+double angle_between(const Vec3& a, const Vec3& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+/// Radii (Ch.3 sec 6.1), home height and lower tube length (m).
+Params geometry_parameters() {
+  return {FamilyParameter::make("g", 1.0, "m", 0.0, 100.0,
+                                "radius of the fixed platform: base points a_i = g (cos gamma_i, "
+                                "sin gamma_i, 0) (Ch.3 sec 6.1: g = 1 m)"),
+          FamilyParameter::make("h", 0.5, "m", 0.0, 100.0,
+                                "radius of the moving platform: b_i = h (cos gamma_i, sin gamma_i, "
+                                "0) in platform axes (Ch.3 sec 6.1: h = 0.5 m)"),
+          FamilyParameter::make("home_height", 0.75, "m", 0.0, 100.0,
+                                "height of the platform centre P at the home pose: the plane z = "
+                                "0.75 m of Ch.3 Figs 7-10, centre of the 1 m cube of sec 6.1"),
+          FamilyParameter::make("lower_tube_length", 0.25, "m", 0.0, 100.0,
+                                "lower tube (linear actuator body), U centre to the P joint "
+                                "(ours: the chapter gives none)")};
+}
+
+/// Workspace limits (the chapter gives none: ours).
+Params limit_parameters() {
+  return {
+      FamilyParameter::make("leg_length_min", 0.30, "m", 0.0, 100.0,
+                            "shortest leg |d_i| (U to S centre; ours)"),
+      FamilyParameter::make("leg_length_max", 1.60, "m", 0.0, 100.0, "longest leg |d_i| (ours)"),
+      FamilyParameter::make("u_joint_max_angle", 60.0 * kDeg, "rad", 0.0, 80.0 * kDeg,
+                            "largest angle of a leg from the base normal z (ours; keeps cos "
+                            "psi_i away from 0, the rotary actuator's singularity)"),
+      FamilyParameter::make("s_joint_max_angle", 60.0 * kDeg, "rad", 0.0, 80.0 * kDeg,
+                            "largest angle of a leg from the platform normal (ours)")};
+}
+
+/// Tube sections (m) and material (ours).
+Params section_parameters() {
+  return {
+      FamilyParameter::make("lower_tube_diameter", 0.060, "m", 0.0, 10.0,
+                            "outer diameter of the lower tube (steel tube 60 x 4 mm)"),
+      FamilyParameter::make("lower_tube_wall", 0.004, "m", 0.0, 10.0,
+                            "wall thickness of the lower tube"),
+      FamilyParameter::make("upper_tube_diameter", 0.040, "m", 0.0, 10.0,
+                            "outer diameter of the upper (sliding) tube (steel tube 40 x 5 mm)"),
+      FamilyParameter::make("upper_tube_wall", 0.005, "m", 0.0, 10.0,
+                            "wall thickness of the upper tube"),
+      FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, kInf,
+                            "tubes' Young's modulus (steel)"),
+      FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"),
+      FamilyParameter::make("density", 7850.0, "kg/m^3", 0.0, kInf, "tubes' density")};
+}
+
+/// Lumped masses and the platform inertia (ours).
+Params mass_parameters() {
+  return {
+      FamilyParameter::make("lower_extra_mass", 2.0, "kg", 0.0, kInf,
+                            "linear actuator's motor, lumped at the lower tube's U end", false),
+      FamilyParameter::make("upper_extra_mass", 0.5, "kg", 0.0, kInf,
+                            "rod end and S joint, lumped at the upper tube's S end", false),
+      FamilyParameter::make("platform_mass", 10.0, "kg", 0.0, kInf, "moving platform mass", false),
+      FamilyParameter::make("platform_inertia_xx", 0.625, "kg m^2", 0.0, kInf,
+                            "platform inertia about P, platform x (a 10 kg disc of radius "
+                            "0.5 m: m h^2 / 4)",
+                            false),
+      FamilyParameter::make("platform_inertia_yy", 0.625, "kg m^2", 0.0, kInf,
+                            "platform inertia, platform y", false),
+      FamilyParameter::make("platform_inertia_zz", 1.25, "kg m^2", 0.0, kInf,
+                            "platform inertia, platform z (m h^2 / 2)", false)};
+}
+
+/// Actuators and mesh (ours).
+Params actuator_parameters() {
+  return {FamilyParameter::make("linear_actuator_stiffness", 5.0e7, "N/m", 0.0, kInf,
+                                "axial stiffness of each linear actuator (ball screw, 50 N/um)"),
+          FamilyParameter::make("rotary_actuator_stiffness", 2.0e6, "N m/rad", 0.0, kInf,
+                                "stiffness of each rotary actuator about its shaft s_i (geared "
+                                "motor)"),
+          FamilyParameter::make("actuator_mode", 2, "-", 0, 2,
+                                "both actuators of every leg: 0 passive (mechanism), 1 locked, 2 "
+                                "elastic",
+                                false, true),
+          FamilyParameter::make("lower_elements", 2, "-", 1, 1000, "beam elements per lower tube",
+                                false, true),
+          FamilyParameter::make("upper_elements", 1, "-", 1, 1000, "beam elements per upper tube",
+                                false, true)};
+}
+
+Vec3 planar_unit(double angle) { return Vec3(std::cos(angle), std::sin(angle), 0.0); }
+
+}  // namespace
+
+UpsLegged::UpsLegged(int legs) : legs_(legs) {
+  for (const Params& group : {geometry_parameters(), limit_parameters(), section_parameters(),
+                              mass_parameters(), actuator_parameters()})
+    for (const FamilyParameter& q : group) add_parameter(q);
+  validate_parameters();
+}
+
+std::string UpsLegged::description() const {
+  return std::string(legs_ == 4 ? "redundantly actuated 4-legged" : "non-redundant 3-legged") +
+         " 6-dof UPS manipulator (U and P actuated), geometry of Ch.3 of Kucuk (ed.), Serial and "
+         "Parallel Robot Manipulators, InTech 2012 (Abedinnasab, Yoon & Zohoor)";
+}
+
+void UpsLegged::validate_parameters() const {
+  const std::string f = "family '" + name() + "': parameter ";
+  if (!(p("leg_length_max") > p("leg_length_min")))
+    throw InputError(f + "'leg_length_max' must exceed leg_length_min");
+  if (!(p("leg_length_min") >= p("lower_tube_length") + 0.005))
+    throw InputError(f +
+                     "'leg_length_min' must exceed lower_tube_length by >= 5 mm (the upper "
+                     "tube)");
+  if (!(p("lower_tube_wall") <= p("lower_tube_diameter") / 2))
+    throw InputError(f + "'lower_tube_wall' exceeds half the lower tube diameter");
+  if (!(p("upper_tube_wall") <= p("upper_tube_diameter") / 2))
+    throw InputError(f + "'upper_tube_wall' exceeds half the upper tube diameter");
+}
+
+std::vector<double> UpsLegged::leg_angles() const {
+  if (legs_ == 4) return {-45.0 * kDeg, 45.0 * kDeg, 135.0 * kDeg, -135.0 * kDeg};
+  return {0.0, 120.0 * kDeg, -120.0 * kDeg};
+}
+
+std::vector<Vec3> UpsLegged::base_points() const {
+  std::vector<Vec3> out;
+  for (double a : leg_angles()) out.push_back(p("g") * planar_unit(a));
+  return out;
+}
+
+std::vector<Vec3> UpsLegged::platform_points() const {
+  std::vector<Vec3> out;
+  for (double a : leg_angles()) out.push_back(p("h") * planar_unit(a));
+  return out;
+}
+
+std::vector<Vec3> UpsLegged::shaft_axes() const {
+  std::vector<Vec3> out;
+  for (double a : leg_angles()) out.push_back(planar_unit(a));
+  return out;
+}
+
+Pose UpsLegged::home_pose() const { return Pose::from_rpy(Vec3(0, 0, p("home_height")), 0, 0, 0); }
+
+std::vector<std::string> UpsLegged::task_coordinates() const {
+  return {"vx", "vy", "vz", "wx", "wy", "wz"};
+}
+
+std::vector<std::string> UpsLegged::actuated_joint_names() const {
+  std::vector<std::string> out;
+  for (int i = 0; i < legs_; ++i) out.push_back(leg(i) + ".U");
+  for (int i = 0; i < legs_; ++i) out.push_back(leg(i) + ".P");
+  return out;
+}
+
+IkResult UpsLegged::inverse_kinematics(const Pose& pose) const {
+  IkResult r;
+  r.q.resize(2 * legs_);
+  if (!pose.position.allFinite() || !pose.rotation.allFinite()) {
+    r.q.setConstant(std::numeric_limits<double>::quiet_NaN());
+    r.reason = "pose is not finite";
+    return r;
+  }
+  const std::string rot = z_rotation_problem(pose.rotation, "");
+  const auto a = base_points();
+  const auto b = platform_points();
+  const auto gam = leg_angles();
+  const Vec3 n_plat = pose.rotation.col(2);
+  collect_legs(r, legs_, [&](int i) {
+    LegOutcome s;
+    const Vec3 d = pose.position + pose.rotation * b[i] - a[i];
+    const double len = d.norm();
+    // d in the chapter's frame C_i (eq 10): x_i along the shaft s_i, z_i = z.
+    const Vec3 dl = Eigen::AngleAxisd(-gam[i], Vec3::UnitZ()) * d;
+    s.q = std::atan2(-dl.y(), dl.z());  // theta_i (eq 12)
+    r.q(legs_ + i) = len;               // d_i (eq 6)
+    const std::string n = leg(i);
+    s.ok = false;
+    if (!rot.empty())
+      s.reason = rot;
+    else if (len < p("leg_length_min"))
+      s.reason = n + " length " + std::to_string(len) + " m below leg_length_min";
+    else if (len > p("leg_length_max"))
+      s.reason = n + " length " + std::to_string(len) + " m above leg_length_max";
+    else if (angle_between(d, Vec3::UnitZ()) > p("u_joint_max_angle"))
+      s.reason = n + " U joint beyond u_joint_max_angle from the base normal";
+    else if (angle_between(d, n_plat) > p("s_joint_max_angle"))
+      s.reason = n + " S joint beyond s_joint_max_angle from the platform normal";
+    else
+      s.ok = true;
+    return s;
+  });
+  return r;
+}
+
+MatX UpsLegged::inverse_jacobian(const Pose& pose) const {
+  const auto a = base_points();
+  const auto b = platform_points();
+  const auto s = shaft_axes();
+  MatX J(2 * legs_, 6);
+  for (int i = 0; i < legs_; ++i) {
+    const Vec3 arm = pose.rotation * b[i];
+    const Vec3 d = pose.position + arm - a[i];
+    const Vec3 w = s[i].cross(d);  // |w| = d_i cos psi_i
+    const double w2 = w.squaredNorm();
+    J.block<1, 3>(i, 0) = w.transpose() / w2;  // eq 21 with J_q of eq 23
+    J.block<1, 3>(i, 3) = arm.cross(w).transpose() / w2;
+    const Vec3 u = d.normalized();  // eq 20
+    J.block<1, 3>(legs_ + i, 0) = u.transpose();
+    J.block<1, 3>(legs_ + i, 3) = arm.cross(u).transpose();
+  }
+  return J;
+}
+
+namespace {
+
+/// Node indices of one leg, base to platform.
+struct LegNodes {
+  int base, bottom, slide_lo, slide_hi, top, plat;
+};
+
+Actuation actuation_from_mode(int mode) {
+  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+}
+
+/// The six nodes of leg i from base point a to platform point t along u; l1 = lower tube (m).
+LegNodes add_leg_nodes(Model& m, int i, const Vec3& a, const Vec3& t, const Vec3& u, double l1) {
+  const std::string n = leg(i);
+  LegNodes k;
+  k.base = m.add_node("base.A" + std::to_string(i + 1), a);
+  k.bottom = m.add_node(n + ".bottom", a);
+  k.slide_lo = m.add_node(n + ".slide_lower", a + l1 * u);
+  k.slide_hi = m.add_node(n + ".slide_upper", a + l1 * u);
+  k.top = m.add_node(n + ".top", t);
+  k.plat = m.add_node("platform.B" + std::to_string(i + 1), t);
+  return k;
+}
+
+/// The actuators' modes and stiffnesses (N m/rad, N/m).
+struct ActuatorSpec {
+  Actuation act;
+  double k_rot, k_lin;
+};
+
+/// Leg i's U joint (base to lower tube: theta about the shaft s actuated, psi about n = u x s
+/// passive), P joint (lower to upper tube, along u, actuated) and S joint (upper tube to the
+/// platform).
+void add_leg_joints(Model& m, int i, const LegNodes& k, const Vec3& s, const Vec3& u,
+                    const ActuatorSpec& spec) {
+  const std::string n = leg(i);
+  Joint U;
+  U.name = n + ".U";
+  U.type = JointType::universal;
+  U.node_a = k.bottom;
+  U.node_b = k.base;
+  U.axes = {s, u.cross(s).normalized()};
+  U.actuation = {spec.act, Actuation::passive};
+  U.actuator_stiffness = {spec.k_rot, 0.0};
+  m.add_joint(U);
+  Joint P;
+  P.name = n + ".P";
+  P.type = JointType::prismatic;
+  P.node_a = k.slide_hi;
+  P.node_b = k.slide_lo;
+  P.axes = {u};
+  P.actuation = {spec.act};
+  P.actuator_stiffness = {spec.k_lin};
+  m.add_joint(P);
+  Joint S;
+  S.name = n + ".S";
+  S.type = JointType::spherical;
+  S.node_a = k.plat;
+  S.node_b = k.top;
+  m.add_joint(S);
+}
+
+/// The fixed ground body and the platform body at the pose.
+void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia,
+                             const std::vector<LegNodes>& ln) {
+  RigidBody ground;
+  ground.name = "ground";
+  ground.fixed = true;
+  for (const auto& k : ln) ground.nodes.push_back(k.base);
+  m.add_rigid_body(ground);
+  RigidBody plat = posed_platform("platform", pose, mass, inertia);
+  for (const auto& k : ln) plat.nodes.push_back(k.plat);
+  m.add_rigid_body(plat);
+}
+
+}  // namespace
+
+Model UpsLegged::build(const Pose& pose) const {
+  const IkResult ik = require_reachable(pose);
+  const auto a = base_points();
+  const auto b = platform_points();
+  const auto s = shaft_axes();
+  const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
+  const Section lower = Section::tube(p("lower_tube_diameter"), p("lower_tube_wall"));
+  const Section upper = Section::tube(p("upper_tube_diameter"), p("upper_tube_wall"));
+  const ActuatorSpec spec{actuation_from_mode(static_cast<int>(p("actuator_mode"))),
+                          p("rotary_actuator_stiffness"), p("linear_actuator_stiffness")};
+  Model m;
+  m.name = name();
+  std::vector<LegNodes> ln;
+  std::vector<Vec3> u(legs_);
+  for (int i = 0; i < legs_; ++i) {
+    const Vec3 t = pose.position + pose.rotation * b[i];
+    u[i] = (t - a[i]) / ik.q(legs_ + i);
+    ln.push_back(add_leg_nodes(m, i, a[i], t, u[i], p("lower_tube_length")));
+  }
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
+  add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
+  for (int i = 0; i < legs_; ++i) {
+    BeamOrientation o;
+    o.up = u[i].cross(s[i]).normalized();  // normal to the leg (the U's psi axis)
+    m.add_beam(leg(i) + ".lower", ln[i].bottom, ln[i].slide_lo, lower, steel,
+               static_cast<int>(p("lower_elements")), o);
+    m.add_beam(leg(i) + ".upper", ln[i].slide_hi, ln[i].top, upper, steel,
+               static_cast<int>(p("upper_elements")), o);
+  }
+  for (int i = 0; i < legs_; ++i) add_leg_joints(m, i, ln[i], s[i], u[i], spec);
+  for (int i = 0; i < legs_; ++i) {
+    if (p("lower_extra_mass") > 0.0) m.add_point_mass(ln[i].bottom, p("lower_extra_mass"));
+    if (p("upper_extra_mass") > 0.0) m.add_point_mass(ln[i].top, p("upper_extra_mass"));
+  }
+  LoadCase lc;
+  lc.name = "fx_1000N";
+  lc.loads.push_back({DofOwner::body(1), Vec3(1000.0, 0, 0), Vec3::Zero()});
+  m.add_load_case(lc);
+  return m;
+}
+
+}  // namespace pkmfe
