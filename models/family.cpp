@@ -6,9 +6,11 @@
 #include <pkmfe/models/delta.hpp>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/h4.hpp>
+#include <pkmfe/models/planar_2dof_redundant.hpp>
 #include <pkmfe/models/rrr3_planar.hpp>
 #include <pkmfe/models/schonflies_4leg.hpp>
 #include <pkmfe/models/stewart_6ups.hpp>
+#include <pkmfe/models/ups_legged.hpp>
 
 namespace pkmfe {
 
@@ -203,7 +205,8 @@ std::vector<int> Family::actuated_joints(const Model& model) const {
 // ---- registry -------------------------------------------------------------------------------
 
 std::vector<std::string> family_names() {
-  return {"stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar", "h4"};
+  return {"stewart_6ups", "schonflies_4leg",      "delta", "rrr3_planar", "h4", "ups3",
+          "ups4",         "planar_2dof_redundant"};
 }
 
 std::unique_ptr<Family> make_family(const std::string& n) {
@@ -212,6 +215,9 @@ std::unique_ptr<Family> make_family(const std::string& n) {
   if (n == "delta") return std::make_unique<Delta>();
   if (n == "rrr3_planar") return std::make_unique<Rrr3Planar>();
   if (n == "h4") return std::make_unique<H4>();
+  if (n == "ups3") return std::make_unique<Ups3>();
+  if (n == "ups4") return std::make_unique<Ups4>();
+  if (n == "planar_2dof_redundant") return std::make_unique<Planar2DofRedundant>();
   std::string known;
   for (const std::string& k : family_names()) known += (known.empty() ? "" : ", ") + k;
   throw InputError("unknown family " + quoted(n) + " (known: " + known + ")");

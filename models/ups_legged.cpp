@@ -50,19 +50,19 @@ Params limit_parameters() {
 
 /// Tube sections (m) and material (ours).
 Params section_parameters() {
-  return {
-      FamilyParameter::make("lower_tube_diameter", 0.060, "m", 0.0, 10.0,
-                            "outer diameter of the lower tube (steel tube 60 x 4 mm)"),
-      FamilyParameter::make("lower_tube_wall", 0.004, "m", 0.0, 10.0,
-                            "wall thickness of the lower tube"),
-      FamilyParameter::make("upper_tube_diameter", 0.040, "m", 0.0, 10.0,
-                            "outer diameter of the upper (sliding) tube (steel tube 40 x 5 mm)"),
-      FamilyParameter::make("upper_tube_wall", 0.005, "m", 0.0, 10.0,
-                            "wall thickness of the upper tube"),
-      FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, kInf,
-                            "tubes' Young's modulus (steel)"),
-      FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"),
-      FamilyParameter::make("density", 7850.0, "kg/m^3", 0.0, kInf, "tubes' density")};
+  return {FamilyParameter::make("lower_tube_diameter", 0.080, "m", 0.0, 10.0,
+                                "outer diameter of the lower tube (steel tube 80 x 5 mm)"),
+          FamilyParameter::make("lower_tube_wall", 0.005, "m", 0.0, 10.0,
+                                "wall thickness of the lower tube"),
+          FamilyParameter::make("upper_tube_diameter", 0.060, "m", 0.0, 10.0,
+                                "outer diameter of the upper (sliding) tube (steel tube 60 x 6 mm; "
+                                "the rotary actuators load the legs in bending)"),
+          FamilyParameter::make("upper_tube_wall", 0.006, "m", 0.0, 10.0,
+                                "wall thickness of the upper tube"),
+          FamilyParameter::make("youngs_modulus", 210e9, "Pa", 0.0, kInf,
+                                "tubes' Young's modulus (steel)"),
+          FamilyParameter::make("poisson_ratio", 0.3, "-", -1.0, 0.5, "tubes' Poisson's ratio"),
+          FamilyParameter::make("density", 7850.0, "kg/m^3", 0.0, kInf, "tubes' density")};
 }
 
 /// Lumped masses and the platform inertia (ours).

@@ -21,7 +21,7 @@ TEST(Family, RegistryKnowsBothFamilies) {
     EXPECT_EQ(static_cast<int>(f->task_coordinates().size()), f->dof());
     EXPECT_EQ(f->task_basis().rows(), 6);
     EXPECT_EQ(f->task_basis().cols(), f->dof());
-    EXPECT_EQ(static_cast<int>(f->actuated_joint_names().size()), f->dof());
+    EXPECT_GE(static_cast<int>(f->actuated_joint_names().size()), f->dof());  // redundant: more
     const IkResult ik = f->inverse_kinematics(f->home_pose());
     EXPECT_TRUE(ik.reachable) << n << ": " << ik.reason;
   }
@@ -104,8 +104,9 @@ TEST(Family, DisplacedFollowsTheTaskBasis) {
     if (f->task_basis()(5, f->dof() - 1) == 1.0) {
       EXPECT_NEAR(d.rotation_z() - h.rotation_z(), 0.01, 1e-14);
       EXPECT_LT((d.position - h.position).norm(), 1e-15);
-    } else {  // a translational family: the last task coordinate is vz
-      EXPECT_NEAR(d.position.z() - h.position.z(), 0.01, 1e-14);
+    } else {  // a translational family: the last task coordinate is a translation
+      const Vec3 v = f->task_basis().col(f->dof() - 1).head<3>();
+      EXPECT_LT((d.position - h.position - 0.01 * v).norm(), 1e-14) << n;
     }
     // The generic finite-difference Jacobian agrees with the family's analytic one.
     EXPECT_LT(rel_diff(f->inverse_jacobian(h), f->inverse_jacobian_fd(h)), 1e-7) << n;
