@@ -271,6 +271,18 @@ pkmfe_cli_test(bad.delta_rotated 2
                ARGS "solve|${CMAKE_CURRENT_SOURCE_DIR}/bad/delta_rotated.yaml"
                STDERR "delta_rotated.yaml:|platform rotated: a Delta platform only translates"
                ONE_LINE)
+# Ch.3's 4- and 3-legged UPS manipulators and Ch.12's redundant planar 2-dof PKM: solve at the
+# example's pose, and a sweep over each example's small grid (every pose reachable and solved).
+foreach(ex_n ups4:75 ups3:75 planar_2dof_redundant:81)
+  string(REPLACE ":" ";" ex_n ${ex_n})
+  list(GET ex_n 0 ex)
+  list(GET ex_n 1 n)
+  pkmfe_cli_test(solve.${ex} 0 ARGS "solve|${PKMFE_EXAMPLES}/${ex}.yaml"
+                 STDOUT "mobility 0|modal: 6 modes|static 'fx_1000N': platform u")
+  pkmfe_cli_test(sweep.${ex} 0
+                 ARGS "sweep|${PKMFE_EXAMPLES}/${ex}.yaml|--out|${PKMFE_CLI_OUT}/sweep_${ex}|--images|svg|--threads|2"
+                 STDOUT "${n} poses (${n} reachable, 0 singular, 0 failed)|Omega_1")
+endforeach()
 pkmfe_cli_test(sweep.svg_only 0
                ARGS "-q|sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--out|${PKMFE_CLI_OUT}/sweep_svg|--images|svg|--threads|2")
 
