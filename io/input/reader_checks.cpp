@@ -112,10 +112,10 @@ std::string clean_key(const std::string& k) {
 // ---- messages -----------------------------------------------------------------------------
 std::string Checks::where(const YAML::Node& at, const std::string& key) const {
   int line = 1;
-  if (at.IsDefined()) {
-    const YAML::Mark m = at.Mark();
-    if (m.line >= 0) line = m.line + 1;
-  }
+  const bool marked = at.IsDefined() && at.Mark().line >= 0;
+  if (marked) line = at.Mark().line + 1;
+  // A value given on the command line ("--set L=2*") has no line in the file.
+  if (!marked && key.rfind("--", 0) == 0) return file_ + ": " + key;
   return file_ + ":" + std::to_string(line) + ": " + key;
 }
 

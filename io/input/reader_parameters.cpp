@@ -60,8 +60,8 @@ void Reader::apply_overrides(const YAML::Node& root) {
       if (known.empty()) hint = " (the file has no parameters)";
       fail(root, key, "unknown parameter '" + clean_key(o.name) + "'" + hint);
     }
-    it->value.reset(YAML::Node(o.value));  // operator= would assign into the tree
-    it->key = key;
+    it->value.reset(YAML::Node(o.value));      // operator= would assign into the tree
+    it->key = key + "=" + clean_key(o.value);  // its errors: "FILE: --set L=2*: ..."
     it->written = true;
   }
 }

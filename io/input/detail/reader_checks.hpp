@@ -55,7 +55,8 @@ class Checks {
   void set_context(std::string context) { context_ = std::move(context); }
 
   // ---- messages -----------------------------------------------------------------------------
-  /// "FILE:LINE: key" at node `at` (line 1 when the node has no position).
+  /// "FILE:LINE: key" at node `at` (line 1 when the node has no position; "FILE: key" for a
+  /// command-line key such as "--set L=2*" at a node without a position).
   std::string where(const YAML::Node& at, const std::string& key) const;
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const;

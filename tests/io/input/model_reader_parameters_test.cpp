@@ -171,7 +171,23 @@ TEST(ReaderParametersTest, UseErrors) {
 TEST(ReaderParametersTest, SetErrors) {
   expect_error(kParam, 3, "--set Lx", "unknown parameter 'Lx' (did you mean 'L'?)",
                {{{"Lx", "2"}}});
-  expect_error(kParam, 1, "--set L", "expression '2*': Unexpected end", {{{"L", "2*"}}});
+  // A bad value comes from the command line: no line of the file, the option as given.
+  EXPECT_EQ(error_of(kParam, {{{"L", "2*"}}})
+                .rfind("p.yaml: --set L=2*: expression '2*': Unexpected end", 0),
+            0u)
+      << error_of(kParam, {{{"L", "2*"}}});
+  EXPECT_EQ(error_of(kParam, {{{"h", "L/(L-L)"}}})
+                .rfind("p.yaml: --set h=L/(L-L): expression 'L/(L-L)': the value is not finite", 0),
+            0u);
+  EXPECT_EQ(error_of(kParam, {{{"h", "Lx"}}})
+                .rfind("p.yaml: --set h=Lx: expected a number, got 'Lx': unknown name 'Lx' (did "
+                       "you mean 'L'?)",
+                       0),
+            0u);
+  // A cycle through a --set value names it; an error in the file's own value names its line.
+  EXPECT_NE(error_of(kParam, {{{"L", "h*100"}, {"h", "L/100"}}}).find("cycle"), std::string::npos);
+  expect_error(replace_line(kParam, 4, "  h: L*"), 4, "parameters.h", "expression 'L*'",
+               {{{"L", "2"}}});
   const std::string no_params =
       replace_line(replace_line(replace_line(replace_line(kParam, 2, ""), 3, ""), 4, ""), 5, "");
   EXPECT_NE(error_of(no_params, {{{"L", "1"}}}).find("the file has no parameters"),
