@@ -229,7 +229,8 @@ std::set<int> read_sweep_csv_indices(const std::string& path) {
   return out;
 }
 
-std::string sweep_json(const Family& family, const SweepResult& result) {
+std::string sweep_json(const Family& family, const SweepResult& result,
+                       const std::vector<std::pair<std::string, double>>& parameters) {
   const SweepGrid& g = result.grid;
   ojson params = ojson::object();
   for (const FamilyParameter& p : family.parameters()) params[p.name] = p.value;
@@ -277,11 +278,15 @@ std::string sweep_json(const Family& family, const SweepResult& result) {
           {"kinematics", sweep_kinematics_json(result)},
           {"summary", result.summary()},
           {"points", points}};
+  ojson resolved = ojson::object();  // the model file's parameters, SI units
+  for (const auto& [name, value] : parameters) resolved[name] = value;
+  j["meta"] = ojson{{"parameters", resolved}};
   return j.dump(1) + "\n";
 }
 
-void write_sweep_json(const std::string& path, const Family& family, const SweepResult& result) {
-  write_file_atomic(path, sweep_json(family, result));
+void write_sweep_json(const std::string& path, const Family& family, const SweepResult& result,
+                      const std::vector<std::pair<std::string, double>>& parameters) {
+  write_file_atomic(path, sweep_json(family, result, parameters));
 }
 
 namespace {
@@ -615,14 +620,15 @@ std::vector<std::string> write_sweep_pngs(const std::string& dir, const std::str
                       });
 }
 
-std::vector<std::string> write_sweep(const std::string& dir, const std::string& name,
-                                     const Family& family, const SweepResult& result,
-                                     SweepImages images) {
+std::vector<std::string> write_sweep(
+    const std::string& dir, const std::string& name, const Family& family,
+    const SweepResult& result, SweepImages images,
+    const std::vector<std::pair<std::string, double>>& parameters) {
   prepare_output_dir(dir);
   const std::string stem = file_safe_name(name);  // never a path: every file inside dir
   std::vector<std::string> paths{dir + "/" + stem + ".csv", dir + "/" + stem + ".json"};
   write_sweep_csv(paths[0], result);
-  write_sweep_json(paths[1], family, result);
+  write_sweep_json(paths[1], family, result, parameters);
   std::vector<SweepMapField> fields{sweep_f1_field(result)};
   if (result.kinematic_reference.ok()) fields.push_back(sweep_dexterity_field(result));
   for (const SweepMapField& F : {sweep_f1_field(result), sweep_dexterity_field(result)}) {

@@ -11,6 +11,7 @@
 #include <pkmfe/studies/sweep.hpp>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pkmfe {
@@ -36,10 +37,14 @@ std::set<int> read_sweep_csv_indices(const std::string& path);
 /// skipped, reachable, reason, ok, message, singular, frequencies_hz, kmin, kinematics}]},
 /// "kinematics": the sweep's kinematic summary (homogenising_length, gdi,
 /// dexterity_uniformity, per index {mean, worst}, singular counts; studies/
-/// sweep_kinematics.hpp). Non-finite numbers are written as null.
-std::string sweep_json(const Family& family, const SweepResult& result);
+/// sweep_kinematics.hpp), "meta": {"parameters": {name: value}} (`parameters`: the model
+/// file's resolved parameters, SI units, as in results.json's meta.parameters). Non-finite
+/// numbers are written as null.
+std::string sweep_json(const Family& family, const SweepResult& result,
+                       const std::vector<std::pair<std::string, double>>& parameters = {});
 /// Writes sweep_json() to path atomically. Throws InputError on failure.
-void write_sweep_json(const std::string& path, const Family& family, const SweepResult& result);
+void write_sweep_json(const std::string& path, const Family& family, const SweepResult& result,
+                      const std::vector<std::pair<std::string, double>>& parameters = {});
 
 /// The colour map of the heat maps (SVG and PNG): t in [0, 1] (clamped, NaN as 0) on a blue -
 /// cyan - green - yellow - red ramp (low f1 blue), linear between 5 stops.
@@ -137,8 +142,10 @@ std::optional<SweepImages> parse_sweep_images(const std::string& name);
 /// kinematic indices (result.kinematic_reference ok); the heat maps of an earlier run
 /// (STEM_z*, STEM_dexterity_z* .svg, .png) are removed first. Returns all paths written (csv,
 /// json, then the SVGs, then the PNGs, f1's before 1/kappa's).
-std::vector<std::string> write_sweep(const std::string& dir, const std::string& name,
-                                     const Family& family, const SweepResult& result,
-                                     SweepImages images = SweepImages::both);
+/// `parameters` go to the JSON's meta.parameters.
+std::vector<std::string> write_sweep(
+    const std::string& dir, const std::string& name, const Family& family,
+    const SweepResult& result, SweepImages images = SweepImages::both,
+    const std::vector<std::pair<std::string, double>>& parameters = {});
 
 }  // namespace pkmfe

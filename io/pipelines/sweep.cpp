@@ -265,7 +265,7 @@ CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
   }
   merge_sweep_points(result, earlier, so.singular_ratio);
   const std::vector<std::string> written =
-      write_sweep(a.out, stem, *spec.family, result, sweep_images(a.images));
+      write_sweep(a.out, stem, *spec.family, result, sweep_images(a.images), file.parameters);
   std::error_code ec;
   std::filesystem::remove(partial_path, ec);  // every result is in the final files now
   for (const auto& p : written) c.note("wrote " + p);
