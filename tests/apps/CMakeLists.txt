@@ -108,7 +108,28 @@ pkmfe_cli_test(bad.set_unknown 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.
                ONE_LINE)
 pkmfe_cli_test(bad.set_expression 2
                ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=2*"
-               STDERR "--set L: expression '2*': Unexpected end of expression" ONE_LINE)
+               STDERR "param_cantilever.yaml: --set L=2*: expression '2*': Unexpected end of expression" ONE_LINE)
+# An error in a --set value names the option as given (the value is not in the file); an error
+# in a parameter's expression in the file names that parameter's line.
+pkmfe_cli_test(bad.set_unknown_name 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|h=bb"
+               STDERR "param_cantilever.yaml: --set h=bb: expected a number, got 'bb': unknown name 'bb' (did you mean 'b'?)"
+               ONE_LINE)
+pkmfe_cli_test(bad.set_not_finite 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=log(0)"
+               STDERR "param_cantilever.yaml: --set L=log(0): expression 'log(0)': the value is not finite"
+               ONE_LINE)
+pkmfe_cli_test(bad.set_cycle 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|b=h"
+               STDERR "param_cantilever.yaml: --set b=h: expression 'h': the parameters depend on each other in a cycle: b -> h -> b"
+               ONE_LINE)
+pkmfe_cli_test(bad.set_mechanism 2
+               ARGS "sweep|${PKMFE_EXAMPLES}/mechanism_delta.yaml|--set|forearm_length=0.8*"
+               STDERR "mechanism_delta.yaml: --set forearm_length=0.8*: expression '0.8*': Unexpected end of expression"
+               ONE_LINE)
+set(PKMFE_BAD_PARAMETERS
+    "expression|7|parameters.h|expression 'b*2+': Unexpected end of expression"
+    "unknown_name|6|parameters.b|expression 'Lx/100': unknown name 'Lx' (did you mean 'L'?)")
+pkmfe_bad_input_tests(bad.parameters_ solve "parameters_" ${PKMFE_BAD_PARAMETERS})
 pkmfe_cli_test(bad.set_form 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L"
                STDERR "--set: expected NAME=VALUE, got 'L'" ONE_LINE)
 pkmfe_cli_test(bad.set_not_integer 2
@@ -236,6 +257,34 @@ pkmfe_cli_test(bad.mechanism_unknown_joint 2 ARGS "solve|${PKMFE_BAD}/mechanism_
                STDERR "mechanism_unknown_joint.yaml:79: mechanism.actuated[2]: no joint 'p33'" ONE_LINE)
 pkmfe_cli_test(bad.mechanism_task 2 ARGS "info|${PKMFE_BAD}/mechanism_task.yaml"
                STDERR "mechanism_task.yaml:77: mechanism: mechanism.task: 'x' is not a freedom of the platform" ONE_LINE)
+# The Delta family's robot as a mechanism file (parameters, repeat): solve, info, a sweep over
+# the family example's grid (every pose reachable) and a move along a trajectory.
+set(PKMFE_MECH_DELTA ${PKMFE_EXAMPLES}/mechanism_delta.yaml)
+pkmfe_cli_test(solve.mechanism_delta 0
+               ARGS "solve|${PKMFE_MECH_DELTA}|--out|${PKMFE_CLI_OUT}/mechanism_delta"
+               STDOUT "45 nodes, 21 beam elements, 5 rigid bodies, 15 joints|mobility 0|modal: 6 modes (Hz): 68.24 70.21 102.3 104.5 106 106.1")
+pkmfe_cli_test(info.mechanism_delta 0 ARGS "info|${PKMFE_MECH_DELTA}"
+               STDOUT "task [x, y, z], actuated [leg1.R1, leg2.R1, leg3.R1]|rigid mobility: 3 with the actuators free (task 3, idle 0), 0 with the actuators locked")
+pkmfe_cli_test(sweep.mechanism_delta 0
+               ARGS "sweep|${PKMFE_MECH_DELTA}|--out|${PKMFE_CLI_OUT}/mechanism_delta_sweep|--threads|2"
+               STDOUT "75 poses (75 reachable, 0 singular, 0 failed)|Omega_1 (mean f1 over reachable cells, Ch.5 eq 51): 68.402 Hz")
+pkmfe_cli_test(simulate.mechanism_delta_move 0
+               ARGS "simulate|${PKMFE_EXAMPLES}/mechanism_delta_move.yaml|--out|${PKMFE_CLI_OUT}/mechanism_delta_move"
+               STDOUT "line from [0, 0, -0.8] to [0.1, 0, -0.8]|platform: peak deviation 5.776e-05 m at t = 0.024 s (during the move)")
+# Bad mechanism files: names, task, actuators, the written assembly, unreachable poses and
+# trajectory poses (exit 2, the line of the key).
+set(PKMFE_BAD_MECHANISM
+    "unknown_body|77|mechanism.platform|no rigid body 'platfrom' (did you mean 'platform'?)"
+    "unknown_point|78|mechanism.point|no node 'platform_centre'"
+    "unknown_limit|80|mechanism.limits.p4|no joint 'p4' (did you mean 'p1'?)"
+    "task_short|77|mechanism|mechanism.task: the platform has 3 freedoms but the task lists 2: it can also move in ry"
+    "actuator_idle|83|mechanism|mechanism.actuated: joint 'swing' does not control the platform (it moves while the platform stands still)"
+    "actuators_free|77|mechanism|mechanism.actuated: with the 2 actuators locked the platform can still move: the task has 3 coordinates"
+    "not_assembled|77|mechanism|joint 's1': the written configuration is not assembled (residual -1.3e-09 m)"
+    "far|94|pose|unreachable: no convergence beyond"
+    "trajectory_end|95|trajectory.to|the end pose (t = 1.02 s: position [0.9, 0, -0.8] m, rotation_z 0 rad) is unreachable: no convergence"
+    "trajectory_mid|95|trajectory|the pose at t = 0.43 s (position [-0.3518, 0.4392, -0.8] m, rotation_z 0 rad) is unreachable: joint 'leg1.R1' at 1.14898 rad is outside its limits")
+pkmfe_bad_input_tests(bad.mechanism_ simulate "mechanism_" ${PKMFE_BAD_MECHANISM})
 # ---- pkmfe sweep ------------------------------------------------------------------------------
 # A sweep needs a family file with a grid: an explicit model, or a family file without 'sweep:',
 # is an input error naming the file.
@@ -311,6 +360,10 @@ if(Python3_Interpreter_FOUND)
                       ARGS ${PKMFE_EXE} ${CMAKE_CURRENT_SOURCE_DIR}/schonflies_move_${name}.yaml
                            ${PKMFE_CLI_OUT}/trajectory_${name} ${expect})
   endforeach()
+  # Mechanism files sweep and simulate as the family they rewrite; meta.parameters in the sweep
+  # JSON and the simulate results.json.
+  pkmfe_python_test(mechanism_files check_mechanism_files.py TIMEOUT 600
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/mechanism_files)
   # meta.parameters and --set through the binary: the tip deflection follows w ~ L^3, I ~ h^3.
   pkmfe_python_test(parameters check_params.py
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/parameters)
