@@ -28,6 +28,7 @@ find_package(SUNDIALS 6 REQUIRED CONFIG)  # transient analysis (IDA, CVODE)
 find_package(PNG REQUIRED)  # heat maps of sweeps (io/png)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the input file (io/input/sha256)
 find_package(muparser REQUIRED)  # expressions in model files (io/input/expression)
+find_package(Pagmo REQUIRED CONFIG)  # design optimisation (optimize/; needs Boost, TBB headers)
 
 # Warning flags for our own targets only.
 add_library(pkmfe_warnings INTERFACE)
@@ -80,6 +81,14 @@ target_link_libraries(pkmfe_io PUBLIC pkmfe_core
                               $<BUILD_INTERFACE:pkmfe_warnings>)
 set_target_properties(pkmfe_io PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME io
                       OUTPUT_NAME pkmfe_io)
+
+# pkmfe_optimize: design optimisation with pagmo2 behind `pkmfe optimize` (optimize/). Not
+# installed (pagmo stays a dependency of the command only, not of the library packages).
+file(GLOB PKMFE_OPTIMIZE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/optimize/*.cpp)
+add_library(pkmfe_optimize STATIC ${PKMFE_OPTIMIZE_SOURCES})
+target_link_libraries(pkmfe_optimize PUBLIC pkmfe_io
+                      PRIVATE Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json
+                              $<BUILD_INTERFACE:pkmfe_warnings>)
 
 # pkmfe::pkmfe: both.
 add_library(pkmfe INTERFACE)

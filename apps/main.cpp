@@ -1,6 +1,7 @@
 // pkmfe: the command-line front end. Parses the arguments, runs the command's pipeline
 // (io/pipelines/), and maps its outcome or error to the exit code: 0 success, 1 numerical
-// failure, 2 bad input, 130 a sweep stopped with poses left.
+// failure (for optimize: no feasible design), 2 bad input, 130 a sweep or an optimisation
+// stopped early.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cmath>
@@ -18,6 +19,7 @@
 #include <pkmfe/io/pipelines/simulate.hpp>
 #include <pkmfe/io/pipelines/solve.hpp>
 #include <pkmfe/io/pipelines/sweep.hpp>
+#include <pkmfe/optimize/command.hpp>
 #include <pkmfe/version.hpp>
 #include <string>
 
@@ -111,11 +113,13 @@ struct Arguments {
   pkmfe::SimulateCommand simulate;
   std::string info_model;
   pkmfe::SweepCommand sweep;
+  pkmfe::OptimizeCommand optimize;
   std::vector<std::string> set;  ///< --set NAME=VALUE of the chosen subcommand
   CLI::App* solve_cmd = nullptr;
   CLI::App* simulate_cmd = nullptr;
   CLI::App* info_cmd = nullptr;
   CLI::App* sweep_cmd = nullptr;
+  CLI::App* optimize_cmd = nullptr;
 };
 
 void describe_app(CLI::App& app) {
@@ -130,6 +134,7 @@ void describe_app(CLI::App& app) {
       "  pkmfe simulate examples/schonflies_move.yaml --out out/move\n"
       "  pkmfe sweep examples/schonflies_sweep.yaml --out out/sweep --threads 2\n"
       "  pkmfe sweep examples/schonflies_sweep.yaml --out out/sweep --resume\n"
+      "  pkmfe optimize examples/optimize_cantilever.yaml --out out/opt\n"
       "\n"
       "Model files: docs/model-format.md. Exit codes: 0 success, 1 numerical failure\n"
       "(mechanism, not converged), 2 bad input (file, option or output directory),\n"
@@ -253,17 +258,37 @@ CLI::App* add_sweep(CLI::App& app, pkmfe::SweepCommand& wa) {
   return sweep;
 }
 
+/// The `optimize` subcommand, parsing into the given arguments.
+CLI::App* add_optimize(CLI::App& app, pkmfe::OptimizeCommand& oa) {
+  CLI::App* opt = app.add_subcommand(
+      "optimize", "design optimisation of a model file's parameters (its 'optimize' block)");
+  opt->add_option("MODEL", oa.model, "model file with an 'optimize' block")->required();
+  opt->add_option("-o,--out", oa.out,
+                  "output directory (optimize.json, best.yaml, history and front as CSV, SVG)")
+      ->type_name("DIR")
+      ->capture_default_str();
+  opt->add_option("--threads", oa.threads, "threads evaluating a population (default: all cores)")
+      ->check(kNonNegative)
+      ->check(CLI::Range(0, kMaxThreads))
+      ->type_name("N");
+  return opt;
+}
+
 /// Runs the chosen subcommand's pipeline; the exit code of its outcome.
 int run_command(Arguments a) {
   const pkmfe::Console console{std::cout, std::cerr, a.quiet, a.verbose};
   pkmfe::ReadOptions read;
   for (const std::string& s : a.set) read.set.push_back(pkmfe::parse_parameter_override(s));
-  a.solve.read = a.simulate.read = a.sweep.read = read;
+  a.solve.read = a.simulate.read = a.sweep.read = a.optimize.read = read;
   pkmfe::CommandOutcome outcome = pkmfe::CommandOutcome::done;
   if (*a.solve_cmd) outcome = pkmfe::solve_command(a.solve, console);
   if (*a.info_cmd) outcome = pkmfe::info_command(a.info_model, read, console);
   if (*a.simulate_cmd) outcome = pkmfe::simulate_command(a.simulate, console);
   if (*a.sweep_cmd) outcome = pkmfe::sweep_command(a.sweep, console);
+  if (*a.optimize_cmd) {
+    StopSignals signals;  // SIGINT/SIGTERM: stop after the generation, write the files, exit 130
+    outcome = pkmfe::optimize_command(a.optimize, console);
+  }
   if (outcome == pkmfe::CommandOutcome::failed) return kExitNumerical;
   return outcome == pkmfe::CommandOutcome::stopped ? kExitStopped : 0;
 }
@@ -300,7 +325,9 @@ int main(int argc, char** argv) {
   args.simulate_cmd = add_simulate(app, args.simulate);
   args.info_cmd = add_info(app, args.info_model);
   args.sweep_cmd = add_sweep(app, args.sweep);
-  for (CLI::App* sub : {args.solve_cmd, args.simulate_cmd, args.info_cmd, args.sweep_cmd})
+  args.optimize_cmd = add_optimize(app, args.optimize);
+  for (CLI::App* sub :
+       {args.solve_cmd, args.simulate_cmd, args.info_cmd, args.sweep_cmd, args.optimize_cmd})
     add_set(sub, args.set);
   try {
     app.parse(argc, argv);
@@ -315,6 +342,7 @@ int main(int argc, char** argv) {
     StopSignals signals;
     compute();
   };
+  args.optimize.cancel = [] { return g_stop_signal.load() != 0; };
   install_cleanup_handlers();
   return run_reporting_errors(args);
 }

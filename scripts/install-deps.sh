@@ -9,5 +9,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ca-certificates \
   libeigen3-dev libsuitesparse-dev libspectra-dev libsundials-dev \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev libssl-dev libmuparser-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev \
+  libpagmo-dev libgtest-dev libgmock-dev libbenchmark-dev \
   clang libclang-rt-14-dev clang-format calculix-ccx python3 >/dev/null

@@ -28,7 +28,7 @@ std::string pose_text(const Pose& q, int dof) {
 void Reader::read_family_file(const YAML::Node& root) {
   check_keys(root, "",
              {"pkmfe", "name", "description", "family", "parameters", "variables", "pose",
-              "analysis", "sweep", "trajectory"});
+              "analysis", "sweep", "trajectory", "optimize"});
   FamilySpec spec;
   const YAML::Node fn = root["family"];
   const std::string fname = text(fn, "family");

@@ -10,7 +10,7 @@ void Reader::read_structure_file(const YAML::Node& root) {
   if (!mechanism) reject_family_keys(root);
   Names keys{"pkmfe",  "name",  "description",  "parameters", "materials", "sections",
              "nodes",  "beams", "rigid_bodies", "joints",     "springs",   "supports",
-             "masses", "loads", "repeat",       "analysis"};
+             "masses", "loads", "repeat",       "analysis",   "optimize"};
   if (mechanism) keys.insert(keys.end(), {"mechanism", "pose", "sweep", "trajectory"});
   check_keys(root, "", keys);
   if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull())

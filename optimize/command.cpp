@@ -1,0 +1,93 @@
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/output/output.hpp>
+#include <pkmfe/optimize/command.hpp>
+#include <pkmfe/optimize/evaluate.hpp>
+#include <pkmfe/optimize/optimizer.hpp>
+#include <pkmfe/optimize/output.hpp>
+#include <pkmfe/optimize/spec.hpp>
+#include <sstream>
+
+namespace pkmfe {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+/// "mass = 0.123 kg" style list of a design's objectives and constraints.
+std::string describe_design(const OptimizeSpec& spec, const DesignEvaluation& e) {
+  std::ostringstream o;
+  o.precision(6);
+  for (std::size_t i = 0; i < spec.variables.size(); ++i)
+    o << (i ? ", " : "  parameters: ") << spec.variables[i].name << " = " << e.x[i];
+  o << "\n";
+  for (std::size_t k = 0; k < spec.objectives.size(); ++k) {
+    const auto it = e.quantities.find(spec.objectives[k].quantity);
+    o << (k ? ", " : "  objectives: ") << spec.objectives[k].quantity << " = "
+      << (it == e.quantities.end() ? std::nan("") : it->second);
+  }
+  o << "\n";
+  for (std::size_t k = 0; k < spec.constraints.size(); ++k) {
+    const Constraint& c = spec.constraints[k];
+    const auto it = e.quantities.find(c.quantity);
+    o << (k ? ", " : "  constraints: ") << c.quantity << " = "
+      << (it == e.quantities.end() ? std::nan("") : it->second) << (c.lower ? " >= " : " <= ")
+      << c.bound;
+  }
+  if (!spec.constraints.empty()) o << "\n";
+  return o.str();
+}
+
+std::string progress_tail(const OptimizeSpec& spec, const OptimizeProgress& p) {
+  std::ostringstream o;
+  o.precision(5);
+  o << "] gen " << p.generation << "/" << p.generations << ", " << p.evaluations << " evaluations, "
+    << std::lround(p.evaluations_per_s * 10) / 10.0 << "/s, best ";
+  for (std::size_t k = 0; k < p.best_objectives.size(); ++k)
+    o << (k ? ", " : "") << spec.objectives[k].quantity << " " << p.best_objectives[k];
+  o << (p.best_feasible ? "" : " (infeasible)");
+  return o.str();
+}
+
+}  // namespace
+
+CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console) {
+  CommandStart start = start_command(c.model, c.read, c.out, console);
+  const std::string yaml = read_text(c.model);
+  const OptimizeSpec spec = read_optimize_spec(yaml, start.file.source, start.file);
+  const DesignEvaluator evaluator(yaml, start.file.source, start.file, spec);
+  prepare_output_dir(c.out);
+  OptimizeOptions opt;
+  opt.threads = c.threads;
+  opt.cancel = c.cancel;
+  ProgressLine line(console.err, "optimize");
+  if (!console.quiet)
+    opt.progress = [&](const OptimizeProgress& p) {
+      line.draw(p.generation, p.generations, p.generation >= p.generations,
+                [&] { return progress_tail(spec, p); });
+    };
+  const OptimizeResult r = run_optimization(evaluator, opt);
+  line.finish();
+  for (const auto& p :
+       write_optimize_files(c.out, yaml, start.file.source, spec, r, evaluator.quantity_names()))
+    console.note("wrote " + p);
+  std::ostringstream s;
+  s << "optimize: " << spec.algorithm.name << ", " << r.history.size() << " evaluations in "
+    << r.generations << " generations (" << r.seconds << " s on " << r.threads << " threads)"
+    << (r.stopped ? ", stopped" : "") << "\n";
+  if (r.best >= 0)
+    s << (r.best_feasible() ? "best feasible design:\n" : "no feasible design; least infeasible:\n")
+      << describe_design(spec, r.history[r.best]);
+  if (spec.objectives.size() > 1) s << "pareto front: " << r.pareto.size() << " designs\n";
+  console.print(s.str());
+  if (r.stopped) return CommandOutcome::stopped;
+  return r.best_feasible() ? CommandOutcome::done : CommandOutcome::failed;
+}
+
+}  // namespace pkmfe

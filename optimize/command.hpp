@@ -1,0 +1,28 @@
+#pragma once
+/// \file command.hpp
+/// The pipeline behind `pkmfe optimize MODEL --out DIR` (docs/optimisation.md): reads the model
+/// file and its `optimize` block, runs the optimisation (optimizer.hpp) with a progress line on
+/// the console's err stream, writes the files (output.hpp) and prints the best design.
+#include <functional>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/io/pipelines/command.hpp>
+#include <string>
+
+namespace pkmfe {
+
+/// The arguments of `pkmfe optimize MODEL`.
+struct OptimizeCommand {
+  std::string model;             ///< model file with an `optimize` block
+  ReadOptions read;              ///< --set overrides of the file's parameters (not the variables)
+  std::string out = "optimize";  ///< output directory (created)
+  int threads = 0;               ///< batch evaluation threads; 0: all cores
+  /// Polled after each generation (thread-safe): true stops the run after it.
+  std::function<bool()> cancel;
+};
+
+/// `pkmfe optimize`: CommandOutcome::done when a feasible design was found, failed (exit 1)
+/// when none was, stopped when `cancel` stopped the run (the files hold what was found).
+/// Throws InputError for a bad file, optimize block or output directory.
+CommandOutcome optimize_command(const OptimizeCommand& command, const Console& console);
+
+}  // namespace pkmfe

@@ -1,0 +1,289 @@
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <pkmfe/elements/error.hpp>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/models/kinematic_indices.hpp>
+#include <pkmfe/optimize/spec.hpp>
+#include <pkmfe/studies/sweep_kinematics.hpp>
+#include <set>
+
+namespace pkmfe {
+
+namespace {
+
+constexpr int kMaxPopulation = 10000;
+constexpr int kMaxGenerations = 100000;
+
+/// "FILE:LINE: KEY" of a node.
+std::string where(const std::string& source, const YAML::Node& n, const std::string& key) {
+  return source + ":" + std::to_string(n.Mark().line + 1) + ": " + key;
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Node& n, const std::string& key,
+                       const std::string& what) {
+  throw InputError(where(source, n, key) + ": " + what);
+}
+
+/// " (did you mean 'X'?)" for the closest of `names`, or "".
+std::string suggestion(const std::string& name, const std::vector<std::string>& names) {
+  std::string best;
+  int best_d = 3;
+  for (const auto& n : names) {
+    const int d = edit_distance(name, n);
+    if (d < best_d) best_d = d, best = n;
+  }
+  return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
+}
+
+void check_keys(const std::string& source, const YAML::Node& map, const std::string& key,
+                const std::vector<std::string>& allowed) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
+      fail(source, it->first, key + "." + k, "unknown key" + suggestion(k, allowed));
+  }
+}
+
+/// A plain decimal number (the whole scalar), else InputError.
+double number(const std::string& source, const YAML::Node& n, const std::string& key) {
+  const std::string s = n.IsScalar() ? n.Scalar() : std::string();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v) ||
+      s.find_first_of("xX") != std::string::npos)
+    fail(source, n, key, "expected a finite number, got '" + s + "'");
+  return v;
+}
+
+int integer(const std::string& source, const YAML::Node& n, const std::string& key, int lo,
+            int hi) {
+  const double v = number(source, n, key);
+  if (v != std::floor(v) || v < lo || v > hi)
+    fail(source, n, key,
+         "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] (got " +
+             n.Scalar() + ")");
+  return static_cast<int>(v);
+}
+
+/// Whether setting `name` to a non-integer value makes the file unreadable because an
+/// integer is needed there (an element count, a number of modes, ...).
+bool used_as_integer(const std::string& yaml, const std::string& source, const ModelFile& file,
+                     const DesignVariable& v) {
+  ReadOptions read;
+  read.set = file.overrides;
+  const double x = v.min + 0.3819660112501051 * (v.max - v.min);
+  const double probe = x == std::floor(x) ? x + 0.5 : x;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", probe);
+  read.set.push_back({v.name, text});
+  try {
+    read_model_string(yaml, source, read);
+  } catch (const InputError& e) {
+    return std::string(e.what()).find("expected an integer") != std::string::npos;
+  }
+  return false;
+}
+
+std::vector<DesignVariable> read_variables(const std::string& yaml, const std::string& source,
+                                           const YAML::Node& n, const ModelFile& file) {
+  const std::string key = "optimize.variables";
+  if (!n.IsMap() || n.size() == 0)
+    fail(source, n, key, "expected a non-empty map {parameter: [min, max]}");
+  std::vector<std::string> names;
+  for (const auto& [name, value] : file.parameters) names.push_back(name);
+  std::vector<DesignVariable> out;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    DesignVariable v;
+    v.name = it->first.Scalar();
+    const std::string k = key + "." + v.name;
+    v.where = where(source, it->first, k);
+    const auto p = std::find_if(file.parameters.begin(), file.parameters.end(),
+                                [&](const auto& q) { return q.first == v.name; });
+    if (p == file.parameters.end())
+      fail(source, it->first, k,
+           "unknown parameter '" + v.name + "'" + suggestion(v.name, names) +
+               (names.empty() ? "; the file has no parameters" : ""));
+    v.nominal = p->second;
+    const YAML::Node b = it->second;
+    if (!b.IsSequence() || b.size() != 2) fail(source, b, k, "expected [min, max]");
+    v.min = number(source, b[0], k);
+    v.max = number(source, b[1], k);
+    if (!(v.min < v.max))
+      fail(source, b, k,
+           "empty or inverted bounds: min must be below max (got [" + b[0].Scalar() + ", " +
+               b[1].Scalar() + "])");
+    if (used_as_integer(yaml, source, file, v))
+      fail(source, it->first, k,
+           "'" + v.name +
+               "' is used where an integer is needed (an element count, a number of modes): "
+               "integers are not design variables");
+    out.push_back(v);
+  }
+  return out;
+}
+
+/// {minimize: Q} or {maximize: Q}.
+std::vector<Objective> read_objectives(const std::string& source, const YAML::Node& n) {
+  const std::string key = "optimize.objectives";
+  if (!n.IsSequence() || n.size() == 0)
+    fail(source, n, key, "expected a non-empty list of {minimize|maximize: QUANTITY}");
+  std::vector<Objective> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node o = n[i];
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!o.IsMap() || o.size() != 1) fail(source, o, k, "expected {minimize|maximize: QUANTITY}");
+    check_keys(source, o, k, {"minimize", "maximize"});
+    const auto it = o.begin();
+    Objective ob;
+    ob.maximize = it->first.Scalar() == "maximize";
+    ob.quantity = it->second.IsScalar() ? it->second.Scalar() : std::string();
+    ob.where = where(source, it->second, k + "." + it->first.Scalar());
+    out.push_back(ob);
+  }
+  return out;
+}
+
+/// {QUANTITY: ">= v"} or {QUANTITY: "<= v"}.
+std::vector<Constraint> read_constraints(const std::string& source, const YAML::Node& n) {
+  const std::string key = "optimize.constraints";
+  if (!n.IsSequence()) fail(source, n, key, "expected a list of {QUANTITY: \">= v\" | \"<= v\"}");
+  std::vector<Constraint> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node c = n[i];
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    if (!c.IsMap() || c.size() != 1) fail(source, c, k, "expected {QUANTITY: \">= v\" | \"<= v\"}");
+    const auto it = c.begin();
+    Constraint ct;
+    ct.quantity = it->first.Scalar();
+    ct.where = where(source, it->first, k + "." + ct.quantity);
+    const std::string text = it->second.IsScalar() ? it->second.Scalar() : std::string();
+    const std::string op = text.substr(0, std::min<std::size_t>(2, text.size()));
+    if (op != ">=" && op != "<=")
+      fail(source, it->second, k + "." + ct.quantity,
+           "expected \">= v\" or \"<= v\", got '" + text + "'");
+    ct.lower = op == ">=";
+    std::string rest = text.substr(2);
+    rest.erase(0, rest.find_first_not_of(' '));
+    char* end = nullptr;
+    ct.bound = std::strtod(rest.c_str(), &end);
+    if (rest.empty() || end != rest.c_str() + rest.size() || !std::isfinite(ct.bound))
+      fail(source, it->second, k + "." + ct.quantity,
+           "expected a finite number after '" + op + "', got '" + rest + "'");
+    out.push_back(ct);
+  }
+  return out;
+}
+
+/// The smallest population each algorithm accepts.
+int min_population(const std::string& name) {
+  if (name == "de" || name == "cmaes") return 5;
+  if (name == "nsga2") return 8;
+  if (name == "sa") return 1;
+  return 2;
+}
+
+AlgorithmSpec read_algorithm(const std::string& source, const YAML::Node& n) {
+  const std::string key = "optimize.algorithm";
+  AlgorithmSpec a;
+  if (!n.IsDefined()) return a;
+  if (!n.IsMap()) fail(source, n, key, "expected a map {name, population, generations, seed}");
+  a.where = where(source, n, key);
+  check_keys(source, n, key, {"name", "population", "generations", "seed", "penalty"});
+  if (const YAML::Node m = n["name"]) {
+    a.name = m.IsScalar() ? m.Scalar() : std::string();
+    const auto& names = optimize_algorithm_names();
+    if (std::find(names.begin(), names.end(), a.name) == names.end())
+      fail(source, m, key + ".name",
+           "unknown algorithm '" + a.name + "'" + suggestion(a.name, names) +
+               " (one of sga, pso, sa, de, cmaes, nsga2)");
+  }
+  if (const YAML::Node m = n["population"])
+    a.population = integer(source, m, key + ".population", min_population(a.name), kMaxPopulation);
+  if (a.name == "nsga2" && a.population % 4 != 0)
+    fail(source, n["population"] ? n["population"] : n, key + ".population",
+         "nsga2 needs a multiple of 4 (got " + std::to_string(a.population) + ")");
+  if (const YAML::Node m = n["generations"])
+    a.generations = integer(source, m, key + ".generations", 1, kMaxGenerations);
+  if (const YAML::Node m = n["seed"])
+    a.seed = static_cast<std::uint32_t>(integer(source, m, key + ".seed", 0, 2147483647));
+  if (const YAML::Node m = n["penalty"]) {
+    a.penalty = number(source, m, key + ".penalty");
+    if (!(a.penalty > 0.0))
+      fail(source, m, key + ".penalty", "must be positive (got " + m.Scalar() + ")");
+  }
+  return a;
+}
+
+void check_quantity(const std::string& q, const std::string& at) {
+  if (is_known_quantity(q)) return;
+  std::vector<std::string> names{
+      "mass", "f1", "f2", "f3", "k_min", "omega_1", "omega_k", "gdi", "dexterity_uniformity"};
+  for (const auto& f : kinematic_measure_fields()) names.push_back(f.name);
+  std::string s;
+  for (const auto& n : names) {
+    const int d = edit_distance(q, n);
+    if (d <= 2 && s.empty()) s = " (did you mean '" + n + "'?)";
+  }
+  throw InputError(at + ": unknown quantity '" + q + "'" + s +
+                   " (mass, f1..fK, k_min, omega_1, omega_k, gdi, dexterity_uniformity or a "
+                   "kinematic index of docs/indices.md)");
+}
+
+}  // namespace
+
+const std::vector<std::string>& optimize_algorithm_names() {
+  static const std::vector<std::string> names{"sga", "pso", "sa", "de", "cmaes", "nsga2"};
+  return names;
+}
+
+bool is_known_quantity(const std::string& q) {
+  static const std::set<std::string> fixed{"mass",    "k_min", "omega_1",
+                                           "omega_k", "gdi",   "dexterity_uniformity"};
+  if (fixed.count(q)) return true;
+  if (q.size() >= 2 && q[0] == 'f' && q.find_first_not_of("0123456789", 1) == std::string::npos &&
+      q[1] != '0')
+    return q.size() <= 6;
+  for (const auto& f : kinematic_measure_fields())
+    if (q == f.name) return true;
+  return false;
+}
+
+OptimizeSpec read_optimize_spec(const std::string& yaml, const std::string& source,
+                                const ModelFile& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  const YAML::Node n = root.IsMap() ? root["optimize"] : YAML::Node();
+  if (!n.IsDefined())
+    throw InputError(source +
+                     ":1: optimize: missing (pkmfe optimize needs an 'optimize' block: "
+                     "variables, objectives, constraints, algorithm)");
+  OptimizeSpec spec;
+  spec.where = where(source, n, "optimize");
+  if (!n.IsMap()) fail(source, n, "optimize", "expected a map {variables, objectives, ...}");
+  check_keys(source, n, "optimize", {"variables", "objectives", "constraints", "algorithm"});
+  if (!n["variables"]) fail(source, n, "optimize.variables", "missing");
+  if (!n["objectives"]) fail(source, n, "optimize.objectives", "missing");
+  spec.variables = read_variables(yaml, source, n["variables"], file);
+  spec.objectives = read_objectives(source, n["objectives"]);
+  if (n["constraints"]) spec.constraints = read_constraints(source, n["constraints"]);
+  spec.algorithm = read_algorithm(source, n["algorithm"]);
+  for (const auto& o : spec.objectives) check_quantity(o.quantity, o.where);
+  for (const auto& c : spec.constraints) check_quantity(c.quantity, c.where);
+  const bool multi = spec.objectives.size() > 1;
+  if (multi != (spec.algorithm.name == "nsga2"))
+    throw InputError(
+        (spec.algorithm.where.empty() ? spec.where + ".algorithm" : spec.algorithm.where) +
+        ".name: " +
+        (multi ? "several objectives need nsga2 (got '" + spec.algorithm.name + "')"
+               : "nsga2 is for several objectives; with one use sga, pso, sa, de or cmaes"));
+  return spec;
+}
+
+}  // namespace pkmfe
