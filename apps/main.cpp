@@ -138,7 +138,8 @@ void describe_app(CLI::App& app) {
       "\n"
       "Model files: docs/model-format.md. Exit codes: 0 success, 1 numerical failure\n"
       "(mechanism, not converged), 2 bad input (file, option or output directory),\n"
-      "130 a sweep stopped with poses left (SIGINT, SIGTERM or --max-poses; --resume).");
+      "130 a sweep stopped with poses left (SIGINT, SIGTERM or --max-poses; --resume) or an\n"
+      "optimisation stopped early (SIGINT, SIGTERM or --max-generations; --resume).");
   app.require_subcommand(1);
   app.fallthrough();
 }
@@ -271,6 +272,14 @@ CLI::App* add_optimize(CLI::App& app, pkmfe::OptimizeCommand& oa) {
       ->check(kNonNegative)
       ->check(CLI::Range(0, kMaxThreads))
       ->type_name("N");
+  opt->add_flag("--resume", oa.resume,
+                "continue a stopped run from DIR/optimize.checkpoint.json (same file and block; "
+                "starts afresh if there is none)");
+  opt->add_option("--max-generations", oa.max_generations,
+                  "run at most N new generations, then stop as if interrupted (exit 130; with "
+                  "--resume)")
+      ->check(kPositive)
+      ->type_name("N");
   return opt;
 }
 
@@ -343,6 +352,7 @@ int main(int argc, char** argv) {
     compute();
   };
   args.optimize.cancel = [] { return g_stop_signal.load() != 0; };
+  args.optimize.program = args.sweep.program;
   install_cleanup_handlers();
   return run_reporting_errors(args);
 }

@@ -1,8 +1,10 @@
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/output/output.hpp>
+#include <pkmfe/optimize/checkpoint.hpp>
 #include <pkmfe/optimize/command.hpp>
 #include <pkmfe/optimize/evaluate.hpp>
 #include <pkmfe/optimize/optimizer.hpp>
@@ -58,14 +60,29 @@ std::string progress_tail(const OptimizeSpec& spec, const OptimizeProgress& p) {
 }  // namespace
 
 CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console) {
-  CommandStart start = start_command(c.model, c.read, c.out, console);
+  // The block is checked before the output directory is touched (locked, created).
+  CommandStart start = start_command(c.model, c.read, "", console);
   const std::string yaml = read_text(c.model);
   const OptimizeSpec spec = read_optimize_spec(yaml, start.file.source, start.file);
   const DesignEvaluator evaluator(yaml, start.file.source, start.file, spec);
+  const OutputLock lock(c.out);
   prepare_output_dir(c.out);
   OptimizeOptions opt;
   opt.threads = c.threads;
   opt.cancel = c.cancel;
+  opt.max_generations = c.max_generations;
+  const std::string cp = checkpoint_path(c.out);
+  if (std::filesystem::exists(cp)) {
+    if (!c.resume)
+      throw InputError(cp +
+                       ": a stopped run's checkpoint is there: continue it with --resume "
+                       "(or remove it to start afresh)");
+    opt.replay = read_checkpoint(cp, start.file, spec);
+    console.note("resuming: " + std::to_string(opt.replay.size()) + " evaluations replayed");
+  }
+  opt.on_generation = [&](const std::vector<DesignEvaluation>& h) {
+    write_checkpoint(cp, start.file, spec, h);
+  };
   ProgressLine line(console.err, "optimize");
   if (!console.quiet)
     opt.progress = [&](const OptimizeProgress& p) {
@@ -74,6 +91,16 @@ CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console
     };
   const OptimizeResult r = run_optimization(evaluator, opt);
   line.finish();
+  if (r.stopped) {
+    write_checkpoint(cp, start.file, spec, r.history);
+    if (!console.quiet)
+      console.err << "pkmfe: optimize stopped after " << r.generations << " of "
+                  << spec.algorithm.generations << " generations (" << r.history.size()
+                  << " evaluations); continue with: " << c.program << " optimize " << c.model
+                  << " --out " << c.out << " --resume\n";
+  } else {
+    std::filesystem::remove(cp);
+  }
   for (const auto& p :
        write_optimize_files(c.out, yaml, start.file.source, spec, r, evaluator.quantity_names()))
     console.note("wrote " + p);

@@ -12,17 +12,22 @@ namespace pkmfe {
 
 /// The arguments of `pkmfe optimize MODEL`.
 struct OptimizeCommand {
-  std::string model;             ///< model file with an `optimize` block
-  ReadOptions read;              ///< --set overrides of the file's parameters (not the variables)
-  std::string out = "optimize";  ///< output directory (created)
-  int threads = 0;               ///< batch evaluation threads; 0: all cores
+  std::string model;  ///< model file with an `optimize` block
+  ReadOptions read;   ///< --set overrides of the file's parameters (not the variables)
+  std::string out = "optimization";  ///< output directory (created)
+  int threads = 0;                   ///< batch evaluation threads; 0: all cores
+  bool resume = false;               ///< continue from OUT/optimize.checkpoint.json if there is one
+  int max_generations = 0;           ///< > 0: run at most this many new generations, then stop
+  std::string program = "pkmfe";     ///< argv[0], for the resume command
   /// Polled after each generation (thread-safe): true stops the run after it.
   std::function<bool()> cancel;
 };
 
 /// `pkmfe optimize`: CommandOutcome::done when a feasible design was found, failed (exit 1)
-/// when none was, stopped when `cancel` stopped the run (the files hold what was found).
-/// Throws InputError for a bad file, optimize block or output directory.
+/// when none was, stopped when `cancel` or max_generations stopped the run (the files hold
+/// what was found, OUT/optimize.checkpoint.json the evaluations, and the resume command is
+/// printed on err). Throws InputError for a bad file, optimize block or output directory, a
+/// checkpoint without --resume, or one made for another input or block.
 CommandOutcome optimize_command(const OptimizeCommand& command, const Console& console);
 
 }  // namespace pkmfe

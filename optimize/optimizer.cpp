@@ -27,10 +27,22 @@ namespace {
 /// The fitness of a design that could not be analysed (the normalised objectives are O(1)).
 constexpr double kFailedFitness = 1e12;
 
-/// Every evaluation, in the order the problem and the batch evaluator report them.
+/// Every evaluation, in the order the problem and the batch evaluator report them, and the
+/// evaluations of an earlier run replayed instead of computed (OptimizeOptions::replay).
 struct Recorder {
   std::mutex mutex;
   std::vector<DesignEvaluation> history;
+  std::vector<DesignEvaluation> replay;
+
+  /// The replayed evaluation number `index` if there is one; InputError when it is not of `x`
+  /// (the checkpoint was made by another run).
+  const DesignEvaluation* cached(std::size_t index, const std::vector<double>& x) const {
+    if (index >= replay.size()) return nullptr;
+    if (replay[index].x != x)
+      throw InputError("the checkpoint does not match this run (evaluation " +
+                       std::to_string(index + 1) + " was of another design)");
+    return &replay[index];
+  }
   void add(DesignEvaluation e) {
     std::lock_guard<std::mutex> lock(mutex);
     history.push_back(std::move(e));
@@ -59,7 +71,8 @@ struct PagmoProblem {
     return f;
   }
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    DesignEvaluation e = evaluator->evaluate(x);
+    const DesignEvaluation* c = recorder->cached(static_cast<std::size_t>(recorder->size()), x);
+    DesignEvaluation e = c ? *c : evaluator->evaluate(x);
     pagmo::vector_double f = fitness_of(e);
     recorder->add(std::move(e));
     return f;
@@ -82,11 +95,19 @@ struct ParallelBfe {
     if (udp == nullptr) throw NumericalError("pkmfe batch evaluator: not a pkmfe problem");
     const std::size_t nx = p.get_nx(), n = dvs.size() / nx;
     std::vector<DesignEvaluation> batch(n);
+    std::vector<bool> done(n, false);
+    const auto base = static_cast<std::size_t>(udp->recorder->size());
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::vector<double> x(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx);
+      if (const DesignEvaluation* c = udp->recorder->cached(base + i, x))
+        batch[i] = *c, done[i] = true;
+    }
     std::atomic<std::size_t> next{0};
     auto work = [&] {
       for (std::size_t i = next++; i < n; i = next++)
-        batch[i] = udp->evaluator->evaluate(
-            std::vector<double>(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx));
+        if (!done[i])
+          batch[i] = udp->evaluator->evaluate(
+              std::vector<double>(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx));
     };
     std::vector<std::thread> pool;
     const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
@@ -188,12 +209,14 @@ std::vector<long> pick_pareto(const OptimizeSpec& spec, const std::vector<Design
 }
 
 OptimizeProgress progress_of(const OptimizeSpec& spec, const OptimizeResult& r,
-                             const std::vector<DesignEvaluation>& h, int g, double secs) {
+                             const std::vector<DesignEvaluation>& h, long replayed, int g,
+                             double secs) {
   OptimizeProgress p;
   p.generation = g;
   p.generations = spec.algorithm.generations;
   p.evaluations = static_cast<long>(h.size());
-  p.evaluations_per_s = secs > 0.0 ? p.evaluations / secs : 0.0;
+  const long fresh = std::max(0L, p.evaluations - replayed);
+  p.evaluations_per_s = secs > 0.0 ? fresh / secs : 0.0;
   const long b = pick_best(spec, h, r.scales);
   if (b >= 0) {
     p.best_feasible = h[b].feasible;
@@ -230,6 +253,7 @@ OptimizeResult run_optimization(const DesignEvaluator& evaluator, const Optimize
       options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   r.scales = objective_scales(evaluator);
   auto rec = std::make_shared<Recorder>();
+  rec->replay = options.replay;
   PagmoProblem udp{std::shared_ptr<const DesignEvaluator>(&evaluator, [](const auto*) {}), rec,
                    r.scales, spec.algorithm.penalty};
   const pagmo::bfe bfe{ParallelBfe{r.threads}};
@@ -242,17 +266,22 @@ OptimizeResult run_optimization(const DesignEvaluator& evaluator, const Optimize
     pagmo::algorithm algo =
         make_algorithm(spec.algorithm, bfe, static_cast<int>(spec.variables.size()));
     const int stages = spec.algorithm.name == "sa" ? 1 : spec.algorithm.generations;
+    int fresh = 0;  // generations that computed a design (not all replayed)
     for (int g = 0; g < stages; ++g) {
       pop = algo.evolve(pop);
       r.generation_ends.push_back(rec->size());
       r.generations = spec.algorithm.name == "sa" ? spec.algorithm.generations : g + 1;
+      if (rec->size() > static_cast<long>(rec->replay.size())) ++fresh;
       const double secs =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (options.progress) {
-        std::lock_guard<std::mutex> lock(rec->mutex);
-        options.progress(progress_of(spec, r, rec->history, r.generations, secs));
-      }
-      if (options.cancel && options.cancel() && g + 1 < stages) {
+      std::lock_guard<std::mutex> lock(rec->mutex);
+      if (options.progress)
+        options.progress(progress_of(spec, r, rec->history, static_cast<long>(rec->replay.size()),
+                                     r.generations, secs));
+      const bool last = g + 1 == stages;
+      if (!last && options.on_generation) options.on_generation(rec->history);
+      if (!last && ((options.cancel && options.cancel()) ||
+                    (options.max_generations > 0 && fresh >= options.max_generations))) {
         r.stopped = true;
         break;
       }

@@ -27,7 +27,7 @@ struct OptimizeProgress {
   int generation = 0;   ///< generations done
   int generations = 0;  ///< generations asked for
   long evaluations = 0;
-  double evaluations_per_s = 0.0;
+  double evaluations_per_s = 0.0;  ///< designs analysed (not replayed) per second of this run
   /// The best design so far: its objective values (user's sign), and whether it is feasible.
   std::vector<double> best_objectives;
   bool best_feasible = false;
@@ -39,6 +39,18 @@ struct OptimizeOptions {
   std::function<void(const OptimizeProgress&)> progress;
   /// Polled after each generation: true stops the run (OptimizeResult::stopped).
   std::function<bool()> cancel;
+  /// > 0: stop after this many generations that computed designs (replayed ones not counted),
+  /// as if cancelled.
+  int max_generations = 0;
+  /// After each generation but the last, with every evaluation so far (e.g. to write a
+  /// checkpoint); on the calling thread.
+  std::function<void(const std::vector<DesignEvaluation>& history)> on_generation;
+  /// The evaluations of an earlier, stopped run of the same block (its checkpoint): the run is
+  /// replayed over them (each requested design must be the recorded one, else InputError)
+  /// without analysing them again, which restores the seeded algorithm's population and random
+  /// state exactly; it continues with new evaluations after them. So a stopped and resumed
+  /// run gives the same result as an uninterrupted one.
+  std::vector<DesignEvaluation> replay;
 };
 
 struct OptimizeResult {
