@@ -176,6 +176,20 @@ set(PKMFE_BAD_TRANSIENT
     "table_bad_row|20|analysis.transient.loads[0].history.table|transient_bad_row.csv:5: expected a finite factor, got 'one'"
     "no_t_end|18|analysis.transient.t_end|required (or --t-end)")
 pkmfe_bad_input_tests(bad.transient_ simulate "transient_" ${PKMFE_BAD_TRANSIENT})
+# Bad optimize blocks, through `pkmfe optimize` (docs/optimisation.md).
+set(PKMFE_BAD_OPTIMIZE
+    "unknown_parameter|17|optimize.variables.dd|unknown parameter 'dd' (did you mean 'd'?)"
+    "inverted_bounds|17|optimize.variables.d|empty or inverted bounds"
+    "integer|17|optimize.variables.n|is used where an integer is needed"
+    "unknown_quantity|18|optimize.objectives[0].minimize|unknown quantity 'mas' (did you mean 'mass'?)"
+    "not_computed|19|optimize.constraints[0].k_min|needs analysis.cartesian_stiffness"
+    "bad_constraint|19|optimize.constraints[0].f1|got '=> 50'"
+    "algorithm|19|optimize.algorithm.name|unknown algorithm 'psoo' (did you mean 'pso'?)"
+    "population|19|optimize.algorithm.population|expected an integer in [5, 10000]"
+    "nsga2_single|19|optimize.algorithm.name|nsga2 is for several objectives"
+    "unknown_key|19|optimize.generations|unknown key"
+    "missing|1|optimize|missing")
+pkmfe_bad_input_tests(bad.optimize_ optimize "optimize_" ${PKMFE_BAD_OPTIMIZE})
 # Bad trajectories and trajectory keys (family files), through `pkmfe simulate`.
 set(PKMFE_BAD_TRAJECTORY
     "unknown_type|5|trajectory.type|unknown value 'lien' (did you mean 'line'?)"
@@ -322,6 +336,10 @@ if(Python3_Interpreter_FOUND)
                          ${CMAKE_CURRENT_SOURCE_DIR}/stewart_sweep_small.yaml
                          ${PKMFE_CLI_OUT}/kinematics)
   # Interrupted (--max-poses, SIGINT, SIGTERM, SIGKILL) and resumed sweeps equal one run.
+  # pkmfe optimize: the closed-form optimum, threads, time slices, SIGINT and --resume.
+  pkmfe_python_test(optimize check_optimize.py TIMEOUT 600
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/optimize_cantilever.yaml
+                         ${PKMFE_CLI_OUT}/optimize)
   pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
                          ${PKMFE_CLI_OUT}/sweep_resume)
