@@ -149,7 +149,7 @@ std::string csv_row(const DesignEvaluation& e, const std::vector<std::string>& q
 
 std::string csv_header(const OptimizeSpec& spec, const std::vector<std::string>& quantities) {
   std::string h;
-  for (const auto& v : spec.variables) h += csv_quote(v.name) + ",";
+  for (const auto& v : spec.variables) h += v.name + ",";  // identifiers: no quoting needed
   for (const auto& q : quantities) h += q + ",";
   return h + "feasible,status\n";
 }

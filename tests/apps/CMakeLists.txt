@@ -190,6 +190,9 @@ set(PKMFE_BAD_OPTIMIZE
     "unknown_key|19|optimize.generations|unknown key"
     "missing|1|optimize|missing")
 pkmfe_bad_input_tests(bad.optimize_ optimize "optimize_" ${PKMFE_BAD_OPTIMIZE})
+# The other commands read a file with an optimize block at its nominal parameters.
+pkmfe_cli_test(solve.optimize_example 0 ARGS "solve|${PKMFE_EXAMPLES}/optimize_cantilever.yaml"
+               STDOUT "modal: 2 modes")
 # Bad trajectories and trajectory keys (family files), through `pkmfe simulate`.
 set(PKMFE_BAD_TRAJECTORY
     "unknown_type|5|trajectory.type|unknown value 'lien' (did you mean 'line'?)"

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/optimize/checkpoint.hpp>
 #include <pkmfe/optimize/evaluate.hpp>
 #include <pkmfe/optimize/optimizer.hpp>
 #include <pkmfe/optimize/output.hpp>
@@ -274,6 +276,39 @@ TEST(OptimizeOutput, BestYamlKeepsTheFileAndSolvesToTheBestDesign) {
     if (n == "d") {
       EXPECT_EQ(v, 0.0512345678901234);
     }
+}
+
+/// A run stopped after 2 generations and replayed over its checkpoint gives the uninterrupted
+/// run's result; a checkpoint of another block is refused naming what differs.
+TEST(OptimizeCheckpoint, ReplayEqualsOneRunAndAnotherBlockIsRefused) {
+  const std::string block =
+      "  variables: {d: [0.02, 0.10]}\n  objectives: [{minimize: mass}]\n"
+      "  constraints: [{f1: \">= 50\"}]\n  algorithm: {name: de, population: 6, generations: 5, "
+      "seed: ";
+  const Problem s = setup(cantilever(block + "4}\n"));
+  const DesignEvaluator ev(s.yaml, "t.yaml", s.file, s.spec);
+  OptimizeOptions opt;
+  opt.threads = 2;
+  const std::string whole = optimize_json(s.spec, run_optimization(ev, opt)).dump();
+  opt.max_generations = 2;
+  const OptimizeResult part = run_optimization(ev, opt);
+  ASSERT_TRUE(part.stopped);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "pkmfe_optimize_checkpoint_test.json").string();
+  write_checkpoint(path, s.file, s.spec, part.history);
+  opt.max_generations = 0;
+  opt.replay = read_checkpoint(path, s.file, s.spec);
+  EXPECT_EQ(opt.replay.size(), part.history.size());
+  EXPECT_EQ(optimize_json(s.spec, run_optimization(ev, opt)).dump(), whole);
+  const Problem other = setup(cantilever(block + "5}\n"));
+  try {
+    read_checkpoint(path, other.file, other.spec);
+    ADD_FAILURE() << "a checkpoint of another seed was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("optimize block (algorithm differs)"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 /// A family file with a sweep: the quantities are the sweep's (omega_1 its global index, f1 its
