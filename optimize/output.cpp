@@ -7,6 +7,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <pkmfe/io/output/output.hpp>
+#include <pkmfe/io/output/png.hpp>
 #include <pkmfe/optimize/output.hpp>
 #include <sstream>
 
@@ -82,17 +83,27 @@ YAML::Node parameter_node(const YAML::Node& root, const std::string& name) {
   return YAML::Node(YAML::NodeType::Undefined);
 }
 
-/// A scatter plot (and optional polyline per series).
+/// One series of a plot: dots, or a polyline.
 struct Series {
   std::vector<std::pair<double, double>> points;
-  std::string colour;
+  Rgb colour;
   bool line = false;
 };
 
-std::string scatter_svg(const std::string& title, const std::string& xlabel,
-                        const std::string& ylabel, const std::vector<Series>& series) {
+/// A scatter plot with its data bounds (the finite points of every series).
+struct Plot {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+};
+
+constexpr int kW = 640, kH = 420, kL = 80, kR = 20, kT = 40, kB = 50;  ///< size, margins (px)
+
+Plot make_plot(std::string title, std::string xlabel, std::string ylabel,
+               std::vector<Series> series) {
+  Plot p{std::move(title), std::move(xlabel), std::move(ylabel), std::move(series)};
   double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-  for (const auto& s : series)
+  for (const auto& s : p.series)
     for (const auto& [x, y] : s.points)
       if (std::isfinite(x) && std::isfinite(y))
         x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
@@ -100,35 +111,75 @@ std::string scatter_svg(const std::string& title, const std::string& xlabel,
   if (x1 - x0 <= 0) x0 -= 0.5, x1 += 0.5;
   if (y1 - y0 <= 0)
     y0 -= 0.5 * std::max(1.0, std::abs(y0)), y1 += 0.5 * std::max(1.0, std::abs(y1));
-  const double W = 640, H = 420, L = 80, R = 20, T = 40, B = 50;
-  auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (W - L - R); };
-  auto py = [&](double y) { return H - B - (y - y0) / (y1 - y0) * (H - T - B); };
+  p.x0 = x0, p.x1 = x1, p.y0 = y0, p.y1 = y1;
+  return p;
+}
+
+double px(const Plot& p, double x) { return kL + (x - p.x0) / (p.x1 - p.x0) * (kW - kL - kR); }
+double py(const Plot& p, double y) { return kH - kB - (y - p.y0) / (p.y1 - p.y0) * (kH - kT - kB); }
+
+std::string hex(Rgb c) {
+  char s[8];
+  std::snprintf(s, sizeof s, "#%02x%02x%02x", c.r, c.g, c.b);
+  return s;
+}
+
+std::string range(const std::string& label, double a, double b) {
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
+  o.precision(5);
+  o << label << " [" << a << ", " << b << "]";
+  return o.str();
+}
+
+std::string plot_svg(const Plot& p) {
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kW << "\" height=\"" << kH
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" "
        "fill=\"white\"/>\n<text x=\""
-    << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" << xml_escape(title)
-    << "</text>\n<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\""
-    << H - T - B << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << W / 2 << "\" y=\"" << H - 12 << "\" text-anchor=\"middle\">"
-    << xml_escape(xlabel) << " [" << x0 << ", " << x1 << "]</text>\n<text x=\"14\" y=\"" << H / 2
-    << "\" transform=\"rotate(-90 14 " << H / 2 << ")\" text-anchor=\"middle\">"
-    << xml_escape(ylabel) << " [" << y0 << ", " << y1 << "]</text>\n";
-  for (const auto& s : series) {
-    if (s.line) {
-      o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" points=\"";
-      for (const auto& [x, y] : s.points)
-        if (std::isfinite(x) && std::isfinite(y)) o << px(x) << "," << py(y) << " ";
-      o << "\"/>\n";
-      continue;
+    << kW / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" << xml_escape(p.title)
+    << "</text>\n<rect x=\"" << kL << "\" y=\"" << kT << "\" width=\"" << kW - kL - kR
+    << "\" height=\"" << kH - kT - kB << "\" fill=\"none\" stroke=\"black\"/>\n";
+  o << "<text x=\"" << kW / 2 << "\" y=\"" << kH - 12 << "\" text-anchor=\"middle\">"
+    << xml_escape(range(p.xlabel, p.x0, p.x1)) << "</text>\n<text x=\"14\" y=\"" << kH / 2
+    << "\" transform=\"rotate(-90 14 " << kH / 2 << ")\" text-anchor=\"middle\">"
+    << xml_escape(range(p.ylabel, p.y0, p.y1)) << "</text>\n";
+  for (const auto& s : p.series) {
+    if (s.line) o << "<polyline fill=\"none\" stroke=\"" << hex(s.colour) << "\" points=\"";
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      if (s.line)
+        o << px(p, x) << "," << py(p, y) << " ";
+      else
+        o << "<circle cx=\"" << px(p, x) << "\" cy=\"" << py(p, y) << "\" r=\"2.5\" fill=\""
+          << hex(s.colour) << "\"/>\n";
     }
-    for (const auto& [x, y] : s.points)
-      if (std::isfinite(x) && std::isfinite(y))
-        o << "<circle cx=\"" << px(x) << "\" cy=\"" << py(y) << "\" r=\"2.5\" fill=\"" << s.colour
-          << "\"/>\n";
+    if (s.line) o << "\"/>\n";
   }
-  o << "</svg>\n";
-  return o.str();
+  return o.str() + "</svg>\n";
+}
+
+/// The same plot as a raster (the project's PNG writer, its embedded font).
+Canvas plot_canvas(const Plot& p) {
+  Canvas c(kW, kH);
+  const Rgb black{0, 0, 0};
+  c.text((kW - Canvas::text_width(p.title)) / 2, 14, p.title, black);
+  c.outline_rect(kL, kT, kW - kL - kR, kH - kT - kB, black);
+  const std::string xl = range(p.xlabel, p.x0, p.x1), yl = range(p.ylabel, p.y0, p.y1);
+  c.text((kW - Canvas::text_width(xl)) / 2, kH - 24, xl, black);
+  c.text(kL, kT - 14, yl, black);
+  for (const auto& s : p.series) {
+    bool have = false;
+    int lx = 0, ly = 0;
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      const int ix = static_cast<int>(std::lround(px(p, x)));
+      const int iy = static_cast<int>(std::lround(py(p, y)));
+      if (s.line && have) c.line(lx, ly, ix, iy, s.colour);
+      if (!s.line) c.fill_rect(ix - 2, iy - 2, 5, 5, s.colour);
+      have = true, lx = ix, ly = iy;
+    }
+  }
+  return c;
 }
 
 double quantity(const DesignEvaluation& e, const std::string& q) {
@@ -239,9 +290,13 @@ std::string pareto_csv(const OptimizeSpec& spec, const OptimizeResult& r,
   return s;
 }
 
-std::string history_svg(const OptimizeSpec& spec, const OptimizeResult& r) {
+namespace {
+
+const Rgb kDark{31, 78, 156}, kLight{200, 200, 200}, kRed{214, 39, 40};
+
+Plot history_plot(const OptimizeSpec& spec, const OptimizeResult& r) {
   const Objective& o = spec.objectives.front();
-  Series feas{{}, "#1f4e9c", false}, infeas{{}, "#c8c8c8", false}, best{{}, "#d62728", true};
+  Series feas{{}, kDark, false}, infeas{{}, kLight, false}, best{{}, kRed, true};
   double so_far = std::nan("");
   for (long i = 0; i < static_cast<long>(r.history.size()); ++i) {
     const DesignEvaluation& e = r.history[i];
@@ -250,19 +305,29 @@ std::string history_svg(const OptimizeSpec& spec, const OptimizeResult& r) {
     if (e.feasible && (std::isnan(so_far) || (o.maximize ? v > so_far : v < so_far))) so_far = v;
     if (!std::isnan(so_far)) best.points.push_back({i + 1.0, so_far});
   }
-  return scatter_svg((o.maximize ? "maximize " : "minimize ") + o.quantity + " (" +
-                         spec.algorithm.name + "): every evaluation, best feasible so far",
-                     "evaluation", o.quantity, {infeas, feas, best});
+  return make_plot((o.maximize ? "maximize " : "minimize ") + o.quantity + " (" +
+                       spec.algorithm.name + "): every evaluation, best feasible so far",
+                   "evaluation", o.quantity, {infeas, feas, best});
 }
 
-std::string pareto_svg(const OptimizeSpec& spec, const OptimizeResult& r) {
+Plot pareto_plot(const OptimizeSpec& spec, const OptimizeResult& r) {
   const std::string a = spec.objectives[0].quantity, b = spec.objectives[1].quantity;
-  Series all{{}, "#c8c8c8", false}, front{{}, "#d62728", false};
+  Series all{{}, kLight, false}, front{{}, kRed, false};
   for (const auto& e : r.history)
     if (e.feasible) all.points.push_back({quantity(e, a), quantity(e, b)});
   for (const long i : r.pareto)
     front.points.push_back({quantity(r.history[i], a), quantity(r.history[i], b)});
-  return scatter_svg("Pareto front (red) of the feasible designs (grey)", a, b, {all, front});
+  return make_plot("Pareto front (red) of the feasible designs (grey)", a, b, {all, front});
+}
+
+}  // namespace
+
+std::string history_svg(const OptimizeSpec& spec, const OptimizeResult& r) {
+  return plot_svg(history_plot(spec, r));
+}
+
+std::string pareto_svg(const OptimizeSpec& spec, const OptimizeResult& r) {
+  return plot_svg(pareto_plot(spec, r));
 }
 
 std::vector<std::string> write_optimize_files(const std::string& dir, const std::string& yaml,
@@ -280,9 +345,15 @@ std::vector<std::string> write_optimize_files(const std::string& dir, const std:
   if (r.best >= 0) put("best.yaml", best_yaml(yaml, source, spec, r.history[r.best].x));
   put("history.csv", history_csv(spec, r, quantities));
   put("history.svg", history_svg(spec, r));
+  const std::string hp = (std::filesystem::path(dir) / "history.png").string();
+  write_png(hp, plot_canvas(history_plot(spec, r)));
+  paths.push_back(hp);
   if (spec.objectives.size() > 1) {
     put("pareto.csv", pareto_csv(spec, r, quantities));
     put("pareto.svg", pareto_svg(spec, r));
+    const std::string pp = (std::filesystem::path(dir) / "pareto.png").string();
+    write_png(pp, plot_canvas(pareto_plot(spec, r)));
+    paths.push_back(pp);
   }
   return paths;
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// \file output.hpp
 /// The files of `pkmfe optimize` (docs/optimisation.md "Outputs"): optimize.json, best.yaml,
-/// history.csv, pareto.csv (several objectives), history.svg and pareto.svg.
+/// history.csv, pareto.csv (several objectives), and the plots history.svg/.png and
+/// pareto.svg/.png (the PNGs through io/output/png.hpp).
 #include <nlohmann/json_fwd.hpp>
 #include <pkmfe/optimize/optimizer.hpp>
 #include <string>

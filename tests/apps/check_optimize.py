@@ -8,8 +8,8 @@ minimum mass with f1 >= 50 Hz over its outer diameter d.
 
 1. A run on 1 thread: exit 0; optimize.json has best (feasible, f1 >= 50, d within 0.5% of the
    closed form d* = t + sqrt(8 c^2 - t^2), c = 2 pi L^2 f_min / (beta1^2 sqrt(E / rho))),
-   history (as many entries as evaluations), algorithm; best.yaml, history.csv, history.svg
-   exist; `pkmfe solve best.yaml` reports f1 = the best's f1 (the design written in exactly).
+   history (as many entries as evaluations), algorithm; best.yaml, history.csv, history.svg,
+   history.png exist; `pkmfe solve best.yaml` reports f1 = the best's f1 (the design written in exactly).
 2. The same on 3 threads: optimize.json byte for byte equal.
 3. --max-generations 5: exit 130, a checkpoint, the resume command on stderr; a run without
    --resume is refused (exit 2); resumed in two slices (130, then 0) the optimize.json equals
@@ -66,7 +66,7 @@ def main():
         fail(f"d = {d}, closed form {dstar}")
     if len(j["history"]) != j["evaluations"] or j["algorithm"]["name"] != "pso":
         fail("history / algorithm")
-    for f in ("best.yaml", "history.csv", "history.svg"):
+    for f in ("best.yaml", "history.csv", "history.svg", "history.png"):
         if not os.path.exists(os.path.join(a, f)):
             fail(f"missing {f}")
     p = run([pkmfe, "solve", os.path.join(a, "best.yaml"), "--out", os.path.join(work, "solve"),
