@@ -6,6 +6,7 @@
 #include <pkmfe/models/delta.hpp>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/h4.hpp>
+#include <pkmfe/models/pus6.hpp>
 #include <pkmfe/models/rrr3_planar.hpp>
 #include <pkmfe/models/schonflies_4leg.hpp>
 #include <pkmfe/models/stewart_6ups.hpp>
@@ -203,7 +204,7 @@ std::vector<int> Family::actuated_joints(const Model& model) const {
 // ---- registry -------------------------------------------------------------------------------
 
 std::vector<std::string> family_names() {
-  return {"stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar", "h4"};
+  return {"stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar", "h4", "pus6"};
 }
 
 std::unique_ptr<Family> make_family(const std::string& n) {
@@ -212,6 +213,7 @@ std::unique_ptr<Family> make_family(const std::string& n) {
   if (n == "delta") return std::make_unique<Delta>();
   if (n == "rrr3_planar") return std::make_unique<Rrr3Planar>();
   if (n == "h4") return std::make_unique<H4>();
+  if (n == "pus6") return std::make_unique<Pus6>();
   std::string known;
   for (const std::string& k : family_names()) known += (known.empty() ? "" : ", ") + k;
   throw InputError("unknown family " + quoted(n) + " (known: " + known + ")");

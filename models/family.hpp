@@ -181,7 +181,7 @@ class Family {
   std::vector<FamilyParameter> params_;
 };
 
-/// The registry: "stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar" or "h4" with
+/// The registry: "stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar", "h4" or "pus6" with
 /// default parameters. Throws InputError for an unknown name (listing the known ones).
 std::unique_ptr<Family> make_family(const std::string& name);
 /// Names known to make_family().
