@@ -349,4 +349,14 @@ Model Delta::build(const Pose& pose) const {
   return m;
 }
 
+std::optional<MatX> Delta::constraint_wrenches(const Pose& pose) const {
+  MatX W = MatX::Zero(6, 3);
+  for (int i = 0; i < 3; ++i) {
+    const LegState s = solve_leg(i, pose);
+    if (!s.ok) return std::nullopt;
+    W.block<3, 1>(3, i) = s.e.cross(s.u).normalized();
+  }
+  return W;
+}
+
 }  // namespace pkmfe

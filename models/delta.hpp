@@ -57,6 +57,10 @@ class Delta : public Family {
   /// Analytic: row i = u_i^T / (arm_length u_i . dB_i/dq), u_i the unit forearm direction;
   /// from d/dt |C_i - B_i|^2 = 0.
   MatX inverse_jacobian(const Pose& pose) const override;
+  /// One couple per leg along e_i x u_i, the normal of its parallelogram's plane (the leg's
+  /// R and the rods' U and S joints allow every other motion of the elbow bar's orientation).
+  /// They lose rank where the three normals are coplanar, e.g. all rods vertical.
+  std::optional<MatX> constraint_wrenches(const Pose& pose) const override;
   /// Three-sphere intersection for arm angles q (rad, size 3): the platform position below
   /// the base (pose without rotation), or nothing if the spheres do not meet.
   std::optional<Pose> forward_kinematics(const VecX& q) const;

@@ -144,6 +144,11 @@ MatX Family::jacobian(const Pose& pose) const {
   return Ji.inverse();
 }
 
+std::optional<MatX> Family::constraint_wrenches(const Pose& /*pose*/) const {
+  if (dof() == 6) return MatX(6, 0);
+  return std::nullopt;
+}
+
 // ---- models ---------------------------------------------------------------------------------
 
 void Family::update(Model& model, const Pose& pose) const {

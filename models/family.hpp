@@ -9,6 +9,7 @@
 /// family moves in a subspace of dimension dof() described by its task coordinates (Stewart:
 /// all six; Schoenflies: vx vy vz wz); task_basis() maps task rates to the 6-twist.
 #include <memory>
+#include <optional>
 #include <pkmfe/elements/types.hpp>
 #include <pkmfe/models/model.hpp>
 #include <string>
@@ -127,6 +128,14 @@ class Family {
   /// Forward Jacobian J = J_inv^{-1} (dof() x actuators, square families only): xdot = J qdot.
   /// Throws NumericalError at a singular pose (J_inv rank-deficient to 1e-12 relative).
   MatX jacobian(const Pose& pose) const;
+  /// Constraint wrenches (docs/indices.md, "Constraint singularities"): the unit wrenches the
+  /// legs exert on the platform with every actuator released, 6 x c, columns [f; m] (N-like
+  /// force direction, moment about the reference point Pose::position, global axes), spanning
+  /// the 6 - dof() directions the legs forbid at a regular pose; each is reciprocal to the task
+  /// twists (f . v + m . w = 0). A pose where they span fewer directions is a constraint
+  /// singularity: the platform gains a freedom outside the task space. The default: none
+  /// needed (6 x 0) for a family of dof() 6, std::nullopt ("not available") otherwise.
+  virtual std::optional<MatX> constraint_wrenches(const Pose& pose) const;
 
   // ---- models ------------------------------------------------------------------------------
   /// The Model at a pose (with a load case "fx_1000N": 1000 N along x on the platform body).

@@ -112,6 +112,22 @@ double characteristic_length(const MatX& J, const MatX& T, const std::vector<Act
   return std::isfinite(u) && u > 0.0 ? std::sqrt(u) : kNan;
 }
 
+double constraint_distance(const MatX& W, int dof, double length) {
+  if (W.rows() != 6)
+    throw InputError("constraint wrenches: " + std::to_string(W.rows()) + " rows (need 6)");
+  const int r = 6 - dof;
+  if (r <= 0) return 1.0;
+  if (W.cols() < r) return 0.0;
+  MatX H = W;
+  H.bottomRows(3) /= std::isfinite(length) ? length : 1.0;
+  for (int c = 0; c < H.cols(); ++c) {
+    const double n = H.col(c).norm();
+    H.col(c) = n > 0.0 ? (H.col(c) / n).eval() : VecX::Zero(6);
+  }
+  const VecX s = singular_values(H);
+  return s(0) > 0.0 ? s(r - 1) / s(0) : 0.0;
+}
+
 MatX homogenised_jacobian(const MatX& J, const MatX& T, const std::vector<ActuatorKind>& kinds,
                           double length) {
   check_shapes(J, T, kinds);
@@ -253,6 +269,13 @@ KinematicIndices kinematic_indices(const Family& family, const Pose& pose,
       return out;
     }
     out.measures = kinematic_measures(out.inverse_jacobian, T, ref, options);
+    if (const auto W = family.constraint_wrenches(pose)) {
+      out.constraint_available = true;
+      out.constraint_wrenches = *W;
+      out.measures.constraint_distance = constraint_distance(*W, family.dof(), ref.length);
+      out.measures.constraint_singular =
+          out.measures.constraint_distance < options.singular_tolerance;
+    }
     if (out.inverse_jacobian.allFinite())
       out.singular_values =
           singular_values(homogenised_jacobian(out.inverse_jacobian, T, ref.kinds, ref.length));

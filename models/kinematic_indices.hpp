@@ -10,7 +10,7 @@
 ///   inverse, the isotropy of manipulability / local dexterity (Ch.3 eq 32, Ch.20 sec 4.2);
 /// - the dexterity of Ch.3 eqs 33-35 (the Frobenius-norm condition number, normalised);
 /// - the displacement and rotation sensitivities of Ch.3 eqs 38-39 (2-norms);
-/// - distances to the inverse (type 1) and direct (type 2) singularities.
+/// - distances to the inverse (type 1), direct (type 2) and constraint singularities.
 ///
 /// Homogenisation: J_h = D_q J_inv D_x with D_x = diag(1, 1/L) over (translational,
 /// rotational) task coordinates and D_q = diag(1, L) over (linear, angular) actuators, so J_h
@@ -37,7 +37,7 @@ std::vector<ActuatorKind> actuator_kinds(const Family& family, const Model& mode
 
 /// Options of kinematic_indices().
 struct KinematicIndexOptions {
-  /// A pose is flagged singular (of a type) when that type's distance is below this (both
+  /// A pose is flagged singular (of a type) when that type's distance is below this (the
   /// distances are 1 at a well-conditioned pose and 0 at the singularity).
   double singular_tolerance = 0.05;
 
@@ -90,9 +90,16 @@ struct KinematicMeasures {
   /// Type 1 (inverse) distance: min over actuators of |row i of J_h| at the reference pose /
   /// |row i| here; 0 where an actuator can move with the platform at rest (J_inv unbounded).
   double inverse_distance = nan;
-  bool direct_singular = false;   ///< direct_distance < singular_tolerance
-  bool inverse_singular = false;  ///< inverse_distance < singular_tolerance
-  bool singular() const { return direct_singular || inverse_singular; }
+  /// Constraint distance: sigma_r / sigma_1 of the family's unit constraint wrenches W
+  /// (Family::constraint_wrenches(), moments divided by the homogenising length), r = 6 - dof()
+  /// the number of directions the legs must forbid, in [0, 1]; 0 where they forbid fewer (the
+  /// platform gains a freedom outside the task space). 1 when r = 0 (none can occur); NaN when
+  /// the family does not provide its constraint wrenches.
+  double constraint_distance = nan;
+  bool direct_singular = false;      ///< direct_distance < singular_tolerance
+  bool inverse_singular = false;     ///< inverse_distance < singular_tolerance
+  bool constraint_singular = false;  ///< constraint_distance < singular_tolerance
+  bool singular() const { return direct_singular || inverse_singular || constraint_singular; }
 };
 
 /// Everything about the kinematics of one pose (results.json's "kinematics").
@@ -111,9 +118,10 @@ struct KinematicIndices {
   double homogenising_length = std::numeric_limits<double>::quiet_NaN();  ///< m (see reference)
   VecX singular_values;  ///< of J_h, descending (dof() of them)
   KinematicMeasures measures;
-  /// Constraint singularities need the family's constraint Jacobian, which Family does not
-  /// provide: always false ("not available" in the outputs).
+  /// True when the family provides its constraint wrenches (measures.constraint_distance is
+  /// then computed; "not available" in the outputs otherwise).
   bool constraint_available = false;
+  MatX constraint_wrenches;  ///< Family::constraint_wrenches(), 6 x c (empty if not available)
 };
 
 /// The measures of a pose from its inverse Jacobian, task basis (6 x dof) and the reference.
@@ -141,6 +149,12 @@ KinematicIndices pose_kinematics(const Family& family, const Pose& pose, const M
 /// balance has no positive solution.
 double characteristic_length(const MatX& inverse_jacobian, const MatX& task_basis,
                              const std::vector<ActuatorKind>& kinds);
+
+/// The constraint distance of unit constraint wrenches W (6 x c, [f; m], m about the reference
+/// point) for a family of `dof` task coordinates, moments divided by the length L (NaN: L = 1;
+/// see KinematicMeasures::constraint_distance). Columns are normalised to unit length first; a
+/// zero column counts as a lost constraint. Throws InputError if W has not 6 rows.
+double constraint_distance(const MatX& wrenches, int dof, double length);
 
 /// J_h = D_q J_inv D_x for the length L (NaN: L = 1).
 MatX homogenised_jacobian(const MatX& inverse_jacobian, const MatX& task_basis,

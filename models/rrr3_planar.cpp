@@ -275,4 +275,12 @@ Model Rrr3Planar::build(const Pose& pose) const {
   return m;
 }
 
+std::optional<MatX> Rrr3Planar::constraint_wrenches(const Pose& /*pose*/) const {
+  MatX W = MatX::Zero(6, 3);
+  W(2, 0) = 1.0;  // f_z (through the reference point)
+  W(3, 1) = 1.0;  // m_x
+  W(4, 2) = 1.0;  // m_y
+  return W;
+}
+
 }  // namespace pkmfe

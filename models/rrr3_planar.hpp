@@ -43,6 +43,9 @@ class Rrr3Planar : public Family {
   /// Analytic, from d/dt |M_i - E_i|^2 = 0 with w_i = M_i - E_i, t_i = (-sin, cos) theta_i:
   /// row i = [w_i^T, w_i . (z x Rz(phi) b_i)] / (l_(2i-1) w_i . t_i).
   MatX inverse_jacobian(const Pose& pose) const override;
+  /// The out-of-plane wrenches every planar leg exerts (f_z, m_x, m_y about the reference
+  /// point): rank 3 at every pose, so a constraint singularity cannot occur.
+  std::optional<MatX> constraint_wrenches(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
 

@@ -443,4 +443,10 @@ Model Schonflies4Leg::build(const Pose& pose) const {
   return m;
 }
 
+std::optional<MatX> Schonflies4Leg::constraint_wrenches(const Pose& pose) const {
+  MatX W = MatX::Zero(6, 4);
+  for (int i = 0; i < 4; ++i) W.block<3, 1>(3, i) = solve_leg(i, pose).e.cross(Vec3::UnitZ());
+  return W;
+}
+
 }  // namespace pkmfe

@@ -62,6 +62,9 @@ class Schonflies4Leg : public Family {
   /// Analytic: per leg, the 3x3 derivative of C_i - A_i with respect to (q, phi, alpha)
   /// inverted, applied to the velocity of C_i = v + wz z x (D_i - p).
   MatX inverse_jacobian(const Pose& pose) const override;
+  /// One couple per leg along n_i = e_i x z (horizontal, fixed): rank 2 at every pose, so a
+  /// constraint singularity cannot occur.
+  std::optional<MatX> constraint_wrenches(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
 

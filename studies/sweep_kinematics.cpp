@@ -15,7 +15,8 @@ const std::vector<KinematicMeasureField>& kinematic_measure_fields() {
       {"displacement_sensitivity", &KinematicMeasures::displacement_sensitivity, true},
       {"rotation_sensitivity", &KinematicMeasures::rotation_sensitivity, true},
       {"direct_distance", &KinematicMeasures::direct_distance, false},
-      {"inverse_distance", &KinematicMeasures::inverse_distance, false}};
+      {"inverse_distance", &KinematicMeasures::inverse_distance, false},
+      {"constraint_distance", &KinematicMeasures::constraint_distance, false}};
   return fields;
 }
 
@@ -66,6 +67,9 @@ SweepKinematicSummary sweep_kinematic_summary(const SweepResult& result) {
     if (!p.valid()) continue;
     s.direct_singular += p.kinematics.direct_singular ? 1 : 0;
     s.inverse_singular += p.kinematics.inverse_singular ? 1 : 0;
+    s.constraint_singular += p.kinematics.constraint_singular ? 1 : 0;
+    s.constraint_available =
+        s.constraint_available || !std::isnan(p.kinematics.constraint_distance);
     const double nu = p.kinematics.dexterity;
     if (std::isnan(nu)) continue;
     lo = std::min(lo, nu);

@@ -38,6 +38,8 @@ struct SweepKinematicSummary {
   std::vector<SweepIndexStats> indices;  ///< one per measure, in KinematicMeasures order
   int direct_singular = 0;               ///< valid points flagged type 2 (direct)
   int inverse_singular = 0;              ///< valid points flagged type 1 (inverse)
+  int constraint_singular = 0;           ///< valid points flagged constraint-singular
+  bool constraint_available = false;     ///< a valid point has a constraint distance
 };
 
 /// The summary over the valid points (those of global_index()).

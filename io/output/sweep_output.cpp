@@ -97,6 +97,7 @@ ojson point_kinematics_json(const KinematicMeasures& m) {
     j[f.name] = finite_or_null(m.*f.value);
   j["direct_singular"] = m.direct_singular;
   j["inverse_singular"] = m.inverse_singular;
+  j["constraint_singular"] = m.constraint_singular;
   return j;
 }
 
@@ -121,7 +122,10 @@ ojson sweep_kinematics_json(const SweepResult& result) {
   j["indices"] = indices;
   j["direct_singular"] = s.direct_singular;
   j["inverse_singular"] = s.inverse_singular;
-  j["constraint_singularities"] = "not available";
+  if (s.constraint_available)
+    j["constraint_singular"] = s.constraint_singular;
+  else
+    j["constraint_singular"] = "not available";
   return j;
 }
 
@@ -180,7 +184,7 @@ std::string sweep_csv(const SweepResult& result) {
   for (int k = 1; k <= result.modes; ++k) os << ",f" << k;
   os << ",kmin";
   for (const KinematicMeasureField& f : kinematic_measure_fields()) os << ',' << f.name;
-  os << ",direct_singular,inverse_singular,reason\n";
+  os << ",direct_singular,inverse_singular,constraint_singular,reason\n";
   for (const SweepPoint& p : result.points) {
     if (p.skipped) continue;
     os << p.index << ',' << num(p.pose.position.x()) << ',' << num(p.pose.position.y()) << ','
@@ -193,6 +197,7 @@ std::string sweep_csv(const SweepResult& result) {
       os << ',' << num(p.kinematics.*f.value);
     os << ',' << (p.kinematics.direct_singular ? 1 : 0) << ','
        << (p.kinematics.inverse_singular ? 1 : 0) << ','
+       << (p.kinematics.constraint_singular ? 1 : 0) << ','
        << csv_quote(p.reachable ? p.message : p.reason) << '\n';
   }
   return os.str();

@@ -17,7 +17,8 @@ namespace pkmfe {
 
 /// CSV text: header "index,x,y,z,rot_z,reachable,singular,f1,...,fK,kmin,manipulability,
 /// condition_number,inverse_condition,dexterity,displacement_sensitivity,rotation_sensitivity,
-/// direct_distance,inverse_distance,direct_singular,inverse_singular,reason" (K =
+/// direct_distance,inverse_distance,constraint_distance,direct_singular,inverse_singular,
+/// constraint_singular,reason" (K =
 /// result.modes; x, y, z in m, rot_z in rad, f in Hz, kmin in N/m; the kinematic indices of
 /// docs/indices.md), then one row per computed (not skipped) pose in grid order.
 /// reachable/singular and the two kinematic singularity flags are 0/1; missing (or unbounded)

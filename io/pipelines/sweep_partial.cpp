@@ -24,14 +24,16 @@ namespace pkmfe {
 namespace {
 
 constexpr const char* kMagic =
-    "# pkmfe sweep partial file 3: one row per computed pose, appended while the sweep runs; "
+    "# pkmfe sweep partial file 4: one row per computed pose, appended while the sweep runs; "
     "the last field of a row is the CRC-32 of the row before it";
 constexpr const char* kMagicV1 = "# pkmfe sweep partial file 1:";
 constexpr const char* kMagicV2 = "# pkmfe sweep partial file 2:";
+constexpr const char* kMagicV3 = "# pkmfe sweep partial file 3:";
 /// Fields of a row besides the frequencies: index, x, y, z, rot_z, reachable, ok, singular;
-/// kmin, the kinematic measures, direct_singular, inverse_singular, reason, message, crc32.
+/// kmin, the kinematic measures, direct_singular, inverse_singular, constraint_singular,
+/// reason, message, crc32.
 int row_fields(int modes) {
-  return 8 + modes + 1 + static_cast<int>(kinematic_measure_fields().size()) + 2 + 3;
+  return 8 + modes + 1 + static_cast<int>(kinematic_measure_fields().size()) + 3 + 3;
 }
 
 /// CRC-32 (IEEE 802.3, the polynomial of zlib and PNG) of `s`.
@@ -65,7 +67,7 @@ std::string column_header(int modes) {
   for (int k = 1; k <= modes; ++k) h += ",f" + std::to_string(k);
   h += ",kmin";
   for (const KinematicMeasureField& f : kinematic_measure_fields()) h += std::string(",") + f.name;
-  return h + ",direct_singular,inverse_singular,reason,message,crc32";
+  return h + ",direct_singular,inverse_singular,constraint_singular,reason,message,crc32";
 }
 
 double now_s() {
@@ -162,7 +164,8 @@ std::string sweep_partial_row(const SweepPoint& p, int modes) {
   for (const KinematicMeasureField& f : kinematic_measure_fields())
     row += ',' + num(p.kinematics.*f.value);
   row += std::string(",") + (p.kinematics.direct_singular ? '1' : '0') + ',' +
-         (p.kinematics.inverse_singular ? '1' : '0');
+         (p.kinematics.inverse_singular ? '1' : '0') + ',' +
+         (p.kinematics.constraint_singular ? '1' : '0');
   row += ',' + csv_quote(p.reason) + ',' + csv_quote(p.message);
   return row + ',' + hex8(crc32_of(row)) + '\n';
 }
@@ -210,6 +213,10 @@ void read_partial_header(PartialLines& lines, SweepPartialHeader& h, std::string
       throw InputError(path +
                        ":1: a partial file of an older pkmfe (format 2, without the kinematic "
                        "indices): cannot resume it; delete the file to start again");
+    if (line.rfind(kMagicV3, 0) == 0)
+      throw InputError(path +
+                       ":1: a partial file of an older pkmfe (format 3, without the constraint "
+                       "singularities): cannot resume it; delete the file to start again");
     throw InputError(path + ":1: not a pkmfe sweep partial file (bad first line)");
   }
   std::map<std::string, std::string> keys;
@@ -313,6 +320,7 @@ SweepPoint partial_point(const std::string& where, const std::vector<std::string
   }
   p.kinematics.direct_singular = partial_flag(where, f[c++], "direct_singular");
   p.kinematics.inverse_singular = partial_flag(where, f[c++], "inverse_singular");
+  p.kinematics.constraint_singular = partial_flag(where, f[c++], "constraint_singular");
   p.reason = f[c++];
   p.message = f[c];
   if (!p.reachable && (nf > 0 || !p.ok() || p.singular || !std::isnan(p.kmin) || any_kinematics ||

@@ -9,7 +9,7 @@
 ///
 /// Format (text, '\n' line ends):
 ///
-///     # pkmfe sweep partial file 3: one row per computed pose, ...; the last field of a row
+///     # pkmfe sweep partial file 4: one row per computed pose, ...; the last field of a row
 ///       is the CRC-32 of the row before it   (one line)
 ///     # pkmfe_version: 0.9.0
 ///     # input: examples/schonflies_sweep.yaml
@@ -22,8 +22,8 @@
 ///     # beam: euler-bernoulli
 ///     index,x,y,z,rot_z,reachable,ok,singular,f1,...,fK,kmin,manipulability,
 ///       condition_number,inverse_condition,dexterity,displacement_sensitivity,
-///       rotation_sensitivity,direct_distance,inverse_distance,direct_singular,
-///       inverse_singular,reason,message,crc32   (one line)
+///       rotation_sensitivity,direct_distance,inverse_distance,constraint_distance,
+///       direct_singular,inverse_singular,constraint_singular,reason,message,crc32
 ///     ...
 ///
 /// Rows hold the points as computed (before the post-pass singularity flags: see

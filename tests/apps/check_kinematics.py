@@ -44,8 +44,9 @@ def check_solve(pkmfe, model, out):
     for key in ("direct", "inverse"):
         if not 0 <= k["singularity"][key]["distance"]:
             fail(f"singularity.{key}.distance")
-    if k["singularity"]["constraint"] != "not available":
-        fail("constraint singularity")
+    # A 6-dof family needs no constraint wrench: a constraint singularity cannot occur there.
+    if k["singularity"]["constraint"] != {"distance": 1.0, "singular": False}:
+        fail(f"constraint singularity {k['singularity']['constraint']}")
 
 
 def check_sweep(pkmfe, model, out):

@@ -131,7 +131,8 @@ TEST_F(SweepOutputTest, CsvRoundTripOfComputedIndices) {
   EXPECT_EQ(header,
             "index,x,y,z,rot_z,reachable,singular,f1,f2,kmin,manipulability,condition_number,"
             "inverse_condition,dexterity,displacement_sensitivity,rotation_sensitivity,"
-            "direct_distance,inverse_distance,direct_singular,inverse_singular,reason");
+            "direct_distance,inverse_distance,constraint_distance,direct_singular,"
+            "inverse_singular,constraint_singular,reason");
   const std::string csv = sweep_csv(r);
   EXPECT_NE(csv.find("\"leg 2: \"\"out of reach\"\", beyond the arm\""), std::string::npos);
 

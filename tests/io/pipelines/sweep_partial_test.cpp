@@ -196,6 +196,8 @@ TEST_F(SweepPartialTest, ForeignFilesAreInputErrorsWithTheLine) {
   expect_error("# pkmfe sweep partial file 1: one row per computed pose\n", "format 1");
   expect_error("# pkmfe sweep partial file 2: one row per computed pose\n",
                "format 2, without the kinematic indices");
+  expect_error("# pkmfe sweep partial file 3: one row per computed pose\n",
+               "format 3, without the constraint singularities");
   std::string no_modes = good;
   no_modes.erase(no_modes.find("# modes: 3\n"), 11);
   expect_error(no_modes, "header key 'modes' missing");
