@@ -65,6 +65,24 @@ ojson model_json(const ModelSummary& m) {
   model["constraint_rows"] = m.constraint_rows;
   model["redundant_constraints"] = m.redundant_constraints;
   model["free_directions"] = m.free_directions;
+  const MobilityCount& c = m.mobility_count;
+  if (c.ok()) {
+    ojson count{{"links", c.links},
+                {"joints", c.joints},
+                {"joint_freedoms", c.joint_freedoms},
+                {"grubler_kutzbach", c.grubler_kutzbach},
+                {"planar", c.planar},
+                {"constraint_rows", c.constraint_rows},
+                {"rank", c.rank},
+                {"mobility", c.mobility},
+                {"redundant", c.redundant()},
+                {"redundant_rows", c.redundant_rows},
+                {"redundant_joints", c.redundant_joints}};
+    if (c.planar) count["grubler_kutzbach_planar"] = c.grubler_kutzbach_planar;
+    model["mobility_count"] = count;
+  } else {
+    model["mobility_count"] = {{"status", to_string(c.status)}, {"message", c.message}};
+  }
   return model;
 }
 
@@ -262,7 +280,10 @@ ojson kinematics_json(const KinematicIndices& k) {
        {{"distance", number_or_null(m.direct_distance)}, {"singular", m.direct_singular}}},
       {"inverse",
        {{"distance", number_or_null(m.inverse_distance)}, {"singular", m.inverse_singular}}},
-      {"constraint", k.constraint_available ? "available" : "not available"}};
+      {"constraint", k.constraint_available
+                         ? ojson{{"distance", number_or_null(m.constraint_distance)},
+                                 {"singular", m.constraint_singular}}
+                         : ojson("not available")}};
   return j;
 }
 

@@ -15,6 +15,7 @@ CommandOutcome info_command(const std::string& model, const ReadOptions& read,
   console.warn(file.warnings);
   const ModelSummary summary = inspect_model(file);
   console.print(format_info(summary, file.analysis));
+  console.print(format_mobility_count(summary.mobility_count));
   if (file.family)
     if (const auto* m = dynamic_cast<const MechanismFamily*>(file.family->family.get()))
       console.print(mechanism_summary(*m));

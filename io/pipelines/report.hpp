@@ -7,6 +7,7 @@
 /// the writers (io/output/).
 #include <optional>
 #include <pkmfe/elements/types.hpp>
+#include <pkmfe/kinematics/mobility_count.hpp>
 #include <pkmfe/models/kinematic_indices.hpp>
 #include <pkmfe/models/model.hpp>
 #include <pkmfe/solver/status.hpp>
@@ -140,6 +141,9 @@ struct ModelSummary {
     std::vector<std::string> coordinates;  ///< "rot1 passive", "trans1 elastic 2e+07"
   };
   std::vector<JointLine> joint_lines;
+  /// Gruebler-Kutzbach against the rank of the rigid linkage (results.json
+  /// "model.mobility_count", `pkmfe info`).
+  MobilityCount mobility_count;
 };
 
 /// An analysis of a run that failed while others succeeded (`pkmfe solve` writes what succeeded,

@@ -38,6 +38,7 @@ ModelSummary summarize(const ModelFile& file, const System& sys, const MobilityR
   ModelSummary s;
   s.name = m.name;
   s.source = file.source;
+  s.mobility_count = pkmfe::mobility_count(m);
   s.nodes = static_cast<int>(m.nodes().size());
   s.user_nodes = static_cast<int>(file.user_nodes.size());
   std::set<std::string> members;
