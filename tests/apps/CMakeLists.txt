@@ -253,9 +253,9 @@ pkmfe_cli_test(sweep.bad_max_poses 2
                ARGS "sweep|${PKMFE_EXAMPLES}/schonflies_sweep.yaml|--max-poses|0" STDERR "--max-poses")
 pkmfe_cli_test(sweep_help 0 ARGS "sweep|--help"
                STDOUT "--resume|--max-poses|--images|time-sliced batch jobs")
-# The Delta, planar 3-RRR and H4 families: solve at the example's pose, and a sweep over each
-# example's small grid (every pose reachable and solved).
-foreach(ex_n delta:75 rrr3_planar:75 h4:81)
+# The Delta, planar 3-RRR, H4 and 6-PUS families: solve at the example's pose, and a sweep over
+# each example's small grid (every pose reachable and solved).
+foreach(ex_n delta:75 rrr3_planar:75 h4:81 pus6:27)
   string(REPLACE ":" ";" ex_n ${ex_n})
   list(GET ex_n 0 ex)
   list(GET ex_n 1 n)
@@ -265,6 +265,12 @@ foreach(ex_n delta:75 rrr3_planar:75 h4:81)
                  ARGS "sweep|${PKMFE_EXAMPLES}/${ex}.yaml|--out|${PKMFE_CLI_OUT}/sweep_${ex}|--images|svg|--threads|2"
                  STDOUT "${n} poses (${n} reachable, 0 singular, 0 failed)|Omega_1")
 endforeach()
+# The Gruebler-Kutzbach count against the rank (docs/indices.md, "Mobility count"): the planar
+# four-bar is overconstrained in space, the 6-PUS family is not.
+pkmfe_cli_test(info.four_bar_mobility_count 0 ARGS "info|${PKMFE_EXAMPLES}/four_bar.yaml"
+               STDOUT "Gruebler-Kutzbach M = 6(n - j - 1) + sum f = 6(4 - 4 - 1) + 4 = -2|planar form 3(n - j - 1) + sum f = 1|rank of the 20 joint constraint rows: 17, mobility 1: 3 redundant constraints (overconstrained), dependent rows: joint '")
+pkmfe_cli_test(info.pus6_mobility_count 0 ARGS "info|${PKMFE_EXAMPLES}/pus6.yaml"
+               STDOUT "6(14 - 18 - 1) + 36 = 6|mobility 6 (equal: no redundant constraint)")
 pkmfe_cli_test(info.rrr3_planar_butterfly 0 ARGS "info|${PKMFE_EXAMPLES}/rrr3_planar_butterfly.yaml"
                STDOUT "trajectory ida, move 5 s + settle window 0.2 s (pkmfe simulate)")
 pkmfe_cli_test(bad.delta_rotated 2
