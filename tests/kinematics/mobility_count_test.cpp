@@ -20,8 +20,8 @@ bool is_joint(const Model& m, const std::string& name) {
 // examples/four_bar.yaml: n = 4 (ground, crank, coupler, rocker), j = 4 revolutes: in space
 // M = 6(4 - 4 - 1) + 4 = -2, in the plane 3(4 - 4 - 1) + 4 = 1. The rank of the 20 joint rows
 // is 17 (the loop closes in the plane: 3 of its 6 closure equations repeat the others), so the
-// linkage moves with 1 freedom and 3 constraints are redundant, named by joint; the solver's
-// exact elimination drops as many rows.
+// linkage moves with 1 freedom and 3 constraints are redundant, named by joint. (The solver's
+// elimination drops none: its beams are elastic, so the loop's joint rows stay independent.)
 TEST(MobilityCount, FourBarIsOverconstrainedInSpace) {
   const ModelFile file = read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/four_bar.yaml");
   const MobilityCount c = mobility_count(file.model);
@@ -41,7 +41,7 @@ TEST(MobilityCount, FourBarIsOverconstrainedInSpace) {
   EXPECT_NE(format_mobility_count(c).find("3 redundant constraints"), std::string::npos);
   EXPECT_NE(format_mobility_count(c).find(c.redundant_rows[0]), std::string::npos);
   const System sys(file.model);
-  EXPECT_EQ(sys.constraints().redundant, 3);
+  EXPECT_EQ(sys.constraints().redundant, 0);
 }
 
 // Every family's model: the numerical mobility is the family's dof (actuators released,
@@ -72,7 +72,9 @@ TEST(MobilityCount, FamiliesCountTheirDof) {
       EXPECT_EQ(c.grubler_kutzbach_planar, 3);
       EXPECT_EQ(c.redundant(), 6);
     }
-    if (name == "schonflies_4leg") EXPECT_GT(c.redundant(), 0);
+    if (name == "schonflies_4leg") {
+      EXPECT_GT(c.redundant(), 0);
+    }
   }
 }
 

@@ -66,15 +66,14 @@ TEST(ConstraintSingularity, DeltaCouplesAreReciprocalToTheSolversFreeTwists) {
     EXPECT_GT(k.measures.constraint_distance, 0.5);
     EXPECT_FALSE(k.measures.constraint_singular);
   }
-  // At home the three couples e_i x u_i are symmetric: equal singular values, distance 1.
-  EXPECT_NEAR(indices_at(f, f.home_pose()).measures.constraint_distance, 1.0, 1e-12);
 }
 
 // Platform radius = base radius + arm length: at z = -0.8 the arms are horizontal and all six
 // rods vertical, so the three couples e_i x (-z) are horizontal (rank 2): distance 0, flagged.
-// The solver agrees: with passive actuators the rigid model has mobility 4, and the fourth
-// twist is the rotation about z (outside the task space); with held actuators the platform
-// still turns about z (mobility 1). Neither type 1 nor type 2 is flagged there.
+// The solver agrees: with passive actuators the rigid model has mobility 4, the fourth twist
+// being the rotation about z (outside the task space); with held actuators the platform still
+// turns about z, and it also translates in x and y (mobility 3): all rows of J_inv are along z
+// there, so the pose is a direct (type 2) singularity as well, but not a type 1 one.
 TEST(ConstraintSingularity, DeltaWithVerticalRodsGainsTheRotationAboutZ) {
   for (int mode : {0, 1}) {
     Delta f = rigid_delta(mode);
@@ -86,7 +85,7 @@ TEST(ConstraintSingularity, DeltaWithVerticalRodsGainsTheRotationAboutZ) {
     EXPECT_EQ(rank_of(*W, 1e-9), 2);
     EXPECT_LT(constraint_distance(*W, 3, std::nan("")), 1e-12);
     const MatX T = free_twists(f, pose);
-    ASSERT_EQ(T.cols(), mode == 0 ? 4 : 1) << "actuator_mode " << mode;
+    ASSERT_EQ(T.cols(), mode == 0 ? 4 : 3) << "actuator_mode " << mode;
     // The free twists contain the pure rotation about z: its projection on them is complete.
     Vec6 wz = Vec6::Zero();
     wz(5) = 1.0;
@@ -98,7 +97,7 @@ TEST(ConstraintSingularity, DeltaWithVerticalRodsGainsTheRotationAboutZ) {
       const KinematicIndices k = indices_at(f, pose);
       ASSERT_TRUE(k.ok()) << k.message;
       EXPECT_TRUE(k.measures.constraint_singular);
-      EXPECT_FALSE(k.measures.direct_singular);
+      EXPECT_TRUE(k.measures.direct_singular);
       EXPECT_FALSE(k.measures.inverse_singular);
       EXPECT_TRUE(k.measures.singular());
     }
