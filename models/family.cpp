@@ -7,6 +7,7 @@
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/h4.hpp>
 #include <pkmfe/models/planar_2dof_redundant.hpp>
+#include <pkmfe/models/pus6.hpp>
 #include <pkmfe/models/rrr3_planar.hpp>
 #include <pkmfe/models/schonflies_4leg.hpp>
 #include <pkmfe/models/stewart_6ups.hpp>
@@ -145,6 +146,11 @@ MatX Family::jacobian(const Pose& pose) const {
   return Ji.inverse();
 }
 
+std::optional<MatX> Family::constraint_wrenches(const Pose& /*pose*/) const {
+  if (dof() == 6) return MatX(6, 0);
+  return std::nullopt;
+}
+
 // ---- models ---------------------------------------------------------------------------------
 
 void Family::update(Model& model, const Pose& pose) const {
@@ -205,8 +211,8 @@ std::vector<int> Family::actuated_joints(const Model& model) const {
 // ---- registry -------------------------------------------------------------------------------
 
 std::vector<std::string> family_names() {
-  return {"stewart_6ups", "schonflies_4leg",      "delta", "rrr3_planar", "h4", "ups3",
-          "ups4",         "planar_2dof_redundant"};
+  return {"stewart_6ups", "schonflies_4leg",       "delta", "rrr3_planar", "h4", "ups3",
+          "ups4",         "planar_2dof_redundant", "pus6"};
 }
 
 std::unique_ptr<Family> make_family(const std::string& n) {
@@ -218,6 +224,7 @@ std::unique_ptr<Family> make_family(const std::string& n) {
   if (n == "ups3") return std::make_unique<Ups3>();
   if (n == "ups4") return std::make_unique<Ups4>();
   if (n == "planar_2dof_redundant") return std::make_unique<Planar2DofRedundant>();
+  if (n == "pus6") return std::make_unique<Pus6>();
   std::string known;
   for (const std::string& k : family_names()) known += (known.empty() ? "" : ", ") + k;
   throw InputError("unknown family " + quoted(n) + " (known: " + known + ")");
