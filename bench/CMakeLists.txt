@@ -35,3 +35,9 @@ add_executable(pkmfe_bench_kinematics bench_kinematics.cpp)
 target_link_libraries(pkmfe_bench_kinematics PRIVATE pkmfe::pkmfe pkmfe_warnings)
 add_test(NAME bench_kinematics_smoke COMMAND pkmfe_bench_kinematics --smoke)
 set_tests_properties(bench_kinematics_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Mobility of long, finely cut members (the null-space analysis on a nearly singular K).
+add_executable(pkmfe_bench_mobility bench_mobility.cpp)
+target_link_libraries(pkmfe_bench_mobility PRIVATE pkmfe::pkmfe pkmfe_warnings)
+add_test(NAME bench_mobility_smoke COMMAND pkmfe_bench_mobility --smoke)
+set_tests_properties(bench_mobility_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

@@ -4,15 +4,28 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numeric>
 #include <pkmfe/elements/error.hpp>
-#include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/free_motion.hpp>
 #include <pkmfe/solver/mobility.hpp>
+#include <random>
 #include <sstream>
 
 namespace pkmfe {
 
 namespace {
+
+/// delta of the regularised factor of Gs + delta I (sparse path); see docs/reliability.md.
+constexpr double kRegularisation = 1e-12;
+/// A Ritz value of Gs below this is a zero mode (sparse path); see docs/reliability.md.
+constexpr double kSparseZero = 1e-14;
+/// Largest residual ||Gs v - theta v|| (v unit) of a converged zero mode.
+constexpr double kZeroResidual = 1e-13;
+constexpr int kStartBlock = 8;      ///< first block size of the inverse iteration
+constexpr int kMaxIterations = 60;  ///< steps of the inverse iteration at most
+
+bool debug_mobility() { return std::getenv("PKMFE_DEBUG_MOBILITY") != nullptr; }
 
 std::string fmt(double v, const char* f = "%.3g") {
   char buf[64];
@@ -60,28 +73,139 @@ struct ScaledGram {
 ScaledGram scaled_gram(const System& system) {
   ScaledGram g;
   const int n = system.exact_dofs();
-  const SparseMat G = system.gram_matrix();
+  SparseMat G = system.gram_matrix();
   g.d = G.diagonal();
   const double dmax = g.d.cwiseAbs().maxCoeff();
   for (int i = 0; i < n; ++i) (g.d(i) <= 1e-14 * dmax ? g.zero_diag : g.keep).push_back(i);
-  std::vector<int> map(n, -1);
-  for (std::size_t k = 0; k < g.keep.size(); ++k) map[g.keep[k]] = static_cast<int>(k);
-  const int nk = static_cast<int>(g.keep.size());
-  std::vector<Eigen::Triplet<double>> trip;
+  // Scaled in place (no copy of a matrix with the size of K); a zero diagonal (an unknown with
+  // no stiffness at all) has a zero row and column, which the selection below drops.
+  VecX s = VecX::Zero(n);
+  for (int k : g.keep) s(k) = 1.0 / std::sqrt(g.d(k));
   for (int c = 0; c < G.outerSize(); ++c)
-    for (SparseMat::InnerIterator it(G, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (map[r] < 0 || map[c] < 0) continue;
-      trip.emplace_back(map[r], map[c], it.value() / std::sqrt(g.d(r) * g.d(c)));
-    }
-  g.Gs.resize(nk, nk);
-  g.Gs.setFromTriplets(trip.begin(), trip.end());
+    for (SparseMat::InnerIterator it(G, c); it; ++it) it.valueRef() *= s(it.row()) * s(c);
+  if (g.zero_diag.empty()) {
+    g.Gs = std::move(G);
+    return g;
+  }
+  const int nk = static_cast<int>(g.keep.size());
+  SparseMat P(nk, n);  // selection of the kept unknowns
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int k = 0; k < nk; ++k) trip.emplace_back(k, g.keep[k], 1.0);
+  P.setFromTriplets(trip.begin(), trip.end());
+  g.Gs = (P * G * SparseMat(P.transpose())).pruned();
   return g;
 }
 
+/// The eigenvectors of the (small) scaled Gram matrix below the zero tolerance, exactly.
+std::vector<VecX> dense_null_vectors(const SparseMat& Gs, double zero_tolerance) {
+  const MatX dense_gram = MatX(Gs);
+  Eigen::SelfAdjointEigenSolver<MatX> es(dense_gram);
+  std::vector<VecX> out;
+  for (int k = 0; k < Gs.rows(); ++k)
+    if (es.eigenvalues()(k) < zero_tolerance) out.push_back(es.eigenvectors().col(k));
+  return out;
+}
+
+/// Rayleigh-Ritz of Gs on the span of the columns of W (nk x b): the Ritz values theta
+/// (ascending), the orthonormal Ritz vectors V and the residual norms ||Gs v - theta v||.
+struct RitzBlock {
+  VecX theta;
+  MatX V;
+  VecX residual;
+};
+
+RitzBlock rayleigh_ritz(const SparseMat& Gs, const MatX& W) {
+  const Eigen::HouseholderQR<MatX> qr(W);
+  const MatX Q = qr.householderQ() * MatX::Identity(W.rows(), W.cols());
+  const MatX GQ = Gs * Q;
+  MatX H = Q.transpose() * GQ;
+  H = 0.5 * (H + H.transpose()).eval();
+  const Eigen::SelfAdjointEigenSolver<MatX> es(H);
+  RitzBlock r;
+  r.theta = es.eigenvalues();
+  r.V = Q * es.eigenvectors();
+  const MatX GV = GQ * es.eigenvectors();
+  r.residual.resize(W.cols());
+  for (int k = 0; k < W.cols(); ++k) r.residual(k) = (GV.col(k) - r.theta(k) * r.V.col(k)).norm();
+  return r;
+}
+
+/// A deterministic start block (nk x b), entries uniform in [-1, 1].
+MatX start_block(int nk, int b) {
+  std::mt19937 gen(12345);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  MatX W(nk, b);
+  for (int c = 0; c < b; ++c)
+    for (int r = 0; r < nk; ++r) W(r, c) = u(gen);
+  return W;
+}
+
+/// CHOLMOD's L L' of Gs + delta I (positive definite whatever the mobility: Gs is positive
+/// semidefinite with unit diagonal); delta from kRegularisation up by factors of 100 should
+/// round-off break the factorisation.
+CholmodFactor regularised_factor(const SparseMat& Gs) {
+  SparseMat I(Gs.rows(), Gs.cols());
+  I.setIdentity();
+  CholmodFactor F;
+  for (double delta = kRegularisation; delta < 1e-6; delta *= 100.0)
+    if (F.compute(Gs + delta * I)) return F;
+  throw NumericalError(
+      "mobility analysis failed: the regularised Gram matrix could not be "
+      "factorised");
+}
+
+/// Whether a block is converged: every Ritz pair below the zero tolerance has a residual below
+/// kZeroResidual, and the next one (the softest physical mode in the block) is located to 10%.
+bool converged(const RitzBlock& r, int zeros) {
+  for (int k = 0; k < zeros; ++k)
+    if (r.residual(k) > kZeroResidual) return false;
+  return zeros == r.theta.size() || r.residual(zeros) <= 0.1 * r.theta(zeros);
+}
+
+/// The eigenvectors of a large scaled Gram matrix with (numerically) zero eigenvalue, by block
+/// inverse iteration with the regularised factor and Rayleigh-Ritz in the block; the block
+/// grows while it is full of zero modes, up to max_modes + 2 columns.
+std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions& options) {
+  const int nk = static_cast<int>(Gs.rows());
+  const CholmodFactor F = regularised_factor(Gs);
+  const int b_max = std::min(nk, options.max_modes + 2);
+  int b = std::min(b_max, kStartBlock);
+  MatX W = start_block(nk, b);
+  RitzBlock r;
+  int zeros = 0;
+  bool done = false;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    r = rayleigh_ritz(Gs, F.solve(W));
+    zeros = 0;
+    while (zeros < b && r.theta(zeros) < kSparseZero) ++zeros;
+    if (debug_mobility())
+      std::fprintf(stderr,
+                   "mobility it %d b %d zeros %d theta0 %.3g res0 %.3g thetan %.3g resn %.3g\n", it,
+                   b, zeros, r.theta(0), r.residual(0), zeros < b ? r.theta(zeros) : -1.0,
+                   zeros < b ? r.residual(zeros) : -1.0);
+    if (zeros >= b - 1 && b < b_max) {  // possibly more zero modes than columns: grow
+      const int b_new = std::min(b_max, 2 * b);
+      W.resize(nk, b_new);
+      W.leftCols(b) = r.V;
+      W.rightCols(b_new - b) = start_block(nk, b_new).rightCols(b_new - b);
+      b = b_new;
+      continue;
+    }
+    done = converged(r, zeros);
+    if (done) break;
+    W = r.V;
+  }
+  if (!done)
+    throw NumericalError("mobility analysis failed: the null-space iteration did not converge in " +
+                         std::to_string(kMaxIterations) + " steps");
+  std::vector<VecX> out;
+  for (int k = 0; k < zeros; ++k) out.push_back(r.V.col(k));
+  return out;
+}
+
 /// A basis of the null space of K_z over the n reduced unknowns z: the zero-diagonal unit
-/// vectors, then the eigenvectors of Gs below the zero tolerance (dense up to 400 unknowns,
-/// shift-invert Lanczos above), scaled back by D^{-1/2}.
+/// vectors, then the null vectors of Gs (dense up to dense_max_unknowns unknowns, block inverse
+/// iteration above), scaled back by D^{-1/2}.
 std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& options) {
   std::vector<VecX> null_z;
   for (int i : g.zero_diag) {
@@ -90,29 +214,15 @@ std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& 
     null_z.push_back(v);
   }
   const int nk = static_cast<int>(g.keep.size());
-  auto push_scaled = [&](const VecX& v) {
+  if (nk == 0) return null_z;
+  const std::vector<VecX> null_k = nk <= options.dense_max_unknowns
+                                       ? dense_null_vectors(g.Gs, options.zero_tolerance)
+                                       : sparse_null_vectors(g.Gs, options);
+  for (const VecX& v : null_k) {
     VecX z = VecX::Zero(n);
     for (int k = 0; k < nk; ++k) z(g.keep[k]) = v(k) / std::sqrt(g.d(g.keep[k]));
     null_z.push_back(z);
-  };
-  if (nk == 0) return null_z;
-  if (nk <= 400) {
-    const MatX dense_gram = MatX(g.Gs);
-    Eigen::SelfAdjointEigenSolver<MatX> es(dense_gram);
-    for (int k = 0; k < nk; ++k)
-      if (es.eigenvalues()(k) < options.zero_tolerance) push_scaled(es.eigenvectors().col(k));
-    return null_z;
   }
-  SparseMat I(nk, nk);
-  I.setIdentity();
-  EigenOptions eo;
-  eo.shift = -1e-8;  // close to 0: the smallest physical eigenvalues are ~1e-9
-  eo.modes = std::min(options.max_modes + 1, nk - 1);
-  eo.force_sparse = true;
-  const EigenResult er = solve_generalized_eigs(g.Gs, I, eo);
-  if (!er.ok()) throw NumericalError("mobility analysis failed: " + er.message);
-  for (int k = 0; k < er.eigenvalues.size(); ++k)
-    if (er.eigenvalues(k) < options.zero_tolerance) push_scaled(er.eigenvectors.col(k));
   return null_z;
 }
 
@@ -160,7 +270,10 @@ std::vector<FreeDirection> free_directions(const System& system, const std::vect
   for (int a = 0; a < k; ++a) P.row(a) = N.row(piv[a]);
   const MatX modes = N * P.fullPivLu().inverse();
   std::vector<FreeDirection> free;
-  for (int j = 0; j < k; ++j) free.push_back(name_direction(system, modes.col(j), piv[j], w));
+  for (int j = 0; j < k; ++j) {
+    free.push_back(name_direction(system, modes.col(j), piv[j], w));
+    free.back().motion = describe_free_motion(system, free.back().x);
+  }
   return free;
 }
 
@@ -169,12 +282,14 @@ std::vector<FreeDirection> free_directions(const System& system, const std::vect
 std::string MobilityResult::summary() const {
   if (mobility == 0) return "mobility 0 (no zero-stiffness mode)";
   std::string s = "mobility " + std::to_string(mobility) + ":";
-  for (std::size_t k = 0; k < free.size(); ++k) {
-    s += " [" + std::to_string(k + 1) + "]";
-    for (const auto& c : free[k].components) s += " " + c;
-    if (k + 1 < free.size()) s += ";";
-  }
+  for (std::size_t k = 0; k < free.size(); ++k)
+    s += (k ? "; [" : " [") + std::to_string(k + 1) + "] " + free[k].motion;
   if (static_cast<int>(free.size()) < mobility) s += " ...";
+  for (std::size_t k = 0; k < free.size(); ++k) {
+    s += "\n    [" + std::to_string(k + 1) + "]";
+    for (std::size_t c = 0; c < free[k].components.size(); ++c)
+      s += (c ? ", " : " ") + free[k].components[c];
+  }
   return s;
 }
 
@@ -186,6 +301,9 @@ void MobilityOptions::validate() const {
   }
   if (max_modes < 0)
     throw InputError("max_modes: must be >= 0 (got " + std::to_string(max_modes) + ")");
+  if (dense_max_unknowns < 0)
+    throw InputError("dense_max_unknowns: must be >= 0 (got " + std::to_string(dense_max_unknowns) +
+                     ")");
 }
 
 MobilityResult analyse_mobility(System& system, const MobilityOptions& options) {

@@ -7,8 +7,12 @@
 
 namespace pkmfe {
 
-/// One zero-stiffness (free) direction of a mechanism, described by its largest components.
+/// One zero-stiffness (free) direction of a mechanism, described in model terms and by its
+/// largest components.
 struct FreeDirection {
+  /// describe_free_motion() (solver/free_motion.hpp), e.g. "joint hinge turns freely; beam arm
+  /// rotates rigidly about axis (0, 0, 1) through (0, 0, 0)".
+  std::string motion;
   std::vector<std::string> components;  ///< e.g. "joint hinge rot1 (1.00)", "node p uz (0.50)"
   VecX x;                               ///< the mode over the full unknowns, max-norm 1
 };
@@ -16,18 +20,26 @@ struct FreeDirection {
 struct MobilityResult {
   int mobility = 0;                 ///< number of zero-stiffness modes of K_z
   std::vector<FreeDirection> free;  ///< one per zero mode (up to max_modes)
-  std::string summary() const;      ///< "mobility 1: joint hinge rot1 (1.00)"
+  /// "mobility 1: [1] joint hinge turns freely; beam arm rotates rigidly about axis (0, 0, 1)
+  /// through (0, 0, 0)", then one indented line per free direction with its largest components
+  /// ("\n    [1] joint hinge rot1 (1.00), node b uy (1.00)").
+  std::string summary() const;
 };
 
 struct MobilityOptions {
   /// An eigenvalue of the diagonally scaled unit-stiffness Gram matrix (unit diagonal; its null
   /// space is K_z's) below this is a zero mode. True zeros come out near 1e-15; the smallest
   /// physical ones near 1/(4 n^2) for a member cut into n elements (2.5e-9 at n = 10,000).
+  /// Used by the dense eigen solve (at most dense_max_unknowns unknowns with stiffness).
   double zero_tolerance = 1e-11;
   int max_modes = 24;  ///< the largest mobility reported
+  /// Up to this many unknowns with stiffness, the null space is a dense eigen solve (exact);
+  /// above, block inverse iteration on a regularised factorisation (docs/reliability.md,
+  /// "Mobility of large models").
+  int dense_max_unknowns = 400;
 
   /// Throws InputError("<field>: <what is wrong> (got <value>)") for a zero_tolerance outside
-  /// (0, 1) or a negative max_modes.
+  /// (0, 1), a negative max_modes or a negative dense_max_unknowns.
   void validate() const;
 };
 
