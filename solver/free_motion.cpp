@@ -11,9 +11,16 @@ namespace pkmfe {
 
 namespace {
 
-constexpr double kMoving = 1e-6;        ///< an entity or coordinate moves above this of the largest
-constexpr double kSameTwist = 1e-7;     ///< two entities share a twist to this of the largest
-constexpr double kRigid = 1e-6;         ///< a group is rigid below this relative fit residual
+/// The thresholds for a mode of relative error `noise`.
+struct Thresholds {
+  double moving;      ///< an entity or coordinate moves above this of the largest motion
+  double same_twist;  ///< two entities share a twist to this of the largest motion
+  double rigid;       ///< a group is rigid below this relative fit residual
+  explicit Thresholds(double noise)
+      : moving(std::max(1e-6, 10 * noise)),
+        same_twist(std::max(1e-7, 10 * noise)),
+        rigid(std::max(1e-6, 10 * noise)) {}
+};
 constexpr std::size_t kMaxGroups = 64;  ///< beyond, the motion is not described by groups
 
 /// A node or a free rigid body: its position and its displacement and rotation in the mode.
@@ -107,7 +114,7 @@ Vec3 canonical_direction(const Vec3& a) {
 /// point of the axis closest to the centroid.
 void axis_of_twist(const std::vector<const Entity*>& members, double L, RigidGroupMotion& g) {
   const double wn = g.w.norm();
-  g.rotation = wn * L > kMoving * g.v.norm() && wn > 0.0;
+  g.rotation = wn * L > 1e-6 * g.v.norm() && wn > 0.0;
   if (!g.rotation) {
     g.axis = canonical_direction(g.v.normalized());
     g.point = g.centroid;
@@ -117,24 +124,25 @@ void axis_of_twist(const std::vector<const Entity*>& members, double L, RigidGro
   g.axis = canonical_direction(g.w / wn);
   g.point = g.centroid + g.w.cross(g.v) / (wn * wn);
   g.pitch = g.w.dot(g.v) / (wn * wn);
-  if (std::abs(g.pitch) < kMoving * L) g.pitch = 0.0;
+  if (std::abs(g.pitch) < 1e-6 * L) g.pitch = 0.0;
   const Entity* on_axis = nullptr;  // the first (in model order) on the axis
   for (const Entity* e : members)
-    if (!on_axis && (e->p - g.point).cross(g.axis).norm() < kMoving * L) on_axis = e;
+    if (!on_axis && (e->p - g.point).cross(g.axis).norm() < 1e-6 * L) on_axis = e;
   if (on_axis) g.point += (on_axis->p - g.point).dot(g.axis) * g.axis;
 }
 
 /// Greedy grouping of the moving entities by their twist about the model's centre c0.
-std::vector<std::vector<const Entity*>> group_by_twist(const std::vector<Entity>& ents, double L,
-                                                       double scale, const Vec3& c0) {
+std::vector<std::vector<const Entity*>> group_by_twist(const std::vector<Entity>& ents,
+                                                       const Thresholds& th, double L, double scale,
+                                                       const Vec3& c0) {
   std::vector<std::vector<const Entity*>> groups;
   std::vector<Eigen::Matrix<double, 6, 1>> twists;
   for (const Entity& e : ents) {
-    if (std::max(e.u.norm() / L, e.theta.norm()) < kMoving * scale) continue;  // at rest
+    if (std::max(e.u.norm() / L, e.theta.norm()) < th.moving * scale) continue;  // at rest
     Eigen::Matrix<double, 6, 1> t;
     t << (e.u - e.theta.cross(e.p - c0)) / L, e.theta;
     std::size_t k = 0;
-    while (k < twists.size() && (twists[k] - t).norm() > kSameTwist * scale) ++k;
+    while (k < twists.size() && (twists[k] - t).norm() > th.same_twist * scale) ++k;
     if (k == twists.size()) {
       if (groups.size() == kMaxGroups) throw std::length_error("too many groups");
       twists.push_back(t);
@@ -147,7 +155,8 @@ std::vector<std::vector<const Entity*>> group_by_twist(const std::vector<Entity>
 
 }  // namespace
 
-FreeMotion analyse_free_motion(const System& system, const VecX& x) {
+FreeMotion analyse_free_motion(const System& system, const VecX& x, double noise) {
+  const Thresholds th(noise);
   FreeMotion fm;
   const Model& m = system.model();
   const double L = model_size(m);
@@ -164,11 +173,11 @@ FreeMotion analyse_free_motion(const System& system, const VecX& x) {
   if (!(scale > 0.0)) return fm;
   for (int i = 0; i < system.full_dofs(); ++i)
     if (system.dof_info(i).kind == DofInfo::Kind::joint &&
-        std::abs(x(i)) / (joint_translation(system, i) ? L : 1.0) >= kMoving * scale)
+        std::abs(x(i)) / (joint_translation(system, i) ? L : 1.0) >= th.moving * scale)
       fm.joint_coordinates.push_back(i);
   std::vector<std::vector<const Entity*>> grouped;
   try {
-    grouped = group_by_twist(ents, L, scale, c0);
+    grouped = group_by_twist(ents, th, L, scale, c0);
   } catch (const std::length_error&) {
     fm.piecewise_rigid = false;
     return fm;
@@ -257,16 +266,17 @@ bool idle_spin(const Model& m, const RigidGroupMotion& g, const std::string& bea
   return true;
 }
 
-std::string describe_group(const Model& m, const RigidGroupMotion& g, double L) {
+std::string describe_group(const Model& m, const RigidGroupMotion& g, double L,
+                           const Thresholds& th) {
   std::string beam;
   bool many = false;
   const std::string who = members_of(m, g, beam, many);
   const std::string through = " about axis " + vec(g.axis, 1.0) + " through " + vec(g.point, L);
   if (idle_spin(m, g, beam, L)) return who + " spins (idle spin)" + through;
-  std::string s = who + (g.fit_residual > kRigid ? " move" + std::string(many ? "" : "s") +
-                                                       " (not rigidly, fit residual " +
-                                                       std::to_string(g.fit_residual) + ")"
-                                                 : "");
+  std::string s = who + (g.fit_residual > th.rigid ? " move" + std::string(many ? "" : "s") +
+                                                         " (not rigidly, fit residual " +
+                                                         std::to_string(g.fit_residual) + ")"
+                                                   : "");
   const char* verb_t = many ? " translate rigidly along " : " translates rigidly along ";
   const char* verb_r = many ? " rotate rigidly" : " rotates rigidly";
   const char* verb_s = many ? " move rigidly on a screw" : " moves rigidly on a screw";
@@ -292,15 +302,22 @@ std::string describe_joints(const System& s, const std::vector<int>& coords) {
 
 }  // namespace
 
-std::string describe_free_motion(const System& system, const VecX& x) {
-  const FreeMotion fm = analyse_free_motion(system, x);
+std::string describe_free_motion(const System& system, const VecX& x, double noise) {
+  const FreeMotion fm = analyse_free_motion(system, x, noise);
+  const Thresholds th(noise);
   const double L = model_size(system.model());
   std::vector<std::string> parts;
   if (!fm.joint_coordinates.empty()) parts.push_back(describe_joints(system, fm.joint_coordinates));
-  for (const auto& g : fm.groups) parts.push_back(describe_group(system.model(), g, L));
+  for (const auto& g : fm.groups) parts.push_back(describe_group(system.model(), g, L, th));
   if (!fm.piecewise_rigid) parts.push_back("nodes move in more than 64 different ways");
   std::string s;
   for (std::size_t k = 0; k < parts.size(); ++k) s += (k ? "; " : "") + parts[k];
+  if (noise > 1e-3) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  " (nearly singular model: this direction is known to about %.1g only)", noise);
+    s += buf;
+  }
   return s;
 }
 

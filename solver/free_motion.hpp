@@ -40,11 +40,15 @@ struct FreeMotion {
 /// least 1e-6 of the largest is assigned to the group whose rigid twist it shares to 1e-7 of
 /// that largest motion; each group's twist is then fitted by least squares. The joint
 /// coordinates above 1e-6 of the largest motion are listed.
-FreeMotion analyse_free_motion(const System& system, const VecX& x);
+/// `noise`: the estimated relative error of x (FreeDirection::accuracy); the thresholds 1e-6
+/// and 1e-7 above, and the 1e-6 of a rigid fit, are raised to 10 noise when that is larger.
+FreeMotion analyse_free_motion(const System& system, const VecX& x, double noise = 0.0);
 
 /// One sentence for the mode x, e.g. "joint hinge turns freely; beam arm rotates rigidly about
 /// axis (0, 0, 1) through (0, 0, 0)". Members are named by beam (when every node of a beam is in
 /// the group), body and node; a beam spinning about its own line is called an idle spin.
-std::string describe_free_motion(const System& system, const VecX& x);
+/// With a noise above 1e-3 the sentence ends with a warning that the direction is only known to
+/// about that accuracy (a nearly singular model).
+std::string describe_free_motion(const System& system, const VecX& x, double noise = 0.0);
 
 }  // namespace pkmfe

@@ -2,6 +2,7 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,8 @@ constexpr double kRegularisation = 1e-12;
 constexpr double kSparseZero = 1e-14;
 /// Largest residual ||Gs v - theta v|| (v unit) of a converged zero mode.
 constexpr double kZeroResidual = 1e-13;
+/// Relative round-off of a product with the scaled Gram matrix (unit diagonal, norm a few).
+constexpr double kRoundOff = 1e-15;
 constexpr int kStartBlock = 8;      ///< first block size of the inverse iteration
 constexpr int kMaxIterations = 60;  ///< steps of the inverse iteration at most
 
@@ -96,13 +99,16 @@ ScaledGram scaled_gram(const System& system) {
   return g;
 }
 
-/// The eigenvectors of the (small) scaled Gram matrix below the zero tolerance, exactly.
-std::vector<VecX> dense_null_vectors(const SparseMat& Gs, double zero_tolerance) {
+/// The eigenvectors of the (small) scaled Gram matrix below the zero tolerance, exactly;
+/// `accuracy`: their estimated error, 1e-15 / (the smallest eigenvalue above the tolerance).
+std::vector<VecX> dense_null_vectors(const SparseMat& Gs, double zero_tolerance, double& accuracy) {
   const MatX dense_gram = MatX(Gs);
   Eigen::SelfAdjointEigenSolver<MatX> es(dense_gram);
   std::vector<VecX> out;
-  for (int k = 0; k < Gs.rows(); ++k)
-    if (es.eigenvalues()(k) < zero_tolerance) out.push_back(es.eigenvectors().col(k));
+  int k = 0;
+  for (; k < Gs.rows() && es.eigenvalues()(k) < zero_tolerance; ++k)
+    out.push_back(es.eigenvectors().col(k));
+  accuracy = k < Gs.rows() ? std::min(1.0, kRoundOff / es.eigenvalues()(k)) : kRoundOff;
   return out;
 }
 
@@ -155,19 +161,24 @@ CholmodFactor regularised_factor(const SparseMat& Gs) {
 }
 
 /// Whether a block is converged: every Ritz pair below the zero tolerance has a residual below
-/// kZeroResidual, and the next one (the softest physical mode in the block) is located to 10%.
+/// kZeroResidual, and the next one (the softest physical mode in the block) is located to 50%.
 bool converged(const RitzBlock& r, int zeros) {
   for (int k = 0; k < zeros; ++k)
     if (r.residual(k) > kZeroResidual) return false;
-  return zeros == r.theta.size() || r.residual(zeros) <= 0.1 * r.theta(zeros);
+  return zeros == r.theta.size() || r.residual(zeros) <= 0.5 * r.theta(zeros);
 }
 
 /// The eigenvectors of a large scaled Gram matrix with (numerically) zero eigenvalue, by block
 /// inverse iteration with the regularised factor and Rayleigh-Ritz in the block; the block
 /// grows while it is full of zero modes, up to max_modes + 2 columns.
-std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions& options) {
+std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions& options,
+                                      double& accuracy) {
   const int nk = static_cast<int>(Gs.rows());
+  const auto t0 = std::chrono::steady_clock::now();
   const CholmodFactor F = regularised_factor(Gs);
+  if (debug_mobility())
+    std::fprintf(stderr, "mobility factor %.2f s\n",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const int b_max = std::min(nk, options.max_modes + 2);
   int b = std::min(b_max, kStartBlock);
   MatX W = start_block(nk, b);
@@ -199,14 +210,23 @@ std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions
     throw NumericalError("mobility analysis failed: the null-space iteration did not converge in " +
                          std::to_string(kMaxIterations) + " steps");
   std::vector<VecX> out;
-  for (int k = 0; k < zeros; ++k) out.push_back(r.V.col(k));
+  double residual = kRoundOff;
+  for (int k = 0; k < zeros; ++k) {
+    out.push_back(r.V.col(k));
+    residual = std::max(residual, r.residual(k));
+  }
+  // Rayleigh-Ritz: the angle between a computed and a true null vector is at most about the
+  // residual over the gap to the rest of the spectrum (the softest physical mode).
+  accuracy = zeros < b ? std::min(1.0, residual / r.theta(zeros)) : 1.0;
   return out;
 }
 
 /// A basis of the null space of K_z over the n reduced unknowns z: the zero-diagonal unit
 /// vectors, then the null vectors of Gs (dense up to dense_max_unknowns unknowns, block inverse
 /// iteration above), scaled back by D^{-1/2}.
-std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& options) {
+std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& options,
+                             double& accuracy) {
+  accuracy = kRoundOff;
   std::vector<VecX> null_z;
   for (int i : g.zero_diag) {
     VecX v = VecX::Zero(n);
@@ -216,8 +236,8 @@ std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& 
   const int nk = static_cast<int>(g.keep.size());
   if (nk == 0) return null_z;
   const std::vector<VecX> null_k = nk <= options.dense_max_unknowns
-                                       ? dense_null_vectors(g.Gs, options.zero_tolerance)
-                                       : sparse_null_vectors(g.Gs, options);
+                                       ? dense_null_vectors(g.Gs, options.zero_tolerance, accuracy)
+                                       : sparse_null_vectors(g.Gs, options, accuracy);
   for (const VecX& v : null_k) {
     VecX z = VecX::Zero(n);
     for (int k = 0; k < nk; ++k) z(g.keep[k]) = v(k) / std::sqrt(g.d(g.keep[k]));
@@ -251,7 +271,7 @@ FreeDirection name_direction(const System& system, VecX m, int pivot, const VecX
 /// a form where each mode is 1 on one "pivot" unknown and 0 on the others' pivots (joint
 /// coordinates preferred), then names each.
 std::vector<FreeDirection> free_directions(const System& system, const std::vector<VecX>& null_z,
-                                           int max_modes) {
+                                           double accuracy, int max_modes) {
   const int nf = system.full_dofs();
   const double Lc = characteristic_length(system.model());
   const int k = std::min<int>(static_cast<int>(null_z.size()), max_modes);
@@ -272,7 +292,8 @@ std::vector<FreeDirection> free_directions(const System& system, const std::vect
   std::vector<FreeDirection> free;
   for (int j = 0; j < k; ++j) {
     free.push_back(name_direction(system, modes.col(j), piv[j], w));
-    free.back().motion = describe_free_motion(system, free.back().x);
+    free.back().accuracy = accuracy;
+    free.back().motion = describe_free_motion(system, free.back().x, accuracy);
   }
   return free;
 }
@@ -311,16 +332,27 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
   MobilityResult result;
   const int n = system.exact_dofs();  // exact unknowns, whatever the formulation
   if (n == 0) return result;
-  const std::vector<VecX> null_z = null_space(scaled_gram(system), n, options);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ScaledGram g = scaled_gram(system);
+  if (debug_mobility())
+    std::fprintf(stderr, "mobility gram %.2f s\n",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  double accuracy = 0.0;
+  const std::vector<VecX> null_z = null_space(g, n, options, accuracy);
   result.mobility = static_cast<int>(null_z.size());
   if (result.mobility == 0) return result;
-  result.free = free_directions(system, null_z, options.max_modes);
+  result.free = free_directions(system, null_z, accuracy, options.max_modes);
   return result;
 }
 
 MobilityResult mobility_of(System& system, const MobilityOptions& options) {
   if (system.options().formulation == Formulation::exact && system.reduced_dofs() > 0) {
+    const auto t0 = std::chrono::steady_clock::now();
     const CholmodFactor& F = system.stiffness_factor();
+    if (debug_mobility())
+      std::fprintf(stderr, "mobility K factor %.2f s, rcond %.3g\n",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                   F.rcond());
     if (F.ok() && F.rcond() >= 1e-13) return {};
   }
   return analyse_mobility(system, options);

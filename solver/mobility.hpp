@@ -15,6 +15,10 @@ struct FreeDirection {
   std::string motion;
   std::vector<std::string> components;  ///< e.g. "joint hinge rot1 (1.00)", "node p uz (0.50)"
   VecX x;                               ///< the mode over the full unknowns, max-norm 1
+  /// Estimated relative error of x (round-off of the null-space analysis over the gap to the
+  /// softest physical mode): about 1e-15 for a small model, up to 1e-2 for a member cut into
+  /// a million elements. Passed to describe_free_motion() as its noise level.
+  double accuracy = 0.0;
 };
 
 struct MobilityResult {

@@ -200,10 +200,12 @@ pkmfe_cli_test(bad.simulate_method 2
 pkmfe_cli_test(bad.simulate_vtk_needs_out 2
                ARGS "simulate|${PKMFE_EXAMPLES}/cantilever_step.yaml|--vtk" STDERR "--out")
 
-# A mechanism: exit 1, naming the free directions.
+# A mechanism: exit 1, naming the free directions in model terms, then their largest
+# components on an indented second line.
 pkmfe_cli_test(bad.mechanism 1 ARGS "solve|${PKMFE_BAD}/mechanism.yaml"
-               STDERR "mechanism.yaml: the model is a mechanism|mobility 1|joint hinge rot1"
-               ONE_LINE)
+               STDERR "mechanism.yaml: the model is a mechanism, mobility 1: [1] joint hinge turns freely|beam arm rotates rigidly about axis (0, 0, 1) through (0, 0, 0)|    [1] joint hinge rot1 (1.00)")
+pkmfe_cli_test(info.mechanism 0 ARGS "info|${PKMFE_BAD}/mechanism.yaml"
+               STDOUT "  mobility 1: [1] joint hinge turns freely|\n    [1] joint hinge rot1 (1.00)")
 # A file that does not exist, a directory instead of a file.
 pkmfe_cli_test(bad.no_such_file 2 ARGS "solve|${PKMFE_BAD}/no_such_file.yaml"
                STDERR "no_such_file.yaml: cannot read model file" ONE_LINE)
