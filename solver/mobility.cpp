@@ -20,7 +20,10 @@ namespace {
 /// delta of the regularised factor of Gs + delta I (sparse path); see docs/reliability.md.
 constexpr double kRegularisation = 1e-12;
 /// A Ritz value of Gs below this is a zero mode (sparse path); see docs/reliability.md.
-constexpr double kSparseZero = 1e-14;
+constexpr double kSparseZero = 1e-15;
+/// A Ritz value between kSparseZero and this is a zero mode only if the motion is piecewise
+/// rigid (analyse_free_motion: rigid groups, fit residuals below 1e-6).
+constexpr double kSparseCandidate = 1e-13;
 /// Largest residual ||Gs v - theta v|| (v unit) of a converged zero mode.
 constexpr double kZeroResidual = 1e-13;
 /// Relative round-off of a product with the scaled Gram matrix (unit diagonal, norm a few).
@@ -168,11 +171,11 @@ bool converged(const RitzBlock& r, int zeros) {
   return zeros == r.theta.size() || r.residual(zeros) <= 0.5 * r.theta(zeros);
 }
 
-/// The eigenvectors of a large scaled Gram matrix with (numerically) zero eigenvalue, by block
-/// inverse iteration with the regularised factor and Rayleigh-Ritz in the block; the block
-/// grows while it is full of zero modes, up to max_modes + 2 columns.
-std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions& options,
-                                      double& accuracy) {
+/// The Ritz pairs of a large scaled Gram matrix below kSparseCandidate, then the next one (if
+/// the block has room), by block inverse iteration with the regularised factor and
+/// Rayleigh-Ritz in the block; the block grows while it is full of candidates, up to
+/// max_modes + 2 columns.
+RitzBlock sparse_null_candidates(const SparseMat& Gs, const MobilityOptions& options) {
   const int nk = static_cast<int>(Gs.rows());
   const auto t0 = std::chrono::steady_clock::now();
   const CholmodFactor F = regularised_factor(Gs);
@@ -188,7 +191,7 @@ std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions
   for (int it = 0; it < kMaxIterations; ++it) {
     r = rayleigh_ritz(Gs, F.solve(W));
     zeros = 0;
-    while (zeros < b && r.theta(zeros) < kSparseZero) ++zeros;
+    while (zeros < b && r.theta(zeros) < kSparseCandidate) ++zeros;
     if (debug_mobility())
       std::fprintf(stderr,
                    "mobility it %d b %d zeros %d theta0 %.3g res0 %.3g thetan %.3g resn %.3g\n", it,
@@ -209,23 +212,32 @@ std::vector<VecX> sparse_null_vectors(const SparseMat& Gs, const MobilityOptions
   if (!done)
     throw NumericalError("mobility analysis failed: the null-space iteration did not converge in " +
                          std::to_string(kMaxIterations) + " steps");
-  std::vector<VecX> out;
-  double residual = kRoundOff;
-  for (int k = 0; k < zeros; ++k) {
-    out.push_back(r.V.col(k));
-    residual = std::max(residual, r.residual(k));
-  }
-  // Rayleigh-Ritz: the angle between a computed and a true null vector is at most about the
-  // residual over the gap to the rest of the spectrum (the softest physical mode).
-  accuracy = zeros < b ? std::min(1.0, residual / r.theta(zeros)) : 1.0;
-  return out;
+  r.theta.conservativeResize(std::min<Eigen::Index>(zeros + 1, b));  // candidates, then the next
+  r.residual.conservativeResize(r.theta.size());
+  r.V.conservativeResize(Eigen::NoChange, r.theta.size());
+  return r;
+}
+
+/// Whether the sparse candidate v (over the kept unknowns) is a zero mode: its Ritz value is
+/// below kSparseZero, or below kSparseCandidate with a piecewise rigid motion.
+bool is_zero_mode(const System& system, const ScaledGram& g, double theta, const VecX& v, VecX& z) {
+  z = VecX::Zero(g.d.size());
+  for (std::size_t k = 0; k < g.keep.size(); ++k)
+    z(g.keep[k]) = v(static_cast<int>(k)) / std::sqrt(g.d(g.keep[k]));
+  if (theta < kSparseZero) return true;
+  if (!(theta < kSparseCandidate)) return false;
+  const FreeMotion fm = analyse_free_motion(system, system.exact_T() * z);
+  if (!fm.piecewise_rigid) return false;
+  for (const auto& grp : fm.groups)
+    if (grp.fit_residual > 1e-6) return false;
+  return true;
 }
 
 /// A basis of the null space of K_z over the n reduced unknowns z: the zero-diagonal unit
 /// vectors, then the null vectors of Gs (dense up to dense_max_unknowns unknowns, block inverse
 /// iteration above), scaled back by D^{-1/2}.
-std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& options,
-                             double& accuracy) {
+std::vector<VecX> null_space(const System& system, const ScaledGram& g, int n,
+                             const MobilityOptions& options, double& accuracy) {
   accuracy = kRoundOff;
   std::vector<VecX> null_z;
   for (int i : g.zero_diag) {
@@ -235,14 +247,28 @@ std::vector<VecX> null_space(const ScaledGram& g, int n, const MobilityOptions& 
   }
   const int nk = static_cast<int>(g.keep.size());
   if (nk == 0) return null_z;
-  const std::vector<VecX> null_k = nk <= options.dense_max_unknowns
-                                       ? dense_null_vectors(g.Gs, options.zero_tolerance, accuracy)
-                                       : sparse_null_vectors(g.Gs, options, accuracy);
-  for (const VecX& v : null_k) {
-    VecX z = VecX::Zero(n);
-    for (int k = 0; k < nk; ++k) z(g.keep[k]) = v(k) / std::sqrt(g.d(g.keep[k]));
-    null_z.push_back(z);
+  if (nk <= options.dense_max_unknowns) {
+    for (const VecX& v : dense_null_vectors(g.Gs, options.zero_tolerance, accuracy)) {
+      VecX z = VecX::Zero(n);
+      for (int k = 0; k < nk; ++k) z(g.keep[k]) = v(k) / std::sqrt(g.d(g.keep[k]));
+      null_z.push_back(z);
+    }
+    return null_z;
   }
+  const RitzBlock r = sparse_null_candidates(g.Gs, options);
+  double residual = kRoundOff, gap = -1.0;
+  for (int k = 0; k < r.theta.size(); ++k) {
+    VecX z;
+    if (is_zero_mode(system, g, r.theta(k), r.V.col(k), z)) {
+      null_z.push_back(z);
+      residual = std::max(residual, r.residual(k));
+    } else if (gap < 0.0) {
+      gap = r.theta(k);
+    }
+  }
+  // Rayleigh-Ritz: the angle between a computed and a true null vector is at most about the
+  // residual over the gap to the rest of the spectrum (the softest physical mode).
+  accuracy = gap > 0.0 ? std::min(1.0, residual / gap) : 1.0;
   return null_z;
 }
 
@@ -338,7 +364,7 @@ MobilityResult analyse_mobility(System& system, const MobilityOptions& options) 
     std::fprintf(stderr, "mobility gram %.2f s\n",
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   double accuracy = 0.0;
-  const std::vector<VecX> null_z = null_space(g, n, options, accuracy);
+  const std::vector<VecX> null_z = null_space(system, g, n, options, accuracy);
   result.mobility = static_cast<int>(null_z.size());
   if (result.mobility == 0) return result;
   result.free = free_directions(system, null_z, accuracy, options.max_modes);
