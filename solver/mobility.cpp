@@ -20,7 +20,7 @@ namespace {
 /// delta of the regularised factor of Gs + delta I (sparse path); see docs/reliability.md.
 constexpr double kRegularisation = 1e-12;
 /// A Ritz value of Gs below this is a zero mode (sparse path); see docs/reliability.md.
-constexpr double kSparseZero = 1e-15;
+constexpr double kSparseZero = 2e-16;
 /// A Ritz value between kSparseZero and this is a zero mode only if the motion is piecewise
 /// rigid (analyse_free_motion: rigid groups, fit residuals below 1e-6).
 constexpr double kSparseCandidate = 1e-13;
