@@ -113,6 +113,89 @@ std::string violated_limit(const detail::MechanismData& d, const LinkPoses& s) {
   return "";
 }
 
+/// The rows of an inverse (constraints, task) or forward (constraints, actuators) analysis.
+std::vector<LoopRow> analysis_rows(const detail::MechanismData& d, bool inverse) {
+  std::vector<LoopRow> rows = d.constraints;
+  const std::vector<LoopRow>& goal = inverse ? d.task : d.actuators;
+  rows.insert(rows.end(), goal.begin(), goal.end());
+  return rows;
+}
+
+/// The square subsets of the sparse path, where the written configuration has no idle freedom
+/// (full column rank).
+void square_subsets(detail::MechanismData& d) {
+  const int n = 6 * d.graph.moving;
+  if (d.rank_inverse == n)
+    d.square_inverse =
+        detail::square_rows(d.graph, analysis_rows(d, true), static_cast<int>(d.task.size()));
+  if (d.rank_forward == n)
+    d.square_forward = detail::square_rows(d.graph, analysis_rows(d, false),
+                                           static_cast<int>(d.actuators.size()));
+}
+
+PositionResult solve_inverse(const detail::MechanismData& d, const Pose& target,
+                             bool dense_only) {
+  PositionResult res;
+  if (!target.position.allFinite() || !target.rotation.allFinite() ||
+      (target.rotation.transpose() * target.rotation - Mat3::Identity()).norm() > 1e-9 ||
+      target.rotation.determinant() < 0.0) {
+    res.status = Status::invalid_input;
+    res.message = "the pose is not finite or its rotation is not a rotation matrix";
+    return res;
+  }
+  detail::PathGoal goal;
+  goal.rows = analysis_rows(d, true);
+  for (const LoopRow& r : d.task) {
+    goal.c0.push_back(r.kind == RowKind::task_position ? r.c : 0.0);
+    goal.c1.push_back(r.kind == RowKind::task_position ? target.position.dot(r.u) : 0.0);
+  }
+  goal.phi = detail::rotation_log(target.rotation);
+  goal.rank = d.rank_inverse;
+  goal.square = &d.square_inverse;
+  res = detail::follow_path(d, std::move(goal), dense_only);
+  res.pose.position = detail::point_at(d.graph, res.links, d.platform_link, d.point);
+  res.pose.rotation = res.links.rotation[d.platform_link];
+  res.actuators.resize(static_cast<Eigen::Index>(d.actuators.size()));
+  for (std::size_t i = 0; i < d.actuators.size(); ++i)
+    res.actuators(i) = detail::evaluate(d.actuators[i], d.graph, res.links, Mat3::Identity()).r;
+  if (res.ok()) {
+    if (const std::string why = violated_limit(d, res.links); !why.empty()) {
+      res.status = Status::invalid_input;
+      res.message = why;
+    }
+  }
+  return res;
+}
+
+PositionResult solve_forward(const detail::MechanismData& d, const VecX& q, bool dense_only) {
+  PositionResult res;
+  if (q.size() != static_cast<Eigen::Index>(d.actuators.size()) || !q.allFinite()) {
+    res.status = Status::invalid_input;
+    res.message = "forward kinematics needs " + std::to_string(d.actuators.size()) +
+                  " finite actuator values";
+    return res;
+  }
+  detail::PathGoal goal;
+  goal.rows = analysis_rows(d, false);
+  for (std::size_t i = 0; i < d.actuators.size(); ++i) {
+    goal.c0.push_back(0.0);
+    goal.c1.push_back(q(i));
+  }
+  goal.rank = d.rank_forward;
+  goal.square = &d.square_forward;
+  res = detail::follow_path(d, std::move(goal), dense_only);
+  res.pose.position = detail::point_at(d.graph, res.links, d.platform_link, d.point);
+  res.pose.rotation = res.links.rotation[d.platform_link];
+  res.actuators = q;
+  if (res.ok()) {
+    if (const std::string why = violated_limit(d, res.links); !why.empty()) {
+      res.status = Status::invalid_input;
+      res.message = why;
+    }
+  }
+  return res;
+}
+
 }  // namespace
 
 Mechanism::Mechanism(const Model& reference, const MechanismSpec& spec)
@@ -129,6 +212,7 @@ Mechanism::Mechanism(const Model& reference, const MechanismSpec& spec)
             .row(2)
             .transpose());
   detail::check_mobility(*d_);
+  square_subsets(*d_);
 }
 
 Mechanism::~Mechanism() = default;
@@ -159,86 +243,51 @@ MatX Mechanism::task_basis() const {
 }
 
 PositionResult Mechanism::inverse(const Pose& target) const {
-  PositionResult res;
-  if (!target.position.allFinite() || !target.rotation.allFinite() ||
-      (target.rotation.transpose() * target.rotation - Mat3::Identity()).norm() > 1e-9 ||
-      target.rotation.determinant() < 0.0) {
-    res.status = Status::invalid_input;
-    res.message = "the pose is not finite or its rotation is not a rotation matrix";
-    return res;
-  }
-  detail::PathGoal goal;
-  goal.rows = d_->constraints;
-  for (const LoopRow& r : d_->task) {
-    goal.rows.push_back(r);
-    goal.c0.push_back(r.kind == RowKind::task_position ? r.c : 0.0);
-    goal.c1.push_back(r.kind == RowKind::task_position ? target.position.dot(r.u) : 0.0);
-  }
-  goal.phi = detail::rotation_log(target.rotation);
-  goal.rank = d_->rank_inverse;
-  res = detail::follow_path(*d_, std::move(goal));
-  res.pose.position = detail::point_at(d_->graph, res.links, d_->platform_link, d_->point);
-  res.pose.rotation = res.links.rotation[d_->platform_link];
-  res.actuators.resize(static_cast<Eigen::Index>(d_->actuators.size()));
-  for (std::size_t i = 0; i < d_->actuators.size(); ++i)
-    res.actuators(i) = detail::evaluate(d_->actuators[i], d_->graph, res.links, Mat3::Identity()).r;
-  if (res.ok()) {
-    if (const std::string why = violated_limit(*d_, res.links); !why.empty()) {
-      res.status = Status::invalid_input;
-      res.message = why;
-    }
-  }
-  return res;
+  return solve_inverse(*d_, target, false);
 }
 
-PositionResult Mechanism::forward(const VecX& q) const {
-  PositionResult res;
-  if (q.size() != static_cast<Eigen::Index>(d_->actuators.size()) || !q.allFinite()) {
-    res.status = Status::invalid_input;
-    res.message = "forward kinematics needs " + std::to_string(d_->actuators.size()) +
-                  " finite actuator values";
-    return res;
-  }
-  detail::PathGoal goal;
-  goal.rows = d_->constraints;
-  for (std::size_t i = 0; i < d_->actuators.size(); ++i) {
-    goal.rows.push_back(d_->actuators[i]);
-    goal.c0.push_back(0.0);
-    goal.c1.push_back(q(i));
-  }
-  goal.rank = d_->rank_forward;
-  res = detail::follow_path(*d_, std::move(goal));
-  res.pose.position = detail::point_at(d_->graph, res.links, d_->platform_link, d_->point);
-  res.pose.rotation = res.links.rotation[d_->platform_link];
-  res.actuators = q;
-  if (res.ok()) {
-    if (const std::string why = violated_limit(*d_, res.links); !why.empty()) {
-      res.status = Status::invalid_input;
-      res.message = why;
-    }
-  }
-  return res;
+PositionResult Mechanism::forward(const VecX& q) const { return solve_forward(*d_, q, false); }
+
+PositionResult Mechanism::inverse_dense(const Pose& target) const {
+  return solve_inverse(*d_, target, true);
+}
+
+PositionResult Mechanism::forward_dense(const VecX& q) const {
+  return solve_forward(*d_, q, true);
 }
 
 MatX Mechanism::inverse_jacobian(const LinkPoses& links) const {
-  std::vector<LoopRow> rows = d_->constraints;
-  rows.insert(rows.end(), d_->task.begin(), d_->task.end());
+  const std::vector<LoopRow> rows = analysis_rows(*d_, true);
   VecX r;
   MatX J, A;
-  detail::assemble(rows, d_->graph, links, Mat3::Identity(), true, r, J);
   detail::assemble(d_->actuators, d_->graph, links, Mat3::Identity(), true, r, A);
-  Eigen::CompleteOrthogonalDecomposition<MatX> cod(J);
-  cod.setThreshold(1e-10);
   const double L = d_->graph.length;
   const std::size_t nc = d_->constraints.size();
-  MatX out(A.rows(), static_cast<Eigen::Index>(d_->task.size()));
-  for (std::size_t k = 0; k < d_->task.size(); ++k) {
-    VecX rhs = VecX::Zero(J.rows());
-    rhs(nc + k) = d_->task[k].positional() ? 1.0 / L : 1.0;
-    const VecX q = A * cod.solve(rhs);
-    for (Eigen::Index a = 0; a < A.rows(); ++a)
-      out(a, k) = q(a) * (d_->actuators[a].positional() ? L : 1.0);
+  // Column k: the link twists that move task coordinate k at unit rate, joint rows held.
+  auto task_rhs = [&](std::size_t k) { return d_->task[k].positional() ? 1.0 / L : 1.0; };
+  MatX Z(6 * d_->graph.moving, static_cast<Eigen::Index>(d_->task.size()));
+  const detail::SquareRows& sq = d_->square_inverse;
+  detail::SquareLu* lu = sq.usable() ? &detail::square_lu(sq) : nullptr;
+  if (lu) lu->assemble(sq, rows, d_->graph, links, Mat3::Identity(), true, r);
+  if (lu && lu->factorize() && lu->clearly_full_rank(1e-6)) {
+    for (std::size_t k = 0; k < d_->task.size(); ++k) {
+      VecX rhs = VecX::Zero(sq.size);
+      rhs(sq.position[nc + k]) = task_rhs(k);
+      Z.col(static_cast<Eigen::Index>(k)) = lu->solve(rhs);
+    }
+  } else {
+    detail::assemble(rows, d_->graph, links, Mat3::Identity(), true, r, J);
+    Eigen::CompleteOrthogonalDecomposition<MatX> cod(J);
+    cod.setThreshold(1e-10);
+    for (std::size_t k = 0; k < d_->task.size(); ++k) {
+      VecX rhs = VecX::Zero(J.rows());
+      rhs(nc + k) = task_rhs(k);
+      Z.col(static_cast<Eigen::Index>(k)) = cod.solve(rhs);
+    }
   }
+  MatX out = A * Z;
+  for (Eigen::Index a = 0; a < A.rows(); ++a)
+    if (d_->actuators[a].positional()) out.row(a) *= L;
   return out;
 }
 

@@ -24,24 +24,66 @@ Mat3 goal_at(PathGoal& goal, double s) {
   return rotation_exp(s * goal.phi);
 }
 
+constexpr double kClearRank = 1e-6;  ///< sparse path: sigma_min / |J|_F above this is regular
+
+/// The linear algebra of one Newton iteration: residuals, and the step -J^+ r (dense complete
+/// orthogonal decomposition, or the sparse LU of the square subset).
+class NewtonStep {
+ public:
+  NewtonStep(const MechanismData& d, const PathGoal& goal, bool sparse)
+      : d_(d), goal_(goal), lu_(sparse ? &square_lu(*goal.square) : nullptr) {}
+
+  /// Residuals at s (and the Jacobian, kept for step()).
+  const VecX& residuals(const LinkState& s, const Mat3& target, bool rates = false) {
+    if (lu_)
+      lu_->assemble(*goal_.square, goal_.rows, d_.graph, s, target, rates, r_);
+    else
+      assemble(goal_.rows, d_.graph, s, target, rates, r_, J_);
+    return r_;
+  }
+  /// The step from the last residuals; false when the sparse LU breaks down.
+  bool step(VecX& dz) {
+    if (lu_) {
+      if (!lu_->factorize()) return false;
+      dz = -lu_->solve(lu_->kept(*goal_.square, r_));
+      return true;
+    }
+    Eigen::CompleteOrthogonalDecomposition<MatX> cod(J_);
+    cod.setThreshold(1e-10);
+    dz = -cod.solve(r_);
+    return true;
+  }
+  /// Sparse path: the last (rate) Jacobian clearly has full rank (false: undecided). Dense
+  /// path: its numerical rank is at least `rank`.
+  bool regular(int rank) {
+    if (lu_) return lu_->factorize() && lu_->clearly_full_rank(kClearRank);
+    return numerical_rank(J_) >= rank;
+  }
+  const MatX& dense_jacobian() const { return J_; }
+
+ private:
+  const MechanismData& d_;
+  const PathGoal& goal_;
+  SquareLu* lu_;
+  VecX r_;
+  MatX J_;
+};
+
 /// Gauss-Newton with minimum-norm steps from `s` on; true when converged.
-bool newton(const MechanismData& d, const PathGoal& goal, const Mat3& target, LinkState& s,
+bool newton(NewtonStep& step, const Mat3& target, LinkState& s, const LinkGraph& g,
             int& iterations) {
-  VecX r;
-  MatX J;
+  VecX dz;
   double previous = std::numeric_limits<double>::infinity();
   for (int it = 0; it <= kMaxIterations; ++it) {
-    assemble(goal.rows, d.graph, s, target, false, r, J);
+    const VecX& r = step.residuals(s, target);
     const double norm = r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0;
     if (!std::isfinite(norm)) return false;
     if (norm <= kTolerance) return true;
     if (it >= 6 && norm > 0.5 * previous) return false;  // not converging quadratically
     previous = norm;
     if (it == kMaxIterations) break;
-    Eigen::CompleteOrthogonalDecomposition<MatX> cod(J);
-    cod.setThreshold(1e-10);
-    const VecX dz = -cod.solve(r);
-    apply_increment(d.graph, dz, s);
+    if (!step.step(dz)) return false;
+    apply_increment(g, dz, s);
     ++iterations;
   }
   return false;
@@ -92,15 +134,19 @@ std::string lost_rank_rows(const MechanismData& d, const std::vector<LoopRow>& r
   return out.empty() ? "(not identified)" : out;
 }
 
-PositionResult follow_path(const MechanismData& d, PathGoal goal) {
+namespace {
+
+/// follow_path() with one kind of linear algebra.
+PositionResult run_path(const MechanismData& d, PathGoal goal, bool sparse) {
   PositionResult res;
+  NewtonStep step(d, goal, sparse);
   LinkState state = written_state(d.graph);
   double s = 0.0, ds = 1.0;
   while (s < 1.0) {
     const double s1 = std::min(1.0, s + ds);
     const Mat3 target = goal_at(goal, s1);
     LinkState trial = state;
-    if (newton(d, goal, target, trial, res.iterations) &&
+    if (newton(step, target, trial, d.graph, res.iterations) &&
         largest_turn(trial, state) <= kMaxLinkTurn) {
       state = std::move(trial);
       s = s1;
@@ -122,17 +168,26 @@ PositionResult follow_path(const MechanismData& d, PathGoal goal) {
     }
   }
   res.links = state;
-  VecX r;
-  MatX J;
-  assemble(goal.rows, d.graph, state, goal_at(goal, 1.0), true, r, J);
-  if (numerical_rank(J) < goal.rank) {
+  step.residuals(state, goal_at(goal, 1.0), true);
+  if (!step.regular(goal.rank)) {
     res.status = Status::ill_conditioned;
-    res.message = "singular configuration: the joint equations lose rank (" +
-                  lost_rank_rows(d, goal.rows, J, goal.rank) + ")";
+    if (!sparse)
+      res.message = "singular configuration: the joint equations lose rank (" +
+                    lost_rank_rows(d, goal.rows, step.dense_jacobian(), goal.rank) + ")";
     return res;
   }
   res.status = Status::ok;
   return res;
+}
+
+}  // namespace
+
+PositionResult follow_path(const MechanismData& d, PathGoal goal, bool dense_only) {
+  if (!dense_only && goal.square && goal.square->usable()) {
+    PositionResult fast = run_path(d, goal, true);
+    if (fast.ok()) return fast;
+  }
+  return run_path(d, std::move(goal), false);
 }
 
 }  // namespace pkmfe::detail

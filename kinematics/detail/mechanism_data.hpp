@@ -6,6 +6,7 @@
 #include <array>
 #include <pkmfe/kinematics/detail/link_graph.hpp>
 #include <pkmfe/kinematics/detail/loop_equations.hpp>
+#include <pkmfe/kinematics/detail/square_system.hpp>
 #include <pkmfe/kinematics/mechanism.hpp>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ struct MechanismData {
   std::vector<Vec3> beam_up;  ///< per beam element: written local z (global axes)
   int rank_inverse = 0;       ///< rank of [constraints; task] written
   int rank_forward = 0;       ///< rank of [constraints; actuators] written
+  SquareRows square_inverse;  ///< square subset of [constraints; task] (fast path)
+  SquareRows square_forward;  ///< square subset of [constraints; actuators] (fast path)
   MechanismMobility mobility;
 };
 
@@ -41,11 +44,17 @@ struct PathGoal {
   std::vector<double> c0, c1;
   Vec3 phi = Vec3::Zero();
   int rank = 0;  ///< rank at the written configuration
+  const SquareRows* square = nullptr;  ///< the rows' square subset (nullptr: dense path only)
 };
 
 /// Continues from the written configuration to s = 1 (adaptive steps, halved on failure,
-/// deterministic). Fills status, message, iterations, steps and links.
-PositionResult follow_path(const MechanismData& d, PathGoal goal);
+/// deterministic). Fills status, message, iterations, steps and links. With a usable
+/// `goal.square`, Newton's steps are solved by its sparse LU; a pose that does not succeed
+/// that way (no convergence, a zero pivot, a configuration not clearly of full rank) is solved
+/// again with the dense complete orthogonal decomposition, whose outcome and message are then
+/// the result. `dense_only` skips the sparse path (the reference for tests).
+
+PositionResult follow_path(const MechanismData& d, PathGoal goal, bool dense_only = false);
 
 /// Numerical rank of J (complete orthogonal decomposition, threshold 1e-9 relative).
 int numerical_rank(const MatX& J);
