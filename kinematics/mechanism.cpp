@@ -1,7 +1,11 @@
 #include <Eigen/QR>
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/kinematics/detail/mechanism_data.hpp>
 #include <pkmfe/kinematics/detail/mechanism_mobility.hpp>
@@ -129,12 +133,11 @@ void square_subsets(detail::MechanismData& d) {
     d.square_inverse =
         detail::square_rows(d.graph, analysis_rows(d, true), static_cast<int>(d.task.size()));
   if (d.rank_forward == n)
-    d.square_forward = detail::square_rows(d.graph, analysis_rows(d, false),
-                                           static_cast<int>(d.actuators.size()));
+    d.square_forward =
+        detail::square_rows(d.graph, analysis_rows(d, false), static_cast<int>(d.actuators.size()));
 }
 
-PositionResult solve_inverse(const detail::MechanismData& d, const Pose& target,
-                             bool dense_only) {
+PositionResult solve_inverse(const detail::MechanismData& d, const Pose& target, bool dense_only) {
   PositionResult res;
   if (!target.position.allFinite() || !target.rotation.allFinite() ||
       (target.rotation.transpose() * target.rotation - Mat3::Identity()).norm() > 1e-9 ||
@@ -213,6 +216,8 @@ Mechanism::Mechanism(const Model& reference, const MechanismSpec& spec)
             .transpose());
   detail::check_mobility(*d_);
   square_subsets(*d_);
+  static std::atomic<std::uint64_t> serials{0};
+  d_->serial = ++serials;
 }
 
 Mechanism::~Mechanism() = default;
@@ -243,17 +248,26 @@ MatX Mechanism::task_basis() const {
 }
 
 PositionResult Mechanism::inverse(const Pose& target) const {
-  return solve_inverse(*d_, target, false);
+  if (detail::DenseReference::active()) return solve_inverse(*d_, target, true);
+  struct Entry {
+    std::uint64_t serial = 0;
+    Pose pose;
+    std::shared_ptr<const PositionResult> result;
+  };
+  thread_local std::array<Entry, 4> memory;
+  thread_local std::size_t next = 0;
+  for (const Entry& e : memory)
+    if (e.serial == d_->serial && e.result && e.pose.position == target.position &&
+        e.pose.rotation == target.rotation)
+      return *e.result;
+  auto res = std::make_shared<const PositionResult>(solve_inverse(*d_, target, false));
+  memory[next] = {d_->serial, target, res};
+  next = (next + 1) % memory.size();
+  return *res;
 }
 
-PositionResult Mechanism::forward(const VecX& q) const { return solve_forward(*d_, q, false); }
-
-PositionResult Mechanism::inverse_dense(const Pose& target) const {
-  return solve_inverse(*d_, target, true);
-}
-
-PositionResult Mechanism::forward_dense(const VecX& q) const {
-  return solve_forward(*d_, q, true);
+PositionResult Mechanism::forward(const VecX& q) const {
+  return solve_forward(*d_, q, detail::DenseReference::active());
 }
 
 MatX Mechanism::inverse_jacobian(const LinkPoses& links) const {
@@ -269,7 +283,7 @@ MatX Mechanism::inverse_jacobian(const LinkPoses& links) const {
   const detail::SquareRows& sq = d_->square_inverse;
   detail::SquareLu* lu = sq.usable() ? &detail::square_lu(sq) : nullptr;
   if (lu) lu->assemble(sq, rows, d_->graph, links, Mat3::Identity(), true, r);
-  if (lu && lu->factorize() && lu->clearly_full_rank(1e-6)) {
+  if (lu && !detail::DenseReference::active() && lu->factorize() && lu->clearly_full_rank(1e-6)) {
     for (std::size_t k = 0; k < d_->task.size(); ++k) {
       VecX rhs = VecX::Zero(sq.size);
       rhs(sq.position[nc + k]) = task_rhs(k);

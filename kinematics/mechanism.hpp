@@ -10,7 +10,7 @@
 /// values are the actuated joints' finite coordinates relative to the written configuration
 /// (m for a prismatic, rad for a revolute).
 ///
-/// All methods are const and keep no caches: one Mechanism may serve several threads.
+/// All const; the sparse LUs and last 4 solved poses are kept per thread: thread-safe.
 #include <array>
 #include <map>
 #include <memory>
@@ -99,15 +99,10 @@ class Mechanism {
   /// a prismatic, cylindrical or planar joint has slid, its node_a is placed on node_b (its
   /// link's beams stretch by the stroke) and subdivided beams stay evenly divided.
   Model posed_model(const LinkPoses& links) const;
-  /// The same into a Model of the reference's structure (set_* functions only; with
-  /// `beam_axes` false the beams' local axes are left as they are).
-  void pose_model(Model& model, const LinkPoses& links, bool beam_axes = true) const;
+  /// The same into a Model of the reference's structure (set_* functions only).
+  void pose_model(Model& model, const LinkPoses& links) const;
 
   // ---- for tests and diagnostics --------------------------------------------------------------
-  /// inverse() and forward() with the dense complete orthogonal decomposition at every Newton
-  /// iteration (no sparse LU): the reference the fast path is tested against.
-  PositionResult inverse_dense(const Pose& target) const;
-  PositionResult forward_dense(const VecX& actuators) const;
   /// The written configuration.
   LinkPoses written() const;
   /// Joint-equation residuals (position rows / L) and their Jacobian w.r.t. the scaled link

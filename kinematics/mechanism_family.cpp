@@ -1,49 +1,10 @@
-#include <array>
-#include <atomic>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/kinematics/mechanism_family.hpp>
 
 namespace pkmfe {
 
-/// One solved pose: the position analysis and, once asked, its inverse Jacobian.
-struct MechanismFamily::Solved {
-  PositionResult result;
-  bool has_jacobian = false;
-  MatX jacobian;
-};
-
-namespace {
-
-std::uint64_t next_serial() {
-  static std::atomic<std::uint64_t> counter{0};
-  return ++counter;
-}
-
-bool same_pose(const Pose& a, const Pose& b) {
-  return a.position == b.position && a.rotation == b.rotation;
-}
-
-}  // namespace
-
 MechanismFamily::MechanismFamily(const Model& reference, const MechanismSpec& spec)
-    : mechanism_(std::make_shared<const Mechanism>(reference, spec)), serial_(next_serial()) {}
-
-std::shared_ptr<MechanismFamily::Solved> MechanismFamily::solved(const Pose& pose) const {
-  struct Entry {
-    std::uint64_t serial = 0;
-    Pose pose;
-    std::shared_ptr<Solved> solved;
-  };
-  thread_local std::array<Entry, 4> memory;
-  thread_local std::size_t next = 0;
-  for (const Entry& e : memory)
-    if (e.serial == serial_ && e.solved && same_pose(e.pose, pose)) return e.solved;
-  auto s = std::make_shared<Solved>();
-  s->result = mechanism_->inverse(pose);
-  memory[next] = {serial_, pose, s};
-  next = (next + 1) % memory.size();
-  return s;
-}
+    : mechanism_(std::make_shared<const Mechanism>(reference, spec)) {}
 
 std::string MechanismFamily::name() const {
   const std::string& n = mechanism_->reference().name;
@@ -75,14 +36,14 @@ std::vector<std::string> MechanismFamily::actuated_joint_names() const {
 
 std::string MechanismFamily::platform_body_name() const { return mechanism_->spec().platform; }
 
-PositionResult MechanismFamily::solve(const Pose& pose) const { return solved(pose)->result; }
+PositionResult MechanismFamily::solve(const Pose& pose) const { return mechanism_->inverse(pose); }
 
 PositionResult MechanismFamily::forward_kinematics(const VecX& q) const {
   return mechanism_->forward(q);
 }
 
 IkResult MechanismFamily::inverse_kinematics(const Pose& pose) const {
-  const PositionResult& r = solved(pose)->result;
+  const PositionResult r = mechanism_->inverse(pose);
   IkResult ik;
   ik.reachable = r.ok();
   ik.reason = r.message;
@@ -91,14 +52,9 @@ IkResult MechanismFamily::inverse_kinematics(const Pose& pose) const {
 }
 
 MatX MechanismFamily::inverse_jacobian(const Pose& pose) const {
-  const std::shared_ptr<Solved> s = solved(pose);
-  if (!s->result.ok())
-    throw InputError("mechanism '" + name() + "': pose unreachable: " + s->result.message);
-  if (!s->has_jacobian) {
-    s->jacobian = mechanism_->inverse_jacobian(s->result.links);
-    s->has_jacobian = true;
-  }
-  return s->jacobian;
+  const PositionResult r = mechanism_->inverse(pose);
+  if (!r.ok()) throw InputError("mechanism '" + name() + "': pose unreachable: " + r.message);
+  return mechanism_->inverse_jacobian(r.links);
 }
 
 std::string mechanism_summary(const MechanismFamily& f) {
@@ -120,22 +76,9 @@ std::string mechanism_summary(const MechanismFamily& f) {
 }
 
 Model MechanismFamily::build(const Pose& pose) const {
-  const std::shared_ptr<Solved> s = solved(pose);
-  if (!s->result.ok())
-    throw InputError("mechanism '" + name() + "': pose unreachable: " + s->result.message);
-  return mechanism_->posed_model(s->result.links);
-}
-
-void MechanismFamily::update(Model& model, const Pose& pose) const {
-  const std::shared_ptr<Solved> s = solved(pose);
-  if (!s->result.ok())
-    throw InputError("mechanism '" + name() + "': pose unreachable: " + s->result.message);
-  const Model& ref = mechanism_->reference();
-  if (ref.nodes().size() != model.nodes().size() ||
-      ref.joints().size() != model.joints().size() ||
-      ref.bodies().size() != model.bodies().size() || ref.beams().size() != model.beams().size())
-    throw InputError("family '" + name() + "': update(): model structure differs (item counts)");
-  mechanism_->pose_model(model, s->result.links, false);
+  const PositionResult r = mechanism_->inverse(pose);
+  if (!r.ok()) throw InputError("mechanism '" + name() + "': pose unreachable: " + r.message);
+  return mechanism_->posed_model(r.links);
 }
 
 }  // namespace pkmfe

@@ -5,12 +5,6 @@
 /// position is the pose point's (MechanismSpec::point), its rotation the platform's from the
 /// written orientation; only the task components of a pose are imposed, the others follow the
 /// mechanism. build() keeps the file's load cases (it adds no "fx_1000N").
-///
-/// Each thread remembers its last few solved poses (exact pose, bit for bit): a sweep asks
-/// inverse_kinematics(), update() and inverse_jacobian() at the same pose, and the position
-/// analysis runs once for them. The remembered result is the one a fresh solve gives (the
-/// analysis depends on the pose alone), so nothing depends on the order of the poses.
-#include <cstdint>
 #include <memory>
 #include <pkmfe/kinematics/mechanism.hpp>
 #include <pkmfe/models/family.hpp>
@@ -41,11 +35,6 @@ class MechanismFamily : public Family {
   /// The reference model moved to the pose (Mechanism::posed_model). Throws InputError naming
   /// the reason if the pose is unreachable.
   Model build(const Pose& pose) const override;
-  /// Moves `model` (built by this family) to the pose in place: node positions, joint axes
-  /// and bodies' inertial data (what Family::update() sets; the beams' local axes stay), from
-  /// one position analysis shared with the other calls at this pose. Throws InputError as
-  /// build() does, or when the model's structure is not this family's.
-  void update(Model& model, const Pose& pose) const override;
 
   /// The full position analysis at a pose (iterations, the pose reached, links).
   PositionResult solve(const Pose& pose) const;
@@ -54,12 +43,7 @@ class MechanismFamily : public Family {
   const Mechanism& mechanism() const { return *mechanism_; }
 
  private:
-  struct Solved;
-  /// The position analysis at `pose`, from this thread's memory when it was just solved.
-  std::shared_ptr<Solved> solved(const Pose& pose) const;
-
   std::shared_ptr<const Mechanism> mechanism_;
-  std::uint64_t serial_ = 0;  ///< unique per constructed mechanism (keys the memory)
 };
 
 /// The lines `pkmfe info` prints for a mechanism file: platform, task, actuators, the rigid

@@ -47,7 +47,7 @@ Model Mechanism::posed_model(const LinkPoses& links) const {
   return m;
 }
 
-void Mechanism::pose_model(Model& m, const LinkPoses& s, bool beam_axes) const {
+void Mechanism::pose_model(Model& m, const LinkPoses& s) const {
   const detail::MechanismData& d = *d_;
   const Model& ref = d.reference;
   if (m.nodes().size() != ref.nodes().size() || m.joints().size() != ref.joints().size() ||
@@ -67,7 +67,7 @@ void Mechanism::pose_model(Model& m, const LinkPoses& s, bool beam_axes) const {
     I = 0.5 * (I + I.transpose());
     m.set_body_inertial(static_cast<int>(b), rb.mass, detail::point_at(d.graph, s, k, rb.com), I);
   }
-  for (std::size_t e = 0; beam_axes && e < ref.beams().size(); ++e) {
+  for (std::size_t e = 0; e < ref.beams().size(); ++e) {
     BeamOrientation o;
     o.up = s.rotation[d.graph.link_of_node[ref.beams()[e].node_a]] * d.beam_up[e];
     m.set_beam_orientation(static_cast<int>(e), o);

@@ -108,6 +108,14 @@ std::string row_name(const MechanismData& d, const LoopRow& row, std::size_t ind
 
 }  // namespace
 
+namespace {
+thread_local int dense_references = 0;
+}
+
+DenseReference::DenseReference() { ++dense_references; }
+DenseReference::~DenseReference() { --dense_references; }
+bool DenseReference::active() { return dense_references > 0; }
+
 int numerical_rank(const MatX& J) {
   if (J.size() == 0) return 0;
   Eigen::CompleteOrthogonalDecomposition<MatX> cod(J);

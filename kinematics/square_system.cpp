@@ -97,13 +97,10 @@ SquareRows square_rows(const LinkGraph& g, const std::vector<LoopRow>& rows, int
   return sq;
 }
 
-SquareLu::SquareLu(const SquareRows& sq) : id_(sq.id), J_(sq.pattern) {
-  lu_.analyzePattern(J_);
-}
+SquareLu::SquareLu(const SquareRows& sq) : id_(sq.id), J_(sq.pattern) { lu_.analyzePattern(J_); }
 
-void SquareLu::assemble(const SquareRows& sq, const std::vector<LoopRow>& rows,
-                        const LinkGraph& g, const LinkState& s, const Mat3& target, bool rates,
-                        VecX& r) {
+void SquareLu::assemble(const SquareRows& sq, const std::vector<LoopRow>& rows, const LinkGraph& g,
+                        const LinkState& s, const Mat3& target, bool rates, VecX& r) {
   const double L = g.length;
   r.resize(static_cast<Eigen::Index>(rows.size()));
   double* values = J_.valuePtr();

@@ -135,8 +135,7 @@ class Family {
   /// Moves an existing model (built by this family with the same parameters) to a new pose
   /// with Model::set_node_position / set_joint_axes / set_body_inertial only. Throws
   /// InputError if the pose is unreachable or the model's structure is not this family's.
-  /// (Virtual so that a family can move the model without building a fresh one.)
-  virtual void update(Model& model, const Pose& pose) const;
+  void update(Model& model, const Pose& pose) const;
 
   /// Index of the platform body in a model built by this family.
   int platform_body(const Model& model) const;

@@ -4,6 +4,7 @@
 /// rows, the task, actuator and limit rows, and the ranks of the written configuration; and
 /// the position solver that works on them.
 #include <array>
+#include <cstdint>
 #include <pkmfe/kinematics/detail/link_graph.hpp>
 #include <pkmfe/kinematics/detail/loop_equations.hpp>
 #include <pkmfe/kinematics/detail/square_system.hpp>
@@ -34,6 +35,7 @@ struct MechanismData {
   int rank_forward = 0;       ///< rank of [constraints; actuators] written
   SquareRows square_inverse;  ///< square subset of [constraints; task] (fast path)
   SquareRows square_forward;  ///< square subset of [constraints; actuators] (fast path)
+  std::uint64_t serial = 0;   ///< unique per construction (keys the per-thread memory)
   MechanismMobility mobility;
 };
 
@@ -43,7 +45,7 @@ struct PathGoal {
   std::vector<LoopRow> rows;  ///< constraints then the goal rows
   std::vector<double> c0, c1;
   Vec3 phi = Vec3::Zero();
-  int rank = 0;  ///< rank at the written configuration
+  int rank = 0;                        ///< rank at the written configuration
   const SquareRows* square = nullptr;  ///< the rows' square subset (nullptr: dense path only)
 };
 
@@ -55,6 +57,19 @@ struct PathGoal {
 /// the result. `dense_only` skips the sparse path (the reference for tests).
 
 PositionResult follow_path(const MechanismData& d, PathGoal goal, bool dense_only = false);
+
+/// While one exists on a thread, that thread's position analyses use the dense complete
+/// orthogonal decomposition only and bypass the memory of solved poses (the reference the
+/// fast path is tested and measured against).
+class DenseReference {
+ public:
+  DenseReference();
+  ~DenseReference();
+  DenseReference(const DenseReference&) = delete;
+  DenseReference& operator=(const DenseReference&) = delete;
+  /// True while a DenseReference exists on this thread.
+  static bool active();
+};
 
 /// Numerical rank of J (complete orthogonal decomposition, threshold 1e-9 relative).
 int numerical_rank(const MatX& J);
