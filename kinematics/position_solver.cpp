@@ -110,7 +110,10 @@ std::string row_name(const MechanismData& d, const LoopRow& row, std::size_t ind
 
 namespace {
 thread_local int dense_references = 0;
-}
+thread_local int fallbacks = 0;
+}  // namespace
+
+int dense_fallbacks() { return fallbacks; }
 
 DenseReference::DenseReference() { ++dense_references; }
 DenseReference::~DenseReference() { --dense_references; }
@@ -194,6 +197,7 @@ PositionResult follow_path(const MechanismData& d, PathGoal goal, bool dense_onl
   if (!dense_only && goal.square && goal.square->usable()) {
     PositionResult fast = run_path(d, goal, true);
     if (fast.ok()) return fast;
+    ++fallbacks;
   }
   return run_path(d, std::move(goal), false);
 }

@@ -71,6 +71,10 @@ class DenseReference {
   static bool active();
 };
 
+/// Poses this thread's sparse path did not solve (solved again on the dense path), since the
+/// thread started: the check that the fast path is the one taken.
+int dense_fallbacks();
+
 /// Numerical rank of J (complete orthogonal decomposition, threshold 1e-9 relative).
 int numerical_rank(const MatX& J);
 

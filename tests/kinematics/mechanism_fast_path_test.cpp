@@ -51,18 +51,22 @@ double configuration_gap(const LinkPoses& a, const LinkPoses& b) {
 }
 
 void expect_same_as_dense(const Mechanism& m, const std::vector<Pose>& poses, int min_ok) {
-  int ok = 0;
+  int ok = 0, fallbacks = 0;
   for (const Pose& p : poses) {
+    const int before = detail::dense_fallbacks();
     const PositionResult fast = m.inverse(p);
+    const bool fell_back = detail::dense_fallbacks() > before;
     const PositionResult dense = dense_inverse(m, p);
     ASSERT_EQ(fast.status, dense.status) << fast.message << " | " << dense.message;
     EXPECT_EQ(fast.message, dense.message);
     if (!dense.ok()) continue;
     ++ok;
+    fallbacks += fell_back ? 1 : 0;
     EXPECT_LE((fast.actuators - dense.actuators).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_LE(configuration_gap(fast.links, dense.links), 1e-12);
   }
   EXPECT_GE(ok, min_ok);
+  EXPECT_EQ(fallbacks, 0) << "reachable poses the sparse path did not solve";
 }
 
 TEST(MechanismFastPath, StewartInverseEqualsTheDenseReference) {
@@ -94,7 +98,9 @@ TEST(MechanismFastPath, FourBarForwardInverseAndUnreachableAsDense) {
   }
   // Unreachable: the fast path gives up and the dense path's outcome and message are the result.
   const Pose far = Pose::from_rotation_z(Vec3(0.3, 0.1, 0), 2.0);
+  const int before = detail::dense_fallbacks();
   const PositionResult fast = m.inverse(far), dense = dense_inverse(m, far);
+  EXPECT_EQ(detail::dense_fallbacks(), before + 1);
   EXPECT_EQ(fast.status, Status::not_converged);
   EXPECT_EQ(fast.message, dense.message);
   EXPECT_EQ(fast.iterations, dense.iterations);
