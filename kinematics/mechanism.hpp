@@ -10,7 +10,7 @@
 /// values are the actuated joints' finite coordinates relative to the written configuration
 /// (m for a prismatic, rad for a revolute).
 ///
-/// All methods are const and keep no caches: one Mechanism may serve several threads.
+/// All const; the sparse LUs and last 4 solved poses are kept per thread: thread-safe.
 #include <array>
 #include <map>
 #include <memory>
