@@ -22,11 +22,24 @@
 ///                              modes and the Cartesian stiffness per pose, as `pkmfe sweep`),
 ///                              one iteration; counter poses_per_s.
 ///   sweep_modes:10/threads:T   the same grid with 10 modes per pose (the design-loop case).
+///   sweep_stages:10            the same 245 poses, 10 modes, on this thread, each stage of the
+///                              sweep's per-pose work timed in thread CPU time (the machine is
+///                              shared: wall time is not usable). Counters, us of CPU per pose:
+///                              ik_update (Family::update), refill (System::refill), rebuild
+///                              (System constructions after a refill that redid the symbolic
+///                              work, as the sweep does), stiffness (cartesian_stiffness: the
+///                              factorisation of K, its checks, the six solves), modal
+///                              (solve_modal), kinematics (the kinematic indices), total; the
+///                              floor with the same kernels: fact (one numeric factorisation of
+///                              K - sigma M), op (one shift-invert operator application), solve
+///                              (one solve with K's factor), floor = fact + solves x op + 6 solve;
+///                              solves (operator applications per pose).
 /// Extra options (stripped before Google Benchmark sees the arguments):
 ///   --refine=1,2,4,8   element multipliers (default 1,2,4,8)
 ///   --threads=1,2      sweep threads (default 1,2)
 ///   --smoke            one iteration per benchmark and a one-slice sweep (the bench-smoke test)
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <chrono>
 #include <cstdio>
@@ -38,6 +51,7 @@
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/studies/sweep.hpp>
+#include <pkmfe/studies/sweep_kinematics.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -223,6 +237,123 @@ void bm_sweep(benchmark::State& state, int threads, int modes, bool smoke) {
   state.counters["f1_sum_Hz"] = f1_sum;
 }
 
+/// CPU time of this thread, us.
+double cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Per-stage CPU time of the sweep's per-pose work (see the file comment), summed over poses.
+struct StageTimes {
+  double ik_update = 0, refill = 0, rebuild = 0, stiffness = 0, modal = 0, kinematics = 0;
+  double fact = 0, op = 0, solve = 0, solves = 0;
+  int poses = 0;
+};
+
+/// The floor kernels at the current pose: one numeric factorisation of K - sigma M, one
+/// operator application and one solve with K's factor (means of `reps`), added to t.
+void time_floor_kernels(System& sys, double sigma, CholmodFactor& shift_f, StageTimes& t) {
+  const SparseMat A = (sys.K() - sigma * sys.M()).triangularView<Eigen::Upper>();
+  const int n = static_cast<int>(A.rows());
+  const int reps = 5;
+  VecX x = VecX::Ones(n), u(n), y(n);
+  double t0 = cpu_us();
+  for (int i = 0; i < reps; ++i) shift_f.factorize(A);
+  t.fact += (cpu_us() - t0) / reps;
+  t0 = cpu_us();
+  for (int i = 0; i < reps; ++i) {
+    shift_f.apply_Pt_Ltinv(x.data(), y.data());
+    u.noalias() = sys.M().selfadjointView<Eigen::Upper>() * y;
+    shift_f.apply_Linv_P(u.data(), y.data());
+    benchmark::DoNotOptimize(y.data());
+  }
+  t.op += (cpu_us() - t0) / reps;
+  const CholmodFactor& kf = sys.stiffness_factor();
+  t0 = cpu_us();
+  for (int i = 0; i < reps; ++i) benchmark::DoNotOptimize(kf.solve(x).data());
+  t.solve += (cpu_us() - t0) / reps;
+}
+
+void bm_sweep_stages(benchmark::State& state, int modes, bool smoke) {
+  const pkmfe::ModelFile file =
+      pkmfe::read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/schonflies_sweep.yaml");
+  const pkmfe::Family& fam = *file.family->family;
+  pkmfe::SweepGrid grid = file.family->sweep;
+  if (smoke) grid.z.max = grid.z.min;
+  const Pose canonical = fam.home_pose();
+  const pkmfe::KinematicReference ref = pkmfe::sweep_kinematic_reference(fam, canonical);
+  const pkmfe::KinematicIndexOptions kio;
+  pkmfe::EigenOptions eo;
+  eo.modes = modes;
+  StageTimes t;
+  double f1_sum = 0.0;
+  for (auto _ : state) {
+    std::unique_ptr<Model> model;
+    std::unique_ptr<System> sys;
+    CholmodFactor shift_f(CholmodFactor::Kind::llt);
+    t = StageTimes();
+    f1_sum = 0.0;
+    for (int i = 0; i < grid.size(); ++i) {
+      pkmfe::SweepPoint pt;
+      pt.pose = grid.pose(i);
+      if (!fam.inverse_kinematics(pt.pose).reachable) continue;
+      double t0 = cpu_us();
+      if (!sys) {
+        model = std::make_unique<Model>(fam.build(canonical));
+        sys = std::make_unique<System>(*model);
+        t.rebuild += cpu_us() - t0;
+        t0 = cpu_us();
+      }
+      fam.update(*model, pt.pose);
+      double t1 = cpu_us();
+      t.ik_update += t1 - t0;
+      sys->refill(*model);
+      t0 = cpu_us();
+      (sys->rebuilds() > 0 ? t.rebuild : t.refill) += t0 - t1;
+      const pkmfe::CartesianStiffnessResult ks =
+          pkmfe::cartesian_stiffness(*sys, pkmfe::DofOwner::body(fam.platform_body(*model)));
+      t1 = cpu_us();
+      t.stiffness += t1 - t0;
+      const pkmfe::ModalResult mr = pkmfe::solve_modal(*sys, eo);
+      t0 = cpu_us();
+      t.modal += t0 - t1;
+      pt.reachable = true;
+      pt.status = pkmfe::Status::ok;
+      pkmfe::add_point_kinematics(fam, ref, kio, pt);
+      t.kinematics += cpu_us() - t0;
+      if (!ks.ok() || !mr.ok()) {
+        state.SkipWithError(("pose " + std::to_string(i) + ": " + ks.message + mr.message).c_str());
+        return;
+      }
+      f1_sum += mr.frequencies_hz(0);
+      t.solves += mr.operator_solves;
+      time_floor_kernels(*sys, eo.shift, shift_f, t);
+      ++t.poses;
+      if (sys->rebuilds() > 0) sys.reset();  // back to the canonical pose, as the sweep
+    }
+  }
+  const double n = std::max(t.poses, 1);
+  const double total = t.ik_update + t.refill + t.rebuild + t.stiffness + t.modal + t.kinematics;
+  const double floor = t.fact + t.solves / n * t.op + 6.0 * t.solve;
+  state.counters["poses"] = t.poses;
+  state.counters["ik_update"] = t.ik_update / n;
+  state.counters["refill"] = t.refill / n;
+  state.counters["rebuild"] = t.rebuild / n;
+  state.counters["stiffness"] = t.stiffness / n;
+  state.counters["modal"] = t.modal / n;
+  state.counters["kinematics"] = t.kinematics / n;
+  state.counters["total"] = total / n;
+  state.counters["fact"] = t.fact / n;
+  state.counters["op"] = t.op / n;
+  state.counters["solve"] = t.solve / n;
+  state.counters["solves"] = t.solves / n;
+  state.counters["floor"] = floor / n;
+  state.counters["total_over_floor"] = floor > 0 ? total / floor : 0.0;
+  state.counters["poses_per_cpu_s"] = total > 0 ? 1e6 * n / total : 0.0;
+  state.counters["f1_sum_Hz"] = f1_sum;
+}
+
 std::vector<int> split_ints(const std::string& s) {
   std::vector<int> out;
   std::stringstream ss(s);
@@ -274,6 +405,8 @@ void register_all(const Settings& s) {
       auto* b = benchmark::RegisterBenchmark(name.c_str(), bm_sweep, t, modes, s.smoke);
       b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
     }
+  auto* b = benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke);
+  b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 
 }  // namespace

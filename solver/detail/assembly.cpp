@@ -128,24 +128,31 @@ void locate_in_pattern(Block& b, const SparseMat& K) {
   }
 }
 
-/// values[pos] += (T_b' A T_b) for the block.
-void scatter(const Block& b, const Mat12& Ae, const std::vector<double>& t_val, double* values) {
+/// values[pos] += (T_b' A T_b) for the block, in two dense steps on `work` (at least
+/// |dofs| |z| + |z|^2 doubles): W = A T_b (|dofs| x |z|), then R = T_b' W (|z| x |z|), then
+/// the scatter of R. Cost ~ n^2 t + n t |z| + |z|^2 with t the entries per row of T_b, against
+/// n^2 t^2 for the product entry by entry.
+void scatter(const Block& b, const Mat12& Ae, const std::vector<double>& t_val, double* values,
+             double* work) {
   const int n = static_cast<int>(b.dofs.size());
   const int nz = static_cast<int>(b.z.size());
-  for (int i = 0; i < n; ++i) {
-    for (int l = 0; l < n; ++l) {
-      const double a = Ae(i, l);
-      if (a == 0.0) continue;
-      for (int p = b.row_start[i]; p < b.row_start[i + 1]; ++p) {
-        const double ti = t_val[b.entry_t_index[p]] * a;
-        const int zi = b.entry_local_z[p];
-        for (int q = b.row_start[l]; q < b.row_start[l + 1]; ++q) {
-          const int zl = b.entry_local_z[q];
-          values[b.pos[static_cast<std::size_t>(zl) * nz + zi]] += ti * t_val[b.entry_t_index[q]];
-        }
-      }
+  double* W = work;           // W(i, zl) at W[zl * n + i]
+  double* R = work + n * nz;  // R(zi, zl) at R[zl * nz + zi]
+  std::fill(work, work + n * nz + nz * nz, 0.0);
+  for (int l = 0; l < n; ++l)
+    for (int q = b.row_start[l]; q < b.row_start[l + 1]; ++q) {
+      const double t = t_val[b.entry_t_index[q]];
+      double* wcol = W + b.entry_local_z[q] * n;
+      for (int i = 0; i < n; ++i) wcol[i] += Ae(i, l) * t;
     }
-  }
+  for (int i = 0; i < n; ++i)
+    for (int p = b.row_start[i]; p < b.row_start[i + 1]; ++p) {
+      const double t = t_val[b.entry_t_index[p]];
+      const int zi = b.entry_local_z[p];
+      for (int zl = 0; zl < nz; ++zl) R[zl * nz + zi] += t * W[zl * n + i];
+    }
+  const int* pos = b.pos.data();
+  for (int k = 0; k < nz * nz; ++k) values[pos[k]] += R[k];
 }
 
 // ---- element matrices ----------------------------------------------------------------------
@@ -312,6 +319,7 @@ void Assembly::build_reduced_pattern(const EliminationTape& elim) {
   for (auto& b : blocks) locate_in_pattern(b, K);
   max_block_z = 0;
   for (const auto& b : blocks) max_block_z = std::max(max_block_z, static_cast<int>(b.z.size()));
+  scatter_work.assign(static_cast<std::size_t>(max_block_z) * (max_block_dofs + max_block_z), 0.0);
 }
 
 void Assembly::fill_numeric(const Model& m, const SystemOptions& o, const EliminationTape& elim) {
@@ -320,11 +328,12 @@ void Assembly::fill_numeric(const Model& m, const SystemOptions& o, const Elimin
   std::fill(kv, kv + K.nonZeros(), 0.0);
   std::fill(mv, mv + M.nonZeros(), 0.0);
   Mat12 Ke, Me;
+  double* work = scatter_work.data();
   for (const auto& b : blocks) {
     int n = 0;
     element_matrices(m, o, b, Ke, Me, n);
-    if (b.has_stiffness()) scatter(b, Ke, elim.t_val, kv);
-    if (b.has_mass()) scatter(b, Me, elim.t_val, mv);
+    if (b.has_stiffness()) scatter(b, Ke, elim.t_val, kv, work);
+    if (b.has_mass()) scatter(b, Me, elim.t_val, mv, work);
   }
 }
 
@@ -354,11 +363,12 @@ SparseMat Assembly::assemble_gram(const Model& m, const SystemOptions& o,
   for (const auto& e : m.beams())
     member_length[e.member] += (m.nodes()[e.node_b].x - m.nodes()[e.node_a].x).norm();
   Mat12 Ge;
+  std::vector<double> work(static_cast<std::size_t>(max_block_z) * (max_block_dofs + max_block_z));
   for (const auto& b : blocks) {
     if (!b.has_stiffness()) continue;
     const double lm = b.kind == Block::Kind::beam ? member_length[m.beams()[b.item].member] : 0.0;
     deformation_gram(m, o, b, lm, Ge);
-    scatter(b, Ge, elim.t_val, gv);
+    scatter(b, Ge, elim.t_val, gv, work.data());
   }
   return G;
 }

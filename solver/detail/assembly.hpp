@@ -43,6 +43,9 @@ struct Assembly {
   std::vector<Block> blocks;
   int max_block_dofs = 0, max_block_z = 0;
   SparseMat K, M;  ///< reduced, full symmetric storage, one common pattern
+  /// fill_numeric()'s scatter workspace, max_block_z (max_block_dofs + max_block_z) doubles
+  /// (sized by build_reduced_pattern(), so a refill allocates nothing).
+  std::vector<double> scatter_work;
 
   /// One block per beam, body, point mass, joint side mass, stiff joint and spring.
   void build_blocks(const Model& model, const DofMap& dofs);
