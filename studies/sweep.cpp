@@ -117,6 +117,7 @@ struct Worker {
 
     EigenOptions eo;
     eo.modes = options.modes;
+    eo.shift = options.shift;
     const ModalResult mr = solve_modal(*system, eo);
     if (mr.ok()) {
       pt.frequencies_hz = mr.frequencies_hz;
@@ -187,6 +188,7 @@ double SweepGrid::cell_volume(int /*index*/) const {
 void SweepOptions::validate() const {
   if (threads < 0) throw InputError("sweep options: threads must be >= 0");
   if (modes < 1) throw InputError("sweep options: modes must be >= 1");
+  if (!std::isfinite(shift)) throw InputError("sweep options: shift must be finite");
   if (max_poses < 0) throw InputError("sweep options: max_poses must be >= 0");
   if (!(singular_ratio >= 0.0 && singular_ratio < 1.0))
     throw InputError("sweep options: singular_ratio must be in [0, 1)");

@@ -11,6 +11,7 @@
 #include <functional>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/kinematic_indices.hpp>
+#include <pkmfe/solver/eigen_solver.hpp>
 #include <pkmfe/solver/status.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <set>
@@ -72,6 +73,10 @@ struct SweepOptions {
   /// OPENBLAS_NUM_THREADS=1 (measured: 2 threads gave 1.05x with BLAS threads, 2.05x without).
   int threads = 0;
   int modes = 3;  ///< natural frequencies per pose (>= 1)
+  /// The eigensolver's shift sigma, rad^2/s^2 (analysis.modal.shift; EigenOptions::shift):
+  /// finite, below the lowest eigenvalue at every pose (a pose where K - sigma M is not
+  /// positive definite fails with that message).
+  double shift = EigenOptions().shift;
   SystemOptions system;
   /// Called after each computed pose with the number done, the number to compute (grid size
   /// minus skipped) and the rate so far (poses per second). Called from the worker threads,
@@ -102,8 +107,8 @@ struct SweepOptions {
   /// sweep_kinematics.hpp): the tolerance of the kinematic singularity flags.
   KinematicIndexOptions kinematics;
 
-  /// Throws InputError for threads < 0, modes < 1, max_poses < 0, singular_ratio outside
-  /// [0, 1) or invalid kinematics options.
+  /// Throws InputError for threads < 0, modes < 1, a shift that is not finite, max_poses < 0,
+  /// singular_ratio outside [0, 1) or invalid kinematics options.
   void validate() const;
 };
 

@@ -41,6 +41,7 @@ SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
   SweepOptions so;
   so.threads = a.threads;
   so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modal.modes : 3);
+  so.shift = file.analysis.modal.shift;  // analysis.modal.shift, as `pkmfe solve`
   so.max_poses = a.max_poses;
   so.system = file.analysis.system;
   return so;

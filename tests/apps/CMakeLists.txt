@@ -325,6 +325,10 @@ if(Python3_Interpreter_FOUND)
   pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
                          ${PKMFE_CLI_OUT}/sweep_resume)
+  # The sweep uses analysis.modal.shift as `pkmfe solve` does (same frequencies; a shift above
+  # the lowest eigenvalue refused by both).
+  pkmfe_python_test(sweep_shift check_sweep_shift.py
+                    ARGS ${PKMFE_EXE} ${CMAKE_CURRENT_SOURCE_DIR} ${PKMFE_CLI_OUT}/sweep_shift)
   # No wrong answer with exit 0, no lost work, no file outside --out (check_reliability.py).
   foreach(case names no_success options lock partial temporaries schedule)
     pkmfe_python_test(reliability.${case} check_reliability.py TIMEOUT 600
