@@ -38,7 +38,6 @@
 ///   --refine=1,2,4,8   element multipliers (default 1,2,4,8)
 ///   --threads=1,2      sweep threads (default 1,2)
 ///   --smoke            one iteration per benchmark and a one-slice sweep (the bench-smoke test)
-///   --ncv=N            sweep_stages: the Lanczos basis size (EigenOptions::ncv; default 0)
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -80,7 +79,6 @@ struct Settings {
   std::vector<int> refine{1, 2, 4, 8};
   std::vector<int> threads{1, 2};
   bool smoke = false;
-  int ncv = 0;  ///< sweep_stages: EigenOptions::ncv (0: the default)
 };
 
 /// The family with its element counts multiplied by r (defaults 3, 2, 1 per first link,
@@ -277,7 +275,7 @@ void time_floor_kernels(System& sys, double sigma, CholmodFactor& shift_f, Stage
   t.solve += (cpu_us() - t0) / reps;
 }
 
-void bm_sweep_stages(benchmark::State& state, int modes, int ncv, bool smoke) {
+void bm_sweep_stages(benchmark::State& state, int modes, bool smoke) {
   const pkmfe::ModelFile file =
       pkmfe::read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/schonflies_sweep.yaml");
   const pkmfe::Family& fam = *file.family->family;
@@ -288,7 +286,6 @@ void bm_sweep_stages(benchmark::State& state, int modes, int ncv, bool smoke) {
   const pkmfe::KinematicIndexOptions kio;
   pkmfe::EigenOptions eo;
   eo.modes = modes;
-  eo.ncv = ncv;
   StageTimes t;
   double f1_sum = 0.0;
   for (auto _ : state) {
@@ -375,8 +372,6 @@ Settings parse_settings(int& argc, char** argv) {
       s.refine = split_ints(a.substr(9));
     } else if (a.rfind("--threads=", 0) == 0) {
       s.threads = split_ints(a.substr(10));
-    } else if (a.rfind("--ncv=", 0) == 0) {
-      s.ncv = std::stoi(a.substr(6));
     } else if (a == "--smoke") {
       s.smoke = true;
     } else {
@@ -410,7 +405,7 @@ void register_all(const Settings& s) {
       auto* b = benchmark::RegisterBenchmark(name.c_str(), bm_sweep, t, modes, s.smoke);
       b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
     }
-  auto* b = benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.ncv, s.smoke);
+  auto* b = benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke);
   b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 

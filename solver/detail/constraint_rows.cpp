@@ -127,9 +127,8 @@ void set_joint_coefficients(const Model& m, ConstraintRow& r) {
 
 /// Orthonormal joint frame (rows e1, e2, e3): e1 along the first column of H that has a
 /// direction (its rotation or translation part), e2 along the second one's component normal to
-/// e1 if there is one (else along the component normal to e1 of the global z axis, or of the
-/// x axis when e1 is within about 25 degrees of z), e3 = e1 x e2; identity for joints without
-/// a direction (fixed, spherical, real flexure).
+/// e1 if there is one, e3 = e1 x e2; identity for joints without a direction (fixed, spherical,
+/// real flexure).
 Mat3 joint_frame(const Mat6X& H) {
   Vec3 dirs[2];
   int nd = 0;
@@ -153,12 +152,7 @@ Mat3 joint_frame(const Mat6X& H) {
   if (nd == 2) {
     e2 = dirs[1];
   } else {
-    // The vertical (global z) unless e1 is within about 25 degrees of it, then x: the choice
-    // does not change when a joint turns about z with its link (rotations about the vertical
-    // are the platform rotation of Schoenflies robots, and a rigid motion's usual one), or
-    // when its axis tilts in a vertical plane, so the frame, and the elimination's pivots on
-    // its rows, do not jump across a workspace.
-    const Vec3 ref = std::abs(e1.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitX();
+    const Vec3 ref = std::abs(e1.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     e2 = (ref - ref.dot(e1) * e1).normalized();
   }
   Mat3 Q;

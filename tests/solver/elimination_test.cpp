@@ -6,7 +6,6 @@
 #include <Eigen/Geometry>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
-#include <pkmfe/solver/detail/constraint_rows.hpp>
 #include <random>
 
 #include "random_models.hpp"
@@ -95,37 +94,6 @@ TEST(Elimination, RefillAtANewPoseEqualsAFreshBuild) {
     return;
   }
   FAIL() << "no stiff random model drawn";
-}
-
-TEST(Elimination, JointFrameTurnsContinuouslyWithARevoluteAxisInAVerticalPlane) {
-  // A revolute axis tilting from x towards z (a parallelogram's axis as the platform moves):
-  // its frame's e2 must follow continuously (a jump rewrites the joint's rows and forces a new
-  // elimination at a refill), and the frame must stay orthonormal with e1 on the axis.
-  Vec3 e2_before = Vec3::Zero();
-  for (int deg = -60; deg <= 60; ++deg) {  // beyond 64 deg (|z| > 0.9) e2 comes from x
-    const double t = deg * 3.14159265358979323846 / 180.0;
-    Mat6X H = Mat6X::Zero(6, 1);
-    H.block<3, 1>(3, 0) = Vec3(std::cos(t), 0.0, std::sin(t));
-    const Mat3 Q = detail::joint_frame(H);
-    EXPECT_LT((Q * Q.transpose() - Mat3::Identity()).norm(), 1e-14) << deg;
-    EXPECT_LT((Vec3(Q.row(0)) - Vec3(H.block<3, 1>(3, 0))).norm(), 1e-14) << deg;
-    const Vec3 e2 = Q.row(1);
-    if (deg > -60) {
-      EXPECT_LT((e2 - e2_before).norm(), 0.05) << "e2 jumps at " << deg << " deg";
-    }
-    e2_before = e2;
-  }
-  // A joint turning about z with its link: e2 turns with it (the same frame in the link).
-  const Vec3 w0 = Vec3(0.6, 0.0, 0.8);
-  Mat6X H = Mat6X::Zero(6, 1);
-  H.block<3, 1>(3, 0) = w0;
-  const Mat3 Q0 = detail::joint_frame(H);
-  for (int deg = 10; deg < 360; deg += 10) {
-    const Mat3 R =
-        Eigen::AngleAxisd(deg * 3.14159265358979323846 / 180.0, Vec3::UnitZ()).toRotationMatrix();
-    H.block<3, 1>(3, 0) = R * w0;
-    EXPECT_LT((detail::joint_frame(H) - Q0 * R.transpose()).norm(), 1e-14) << deg;
-  }
 }
 
 TEST(Elimination, RefillRejectsAnotherStructure) {
