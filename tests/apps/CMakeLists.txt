@@ -408,6 +408,14 @@ if(Python3_Interpreter_FOUND)
   pkmfe_python_test(optimize check_optimize.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/optimize_cantilever.yaml
                          ${PKMFE_CLI_OUT}/optimize)
+  # The design studies of docs/optimisation.md (Studies) on a tiny budget (population 8, one
+  # generation): optimize.json's keys, the front, best.yaml reproducing the objective.
+  pkmfe_python_test(optimize_study.schonflies check_optimize_study.py TIMEOUT 120
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/optimize_schonflies.yaml
+                         ${PKMFE_CLI_OUT}/optimize_study_schonflies nsga2)
+  pkmfe_python_test(optimize_study.h4 check_optimize_study.py TIMEOUT 120
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/optimize_h4.yaml
+                         ${PKMFE_CLI_OUT}/optimize_study_h4 sga)
   pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
                          ${PKMFE_CLI_OUT}/sweep_resume)
