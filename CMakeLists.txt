@@ -14,6 +14,10 @@ option(PKMFE_BUILD_TESTS "Build the unit tests and validation cases" ON)
 option(PKMFE_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(PKMFE_BUILD_APPS "Build the pkmfe command" ON)
 option(PKMFE_WERROR "Treat warnings in pkmfe's own code as errors" ON)
+# `mpirun -np N pkmfe optimize` (optimize/distributed.hpp): AUTO uses MPI when it is found, ON
+# requires it, OFF builds the threaded command only.
+set(PKMFE_WITH_MPI AUTO CACHE STRING "MPI processes for pkmfe optimize: AUTO, ON or OFF")
+set_property(CACHE PKMFE_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -29,6 +33,15 @@ find_package(PNG REQUIRED)  # heat maps of sweeps (io/png)
 find_package(OpenSSL REQUIRED)  # SHA-256 of the input file (io/input/sha256)
 find_package(muparser REQUIRED)  # expressions in model files (io/input/expression)
 find_package(Pagmo REQUIRED CONFIG)  # design optimisation (optimize/; needs Boost, TBB headers)
+set(PKMFE_MPI FALSE)  # optimize/ built with MPI (OpenMPI: Debian openmpi-bin, libopenmpi-dev)
+if(PKMFE_WITH_MPI STREQUAL "AUTO")
+  find_package(MPI COMPONENTS CXX)
+  set(PKMFE_MPI ${MPI_CXX_FOUND})
+elseif(PKMFE_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(PKMFE_MPI TRUE)
+endif()
+message(STATUS "pkmfe optimize over MPI processes: ${PKMFE_MPI}")
 
 # Warning flags for our own targets only.
 add_library(pkmfe_warnings INTERFACE)
@@ -89,6 +102,10 @@ add_library(pkmfe_optimize STATIC ${PKMFE_OPTIMIZE_SOURCES})
 target_link_libraries(pkmfe_optimize PUBLIC pkmfe_io
                       PRIVATE Pagmo::pagmo yaml-cpp nlohmann_json::nlohmann_json
                               $<BUILD_INTERFACE:pkmfe_warnings>)
+if(PKMFE_MPI)
+  target_link_libraries(pkmfe_optimize PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(pkmfe_optimize PRIVATE PKMFE_WITH_MPI=1)
+endif()
 
 # pkmfe::pkmfe: both.
 add_library(pkmfe INTERFACE)

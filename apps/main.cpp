@@ -20,6 +20,7 @@
 #include <pkmfe/io/pipelines/solve.hpp>
 #include <pkmfe/io/pipelines/sweep.hpp>
 #include <pkmfe/optimize/command.hpp>
+#include <pkmfe/optimize/distributed.hpp>
 #include <pkmfe/version.hpp>
 #include <string>
 
@@ -321,9 +322,23 @@ int run_reporting_errors(const Arguments& a) {
   }
 }
 
+/// Ranks > 0 of an MPI job (`mpirun -np N pkmfe ...`): for optimize, evaluate rank 0's
+/// batches; for the other commands (run by rank 0 alone), wait. Rank 0's exit code.
+int serve_as_worker(Arguments a) {
+  if (!*a.optimize_cmd) return pkmfe::serve_batches(nullptr, 1);
+  try {
+    for (const std::string& s : a.set)
+      a.optimize.read.set.push_back(pkmfe::parse_parameter_override(s));
+  } catch (const std::exception&) {
+    return pkmfe::serve_batches(nullptr, 1);  // rank 0 reports the bad --set
+  }
+  return pkmfe::optimize_worker(a.optimize);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const pkmfe::ProcessGroup processes(argc, argv);  // MPI_Init/Finalize in an MPI build
   CLI::App app{"pkmfe " + std::string(pkmfe::version_string) +
                ": finite-element stiffness and elastodynamics of parallel kinematic machines"};
   Arguments args;
@@ -353,6 +368,9 @@ int main(int argc, char** argv) {
   };
   args.optimize.cancel = [] { return g_stop_signal.load() != 0; };
   args.optimize.program = args.sweep.program;
+  if (pkmfe::process_rank() != 0) return serve_as_worker(args);
   install_cleanup_handlers();
-  return run_reporting_errors(args);
+  const int rc = run_reporting_errors(args);
+  pkmfe::release_processes(rc);
+  return rc;
 }

@@ -1,16 +1,20 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/output/output.hpp>
 #include <pkmfe/optimize/checkpoint.hpp>
 #include <pkmfe/optimize/command.hpp>
+#include <pkmfe/optimize/distributed.hpp>
 #include <pkmfe/optimize/evaluate.hpp>
 #include <pkmfe/optimize/optimizer.hpp>
 #include <pkmfe/optimize/output.hpp>
 #include <pkmfe/optimize/spec.hpp>
 #include <sstream>
+#include <thread>
 
 namespace pkmfe {
 
@@ -106,7 +110,8 @@ CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console
     console.note("wrote " + p);
   std::ostringstream s;
   s << "optimize: " << spec.algorithm.name << ", " << r.history.size() << " evaluations in "
-    << r.generations << " generations (" << r.seconds << " s on " << r.threads << " threads)"
+    << r.generations << " generations (" << r.seconds << " s on " << r.threads << " threads"
+    << (process_count() > 1 ? " x " + std::to_string(process_count()) + " processes" : "") << ")"
     << (r.stopped ? ", stopped" : "") << "\n";
   if (r.best >= 0)
     s << (r.best_feasible() ? "best feasible design:\n" : "no feasible design; least infeasible:\n")
@@ -115,6 +120,24 @@ CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console
   console.print(s.str());
   if (r.stopped) return CommandOutcome::stopped;
   return r.best_feasible() ? CommandOutcome::done : CommandOutcome::failed;
+}
+
+int optimize_worker(const OptimizeCommand& c) {
+  std::unique_ptr<DesignEvaluator> evaluator;
+  std::ostringstream sink;  // rank 0 prints; this rank's notes and warnings are its copies
+  try {
+    const Console quiet{sink, sink, true, false};
+    CommandStart start = start_command(c.model, c.read, "", quiet);
+    const std::string yaml = read_text(c.model);
+    const OptimizeSpec spec = read_optimize_spec(yaml, start.file.source, start.file);
+    evaluator = std::make_unique<DesignEvaluator>(yaml, start.file.source, start.file, spec);
+  } catch (const std::exception&) {
+    evaluator.reset();  // rank 0 reads the same file and reports the error
+  }
+  const int threads = c.threads > 0
+                          ? c.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return serve_batches(evaluator.get(), threads);
 }
 
 }  // namespace pkmfe

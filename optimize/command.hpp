@@ -30,4 +30,9 @@ struct OptimizeCommand {
 /// checkpoint without --resume, or one made for another input or block.
 CommandOutcome optimize_command(const OptimizeCommand& command, const Console& console);
 
+/// Ranks > 0 of `mpirun -np N pkmfe optimize` (distributed.hpp): reads the model and its block
+/// silently, evaluates the blocks of designs rank 0 sends, writes nothing; returns rank 0's
+/// exit code.
+int optimize_worker(const OptimizeCommand& command);
+
 }  // namespace pkmfe

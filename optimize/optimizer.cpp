@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -17,6 +16,7 @@
 #include <pagmo/problem.hpp>
 #include <pagmo/utils/multi_objective.hpp>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/optimize/distributed.hpp>
 #include <pkmfe/optimize/optimizer.hpp>
 #include <thread>
 
@@ -86,8 +86,9 @@ struct PagmoProblem {
   std::string get_name() const { return "pkmfe design"; }
 };
 
-/// A batch evaluator on `threads` threads that records the batch in batch order (so the
-/// history does not depend on the number of threads or the schedule).
+/// A batch evaluator on `threads` threads (and the processes of an MPI job: distributed.hpp)
+/// that records the batch in batch order (so the history does not depend on the number of
+/// threads, processes or the schedule).
 struct ParallelBfe {
   int threads = 1;
   pagmo::vector_double operator()(const pagmo::problem& p, const pagmo::vector_double& dvs) const {
@@ -102,18 +103,13 @@ struct ParallelBfe {
       if (const DesignEvaluation* c = udp->recorder->cached(base + i, x))
         batch[i] = *c, done[i] = true;
     }
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i = next++; i < n; i = next++)
-        if (!done[i])
-          batch[i] = udp->evaluator->evaluate(
-              std::vector<double>(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx));
-    };
-    std::vector<std::thread> pool;
-    const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
-    for (int k = 1; k < t; ++k) pool.emplace_back(work);
-    work();
-    for (auto& th : pool) th.join();
+    std::vector<std::size_t> todo;
+    std::vector<std::vector<double>> xs;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!done[i])
+        todo.push_back(i), xs.emplace_back(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx);
+    auto computed = evaluate_batch(*udp->evaluator, xs, threads);
+    for (std::size_t k = 0; k < todo.size(); ++k) batch[todo[k]] = std::move(computed[k]);
     pagmo::vector_double out;
     for (auto& e : batch) {
       const auto f = udp->fitness_of(e);
