@@ -408,6 +408,12 @@ if(Python3_Interpreter_FOUND)
   pkmfe_python_test(optimize check_optimize.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/optimize_cantilever.yaml
                          ${PKMFE_CLI_OUT}/optimize)
+  # `mpirun -np 2` and `-np 3 pkmfe optimize` give the threaded run's optimize.json (MPI builds).
+  if(PKMFE_MPI AND MPIEXEC_EXECUTABLE AND EXISTS "${MPIEXEC_EXECUTABLE}")
+    pkmfe_python_test(optimize_mpi check_mpi.py TIMEOUT 600 LABELS mpi
+                      ARGS ${PKMFE_EXE} ${MPIEXEC_EXECUTABLE}
+                           ${PKMFE_EXAMPLES}/optimize_cantilever.yaml ${PKMFE_CLI_OUT}/optimize_mpi)
+  endif()
   pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
                          ${PKMFE_CLI_OUT}/sweep_resume)
