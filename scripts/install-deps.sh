@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs pkmfe's build and test dependencies from Debian 12 packages (run as root).
+# openmpi-bin, libopenmpi-dev: optional (`mpirun -np N pkmfe optimize`, CMake PKMFE_WITH_MPI).
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 SUDO=""
@@ -10,4 +11,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libsuitesparse-dev libspectra-dev libsundials-dev \
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev libssl-dev libmuparser-dev \
   libpagmo-dev libgtest-dev libgmock-dev libbenchmark-dev \
+  openmpi-bin libopenmpi-dev \
   clang libclang-rt-14-dev clang-format calculix-ccx python3 >/dev/null
