@@ -178,6 +178,9 @@ void Family::update(Model& model, const Pose& pose) const {
       throw InputError(ctx + " (body " + quoted(model.bodies()[b].name) + ")");
     model.set_body_inertial(static_cast<int>(b), rb.mass, rb.com, rb.inertia);
   }
+  // The beams' local axes turn with their links (a rectangular section's stiffness depends on it).
+  for (std::size_t e = 0; e < fresh.beams().size(); ++e)
+    model.set_beam_orientation(static_cast<int>(e), fresh.beams()[e].orientation);
 }
 
 int Family::platform_body(const Model& model) const {

@@ -142,8 +142,8 @@ class Family {
   /// Throws InputError naming the reason if the pose is unreachable.
   virtual Model build(const Pose& pose) const = 0;
   /// Moves an existing model (built by this family with the same parameters) to a new pose
-  /// with Model::set_node_position / set_joint_axes / set_body_inertial only. Throws
-  /// InputError if the pose is unreachable or the model's structure is not this family's.
+  /// with Model::set_node_position / set_joint_axes / set_body_inertial / set_beam_orientation
+  /// only. Throws InputError if the pose is unreachable or the structure is not this family's.
   void update(Model& model, const Pose& pose) const;
 
   /// Index of the platform body in a model built by this family.

@@ -88,5 +88,25 @@ TEST(MechanismModel, SweepDoesNotDependOnThreads) {
   }
 }
 
+/// Family::update turns the beams' local axes with their links, as build() at the pose does:
+/// a rectangular section's stiffness in a sweep cell is that of `pkmfe solve` at the same pose.
+TEST(MechanismModel, UpdateTurnsTheBeamsLocalAxes) {
+  const auto fam = make_family("schonflies_4leg");
+  const auto mech = testing::family_as_mechanism(*fam, {"x", "y", "z", "rz"});
+  const Model home = mech->build(mech->home_pose());
+  Model model = home;
+  Pose p = mech->home_pose();
+  p.position += Vec3(0.05, -0.04, 0.03);
+  mech->update(model, p);
+  const Model built = mech->build(p);
+  double turned = 0.0;
+  for (std::size_t e = 0; e < model.beams().size(); ++e) {
+    EXPECT_EQ(model.beams()[e].orientation.up, built.beams()[e].orientation.up) << e;
+    turned =
+        std::max(turned, (built.beams()[e].orientation.up - home.beams()[e].orientation.up).norm());
+  }
+  EXPECT_GT(turned, 1e-3);  // the pose turns some links: the check is not vacuous
+}
+
 }  // namespace
 }  // namespace pkmfe
