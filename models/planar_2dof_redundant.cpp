@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/planar_rrr_leg.hpp>
 #include <pkmfe/models/planar_2dof_redundant.hpp>
 
 namespace pkmfe {
@@ -11,7 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string leg(int i) { return "leg" + std::to_string(i + 1); }
+std::string leg(int i) { return detail::planar_leg_name(i); }
 
 using Params = std::vector<FamilyParameter>;
 
@@ -183,45 +184,11 @@ MatX Planar2DofRedundant::inverse_jacobian(const Pose& pose) const {
 
 namespace {
 
-/// Node indices of one chain, base to O (plat = -1 for chain 1: its distal end is on the
-/// platform body).
-struct LegNodes {
-  int base, prox_a, prox_b, dist_a, dist_b, plat;
-};
-
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
-LegNodes add_leg_nodes(Model& m, int i, const Planar2DofRedundant::LegState& s) {
-  const std::string n = leg(i) + ".";
+/// Chain i's nodes; chain 1's distal end is on the platform body (no node, no R3 there).
+detail::PlanarRrrLegNodes add_leg_nodes(Model& m, int i, const Planar2DofRedundant::LegState& s) {
   const std::string k1 = std::to_string(i + 1);
-  LegNodes k;
-  k.base = m.add_node("base.A" + k1, s.A);
-  k.prox_a = m.add_node(n + "proximal_a", s.A);
-  k.prox_b = m.add_node(n + "proximal_b", s.E);
-  k.dist_a = m.add_node(n + "distal_a", s.E);
-  k.dist_b = m.add_node(n + "distal_b", s.O);
-  k.plat = i == 0 ? -1 : m.add_node("platform.O" + k1, s.O);
-  return k;
-}
-
-/// Chain i's revolutes (all about z): R1 actuated (act, k_act N m/rad), R2 the elbow, R3 (chains
-/// 2 and 3) the distal link on the end-effector shaft.
-void add_leg_joints(Model& m, int i, const LegNodes& k, Actuation act, double k_act) {
-  const std::string n = leg(i) + ".";
-  const int pairs[3][2] = {{k.prox_a, k.base}, {k.dist_a, k.prox_b}, {k.plat, k.dist_b}};
-  for (int j = 0; j < (i == 0 ? 2 : 3); ++j) {
-    Joint R;
-    R.name = n + "R" + std::to_string(j + 1);
-    R.type = JointType::revolute;
-    R.node_a = pairs[j][0];
-    R.node_b = pairs[j][1];
-    R.axes = {Vec3::UnitZ()};
-    R.actuation = {j == 0 ? act : Actuation::passive};
-    R.actuator_stiffness = {k_act};
-    m.add_joint(R);
-  }
+  return detail::add_planar_rrr_leg_nodes(
+      m, i, {s.A, s.E, s.O, "base.A" + k1, i == 0 ? std::string() : "platform.O" + k1});
 }
 
 }  // namespace
@@ -231,33 +198,22 @@ Model Planar2DofRedundant::build(const Pose& pose) const {
   const Material alu = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
   // b along local y (in the plane), h along local z = the plane's normal (up = z below).
   const Section bar = Section::rectangle(p("link_width"), p("link_thickness"));
-  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
   const int elements = static_cast<int>(p("link_elements"));
   Model m;
   m.name = "planar_2dof_redundant";
-  std::vector<LegNodes> ln;
+  std::vector<detail::PlanarRrrLegNodes> ln;
   for (int i = 0; i < 3; ++i) ln.push_back(add_leg_nodes(m, i, solve_leg(i, pose)));
-  RigidBody base;
-  base.name = "base";
-  base.fixed = true;
-  for (const auto& k : ln) base.nodes.push_back(k.base);
-  m.add_rigid_body(base);
+  detail::add_planar_fixed_base(m, ln);
   const double I = p("platform_inertia");
   RigidBody plat = posed_platform("platform", pose, p("platform_mass"), Vec3(I, I, I));
   plat.nodes.push_back(ln[0].dist_b);  // the shaft is carried by chain 1's distal link
   for (int i = 1; i < 3; ++i) plat.nodes.push_back(ln[i].plat);
   m.add_rigid_body(plat);
-  BeamOrientation o;
-  o.up = Vec3::UnitZ();
-  for (int i = 0; i < 3; ++i) {
-    m.add_beam(leg(i) + ".proximal", ln[i].prox_a, ln[i].prox_b, bar, alu, elements, o);
-    m.add_beam(leg(i) + ".distal", ln[i].dist_a, ln[i].dist_b, bar, alu, elements, o);
-  }
-  for (int i = 0; i < 3; ++i) add_leg_joints(m, i, ln[i], act, p("actuator_stiffness"));
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_planar_rrr_links(m, ln, bar, alu, elements);
+  for (int i = 0; i < 3; ++i)
+    detail::add_planar_rrr_leg_joints(m, i, ln[i], act, p("actuator_stiffness"));
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 

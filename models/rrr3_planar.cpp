@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/planar_rrr_leg.hpp>
 #include <pkmfe/models/rrr3_planar.hpp>
 
 namespace pkmfe {
@@ -11,7 +12,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string leg(int i) { return "leg" + std::to_string(i + 1); }
+std::string leg(int i) { return detail::planar_leg_name(i); }
 
 using Params = std::vector<FamilyParameter>;
 
@@ -196,82 +197,32 @@ MatX Rrr3Planar::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
-namespace {
-
-using LegState = Rrr3Planar::LegState;
-
-/// Node indices of one leg, base to platform.
-struct LegNodes {
-  int base, prox_a, prox_b, dist_a, dist_b, plat;
-};
-
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
-LegNodes add_leg_nodes(Model& m, int i, const LegState& s) {
-  const std::string n = leg(i) + ".";
-  const std::string k1 = std::to_string(i + 1);
-  LegNodes k;
-  k.base = m.add_node("base.O" + k1, s.O);
-  k.prox_a = m.add_node(n + "proximal_a", s.O);
-  k.prox_b = m.add_node(n + "proximal_b", s.E);
-  k.dist_a = m.add_node(n + "distal_a", s.E);
-  k.dist_b = m.add_node(n + "distal_b", s.M);
-  k.plat = m.add_node("platform.M" + k1, s.M);
-  return k;
-}
-
-/// Leg i's revolutes (all about z); R1 actuated (act, k_act N m/rad).
-void add_leg_joints(Model& m, int i, const LegNodes& k, Actuation act, double k_act) {
-  const std::string n = leg(i) + ".";
-  const int pairs[3][2] = {{k.prox_a, k.base}, {k.dist_a, k.prox_b}, {k.plat, k.dist_b}};
-  for (int j = 0; j < 3; ++j) {
-    Joint R;
-    R.name = n + "R" + std::to_string(j + 1);
-    R.type = JointType::revolute;
-    R.node_a = pairs[j][0];
-    R.node_b = pairs[j][1];
-    R.axes = {Vec3::UnitZ()};
-    R.actuation = {j == 0 ? act : Actuation::passive};
-    R.actuator_stiffness = {k_act};
-    m.add_joint(R);
-  }
-}
-
-}  // namespace
-
 Model Rrr3Planar::build(const Pose& pose) const {
   require_reachable(pose);
   const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
   const Section tube = Section::tube(p("link_diameter"), p("link_wall"));
-  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
   const int elements = static_cast<int>(p("link_elements"));
 
   Model m;
   m.name = "rrr3_planar";
-  std::vector<LegNodes> ln;
-  for (int i = 0; i < 3; ++i) ln.push_back(add_leg_nodes(m, i, solve_leg(i, pose)));
-  RigidBody base;
-  base.name = "base";
-  base.fixed = true;
-  for (const auto& k : ln) base.nodes.push_back(k.base);
-  m.add_rigid_body(base);
+  std::vector<detail::PlanarRrrLegNodes> ln;
+  for (int i = 0; i < 3; ++i) {
+    const LegState s = solve_leg(i, pose);
+    const std::string k1 = std::to_string(i + 1);
+    ln.push_back(
+        detail::add_planar_rrr_leg_nodes(m, i, {s.O, s.E, s.M, "base.O" + k1, "platform.M" + k1}));
+  }
+  detail::add_planar_fixed_base(m, ln);
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
   RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
   for (const auto& k : ln) plat.nodes.push_back(k.plat);
   m.add_rigid_body(plat);
-  BeamOrientation o;
-  o.up = Vec3::UnitZ();  // normal to the plane; round tubes bend in and out of it alike
-  for (int i = 0; i < 3; ++i) {
-    m.add_beam(leg(i) + ".proximal", ln[i].prox_a, ln[i].prox_b, tube, steel, elements, o);
-    m.add_beam(leg(i) + ".distal", ln[i].dist_a, ln[i].dist_b, tube, steel, elements, o);
-  }
-  for (int i = 0; i < 3; ++i) add_leg_joints(m, i, ln[i], act, p("actuator_stiffness"));
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  // Round tubes bend in and out of the plane alike.
+  detail::add_planar_rrr_links(m, ln, tube, steel, elements);
+  for (int i = 0; i < 3; ++i)
+    detail::add_planar_rrr_leg_joints(m, i, ln[i], act, p("actuator_stiffness"));
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 

@@ -1,0 +1,66 @@
+#include <pkmfe/models/detail/planar_rrr_leg.hpp>
+
+namespace pkmfe::detail {
+
+std::string planar_leg_name(int i) { return "leg" + std::to_string(i + 1); }
+
+Actuation actuation_from_mode(int mode) {
+  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
+}
+
+PlanarRrrLegNodes add_planar_rrr_leg_nodes(Model& m, int i, const PlanarRrrLegPoints& pts) {
+  const std::string n = planar_leg_name(i) + ".";
+  PlanarRrrLegNodes k;
+  k.base = m.add_node(pts.base_node, pts.base);
+  k.prox_a = m.add_node(n + "proximal_a", pts.base);
+  k.prox_b = m.add_node(n + "proximal_b", pts.elbow);
+  k.dist_a = m.add_node(n + "distal_a", pts.elbow);
+  k.dist_b = m.add_node(n + "distal_b", pts.tip);
+  k.plat = pts.platform_node.empty() ? -1 : m.add_node(pts.platform_node, pts.tip);
+  return k;
+}
+
+void add_planar_rrr_leg_joints(Model& m, int i, const PlanarRrrLegNodes& k, Actuation act,
+                               double k_act) {
+  const std::string n = planar_leg_name(i) + ".";
+  const int pairs[3][2] = {{k.prox_a, k.base}, {k.dist_a, k.prox_b}, {k.plat, k.dist_b}};
+  for (int j = 0; j < (k.plat < 0 ? 2 : 3); ++j) {
+    Joint R;
+    R.name = n + "R" + std::to_string(j + 1);
+    R.type = JointType::revolute;
+    R.node_a = pairs[j][0];
+    R.node_b = pairs[j][1];
+    R.axes = {Vec3::UnitZ()};
+    R.actuation = {j == 0 ? act : Actuation::passive};
+    R.actuator_stiffness = {k_act};
+    m.add_joint(R);
+  }
+}
+
+void add_planar_fixed_base(Model& m, const std::vector<PlanarRrrLegNodes>& legs) {
+  RigidBody base;
+  base.name = "base";
+  base.fixed = true;
+  for (const auto& k : legs) base.nodes.push_back(k.base);
+  m.add_rigid_body(base);
+}
+
+void add_planar_rrr_links(Model& m, const std::vector<PlanarRrrLegNodes>& legs,
+                          const Section& section, const Material& material, int elements) {
+  BeamOrientation o;
+  o.up = Vec3::UnitZ();  // the plane's normal
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const std::string n = planar_leg_name(static_cast<int>(i));
+    m.add_beam(n + ".proximal", legs[i].prox_a, legs[i].prox_b, section, material, elements, o);
+    m.add_beam(n + ".distal", legs[i].dist_a, legs[i].dist_b, section, material, elements, o);
+  }
+}
+
+void add_fx_1000N_load_case(Model& m) {
+  LoadCase lc;
+  lc.name = "fx_1000N";
+  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
+  m.add_load_case(lc);
+}
+
+}  // namespace pkmfe::detail
