@@ -4,10 +4,6 @@ namespace pkmfe::detail {
 
 std::string planar_leg_name(int i) { return "leg" + std::to_string(i + 1); }
 
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
 PlanarRrrLegNodes add_planar_rrr_leg_nodes(Model& m, int i, const PlanarRrrLegPoints& pts) {
   const std::string n = planar_leg_name(i) + ".";
   PlanarRrrLegNodes k;
@@ -54,13 +50,6 @@ void add_planar_rrr_links(Model& m, const std::vector<PlanarRrrLegNodes>& legs,
     m.add_beam(n + ".proximal", legs[i].prox_a, legs[i].prox_b, section, material, elements, o);
     m.add_beam(n + ".distal", legs[i].dist_a, legs[i].dist_b, section, material, elements, o);
   }
-}
-
-void add_fx_1000N_load_case(Model& m) {
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
 }
 
 }  // namespace pkmfe::detail

@@ -3,6 +3,7 @@
 /// The planar RRR leg shared by the planar families (rrr3_planar, planar_2dof_redundant): a
 /// revolute on the base, a proximal link, the elbow revolute, a distal link and (optionally) a
 /// revolute on the platform, all axes along global z and the plane z = 0.
+#include <pkmfe/models/detail/family_parts.hpp>
 #include <pkmfe/models/model.hpp>
 #include <string>
 #include <vector>
@@ -11,10 +12,6 @@ namespace pkmfe::detail {
 
 /// "leg1", "leg2", ... for the 0-based leg index i.
 std::string planar_leg_name(int i);
-
-/// The actuation of the actuated revolutes from the family parameter actuator_mode: 0 passive
-/// (mechanism), 1 locked, anything else elastic.
-Actuation actuation_from_mode(int mode);
 
 /// Node indices of one leg, base to platform (plat = -1: the distal link's end node is itself
 /// carried by the platform body and the leg has no platform revolute).
@@ -46,8 +43,5 @@ void add_planar_fixed_base(Model& m, const std::vector<PlanarRrrLegNodes>& legs)
 /// z = the plane's normal).
 void add_planar_rrr_links(Model& m, const std::vector<PlanarRrrLegNodes>& legs,
                           const Section& section, const Material& material, int elements);
-
-/// The families' load case "fx_1000N": 1000 N along global x on the body "platform".
-void add_fx_1000N_load_case(Model& m);
 
 }  // namespace pkmfe::detail
