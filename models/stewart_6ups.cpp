@@ -1,6 +1,8 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/family_parts.hpp>
+#include <pkmfe/models/detail/ups_leg.hpp>
 #include <pkmfe/models/stewart_6ups.hpp>
 
 namespace pkmfe {
@@ -234,121 +236,45 @@ MatX Stewart6Ups::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
-namespace {
-
-/// Node indices of one leg, base to platform.
-struct LegNodes {
-  int base, bottom, slide_lo, slide_hi, top, plat;
-};
-
-/// Leg directions: u the unit leg axis at the pose, a1 the U joint's first axis (fixed in the
-/// base, normal to the home leg and to z).
-struct LegAxes {
-  Vec3 u, a1;
-};
-
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
-/// The six nodes of leg i from base point b to platform point t; l1 = lower tube length (m).
-LegNodes add_leg_nodes(Model& m, int i, const Vec3& b, const Vec3& t, const Vec3& u, double l1) {
-  const std::string n = leg(i);
-  LegNodes k;
-  k.base = m.add_node("base.B" + std::to_string(i + 1), b);
-  k.bottom = m.add_node(n + ".bottom", b);
-  k.slide_lo = m.add_node(n + ".slide_lower", b + l1 * u);
-  k.slide_hi = m.add_node(n + ".slide_upper", b + l1 * u);
-  k.top = m.add_node(n + ".top", t);
-  k.plat = m.add_node("platform.T" + std::to_string(i + 1), t);
-  return k;
-}
-
-/// The fixed ground body and the platform body at the pose: mass (kg), principal inertia
-/// (kg m^2, platform axes, turned to global).
-void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia_diag,
-                             const std::vector<LegNodes>& ln) {
-  RigidBody ground;
-  ground.name = "ground";
-  ground.fixed = true;
-  for (const auto& k : ln) ground.nodes.push_back(k.base);
-  m.add_rigid_body(ground);
-  RigidBody plat = posed_platform("platform", pose, mass, inertia_diag);
-  for (const auto& k : ln) plat.nodes.push_back(k.plat);
-  m.add_rigid_body(plat);
-}
-
-/// Leg i's U joint (base to lower tube), actuated P joint (lower to upper tube; act, stiffness
-/// k_act in N/m) and S joint (upper tube to platform).
-void add_leg_joints(Model& m, int i, const LegNodes& k, const LegAxes& ax, Actuation act,
-                    double k_act) {
-  const std::string n = leg(i);
-  Joint U;
-  U.name = n + ".U";
-  U.type = JointType::universal;
-  U.node_a = k.bottom;
-  U.node_b = k.base;
-  U.axes = {ax.a1, ax.u.cross(ax.a1).normalized()};
-  m.add_joint(U);
-  Joint P;
-  P.name = n + ".P";
-  P.type = JointType::prismatic;
-  P.node_a = k.slide_hi;
-  P.node_b = k.slide_lo;
-  P.axes = {ax.u};
-  P.actuation = {act};
-  P.actuator_stiffness = {k_act};
-  m.add_joint(P);
-  Joint S;
-  S.name = n + ".S";
-  S.type = JointType::spherical;
-  S.node_a = k.plat;
-  S.node_b = k.top;
-  m.add_joint(S);
-}
-
-}  // namespace
-
 Model Stewart6Ups::build(const Pose& pose) const {
   const IkResult ik = require_reachable(pose);
   const auto B = base_points();
   const auto g = platform_points();
   const Pose home = home_pose();
   const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
-  const Section lower = Section::tube(p("lower_tube_diameter"), p("lower_tube_wall"));
-  const Section upper = Section::tube(p("upper_tube_diameter"), p("upper_tube_wall"));
-  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const detail::UpsLegTubes tubes{Section::tube(p("lower_tube_diameter"), p("lower_tube_wall")),
+                                  Section::tube(p("upper_tube_diameter"), p("upper_tube_wall")),
+                                  steel,
+                                  static_cast<int>(p("lower_elements")),
+                                  static_cast<int>(p("upper_elements")),
+                                  p("lower_extra_mass"),
+                                  p("upper_extra_mass")};
+  const detail::UpsLegActuators act{
+      {},
+      {},
+      detail::actuation_from_mode(static_cast<int>(p("actuator_mode"))),
+      p("actuator_stiffness")};
 
   Model m;
   m.name = "stewart_6ups";
-  std::vector<LegNodes> ln;
-  std::vector<LegAxes> ax(6);
+  std::vector<detail::UpsLegNodes> ln;
+  std::vector<Vec3> u(6), a1(6);
   for (int i = 0; i < 6; ++i) {
     const Vec3 T = pose.position + pose.rotation * g[i];
-    ax[i].u = (T - B[i]) / ik.q(i);
+    u[i] = (T - B[i]) / ik.q(i);
     const Vec3 u0 = (home.position + home.rotation * g[i] - B[i]).normalized();
-    ax[i].a1 = Vec3::UnitZ().cross(u0).normalized();  // fixed in the base
-    ln.push_back(add_leg_nodes(m, i, B[i], T, ax[i].u, p("lower_tube_length")));
+    a1[i] = Vec3::UnitZ().cross(u0).normalized();  // the U's first axis, fixed in the base
+    const std::string k1 = std::to_string(i + 1);
+    ln.push_back(detail::add_ups_leg_nodes(
+        m, leg(i), {B[i], T, u[i], p("lower_tube_length"), "base.B" + k1, "platform.T" + k1}));
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
-  add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
-  for (int i = 0; i < 6; ++i) {
-    BeamOrientation o;
-    o.up = ax[i].a1;  // normal to the home leg; the leg stays within the U cone (< 90 deg)
-    m.add_beam(leg(i) + ".lower", ln[i].bottom, ln[i].slide_lo, lower, steel,
-               static_cast<int>(p("lower_elements")), o);
-    m.add_beam(leg(i) + ".upper", ln[i].slide_hi, ln[i].top, upper, steel,
-               static_cast<int>(p("upper_elements")), o);
-  }
-  for (int i = 0; i < 6; ++i) add_leg_joints(m, i, ln[i], ax[i], act, p("actuator_stiffness"));
-  for (int i = 0; i < 6; ++i) {
-    if (p("lower_extra_mass") > 0.0) m.add_point_mass(ln[i].bottom, p("lower_extra_mass"));
-    if (p("upper_extra_mass") > 0.0) m.add_point_mass(ln[i].top, p("upper_extra_mass"));
-  }
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(1), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
+  // Up normal to the home leg; the leg stays within the U cone (< 90 deg).
+  for (int i = 0; i < 6; ++i) detail::add_ups_leg_tubes(m, leg(i), ln[i], tubes, a1[i]);
+  for (int i = 0; i < 6; ++i) detail::add_ups_leg_joints(m, leg(i), ln[i], a1[i], u[i], act);
+  detail::add_ups_leg_masses(m, ln, tubes);
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 

@@ -1,6 +1,8 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/family_parts.hpp>
+#include <pkmfe/models/detail/ups_leg.hpp>
 #include <pkmfe/models/ups_legged.hpp>
 
 namespace pkmfe {
@@ -226,121 +228,44 @@ MatX UpsLegged::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
-namespace {
-
-/// Node indices of one leg, base to platform.
-struct LegNodes {
-  int base, bottom, slide_lo, slide_hi, top, plat;
-};
-
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
-/// The six nodes of leg i from base point a to platform point t along u; l1 = lower tube (m).
-LegNodes add_leg_nodes(Model& m, int i, const Vec3& a, const Vec3& t, const Vec3& u, double l1) {
-  const std::string n = leg(i);
-  LegNodes k;
-  k.base = m.add_node("base.A" + std::to_string(i + 1), a);
-  k.bottom = m.add_node(n + ".bottom", a);
-  k.slide_lo = m.add_node(n + ".slide_lower", a + l1 * u);
-  k.slide_hi = m.add_node(n + ".slide_upper", a + l1 * u);
-  k.top = m.add_node(n + ".top", t);
-  k.plat = m.add_node("platform.B" + std::to_string(i + 1), t);
-  return k;
-}
-
-/// The actuators' modes and stiffnesses (N m/rad, N/m).
-struct ActuatorSpec {
-  Actuation act;
-  double k_rot, k_lin;
-};
-
-/// Leg i's U joint (base to lower tube: theta about the shaft s actuated, psi about n = u x s
-/// passive), P joint (lower to upper tube, along u, actuated) and S joint (upper tube to the
-/// platform).
-void add_leg_joints(Model& m, int i, const LegNodes& k, const Vec3& s, const Vec3& u,
-                    const ActuatorSpec& spec) {
-  const std::string n = leg(i);
-  Joint U;
-  U.name = n + ".U";
-  U.type = JointType::universal;
-  U.node_a = k.bottom;
-  U.node_b = k.base;
-  U.axes = {s, u.cross(s).normalized()};
-  U.actuation = {spec.act, Actuation::passive};
-  U.actuator_stiffness = {spec.k_rot, 0.0};
-  m.add_joint(U);
-  Joint P;
-  P.name = n + ".P";
-  P.type = JointType::prismatic;
-  P.node_a = k.slide_hi;
-  P.node_b = k.slide_lo;
-  P.axes = {u};
-  P.actuation = {spec.act};
-  P.actuator_stiffness = {spec.k_lin};
-  m.add_joint(P);
-  Joint S;
-  S.name = n + ".S";
-  S.type = JointType::spherical;
-  S.node_a = k.plat;
-  S.node_b = k.top;
-  m.add_joint(S);
-}
-
-/// The fixed ground body and the platform body at the pose.
-void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia,
-                             const std::vector<LegNodes>& ln) {
-  RigidBody ground;
-  ground.name = "ground";
-  ground.fixed = true;
-  for (const auto& k : ln) ground.nodes.push_back(k.base);
-  m.add_rigid_body(ground);
-  RigidBody plat = posed_platform("platform", pose, mass, inertia);
-  for (const auto& k : ln) plat.nodes.push_back(k.plat);
-  m.add_rigid_body(plat);
-}
-
-}  // namespace
-
 Model UpsLegged::build(const Pose& pose) const {
   const IkResult ik = require_reachable(pose);
   const auto a = base_points();
   const auto b = platform_points();
   const auto s = shaft_axes();
   const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
-  const Section lower = Section::tube(p("lower_tube_diameter"), p("lower_tube_wall"));
-  const Section upper = Section::tube(p("upper_tube_diameter"), p("upper_tube_wall"));
-  const ActuatorSpec spec{actuation_from_mode(static_cast<int>(p("actuator_mode"))),
-                          p("rotary_actuator_stiffness"), p("linear_actuator_stiffness")};
+  const detail::UpsLegTubes tubes{Section::tube(p("lower_tube_diameter"), p("lower_tube_wall")),
+                                  Section::tube(p("upper_tube_diameter"), p("upper_tube_wall")),
+                                  steel,
+                                  static_cast<int>(p("lower_elements")),
+                                  static_cast<int>(p("upper_elements")),
+                                  p("lower_extra_mass"),
+                                  p("upper_extra_mass")};
+  // The U's theta about the shaft s is actuated, psi about u x s passive; the P is actuated.
+  const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const detail::UpsLegActuators actuators{{act, Actuation::passive},
+                                          {p("rotary_actuator_stiffness"), 0.0},
+                                          act,
+                                          p("linear_actuator_stiffness")};
   Model m;
   m.name = name();
-  std::vector<LegNodes> ln;
+  std::vector<detail::UpsLegNodes> ln;
   std::vector<Vec3> u(legs_);
   for (int i = 0; i < legs_; ++i) {
     const Vec3 t = pose.position + pose.rotation * b[i];
     u[i] = (t - a[i]) / ik.q(legs_ + i);
-    ln.push_back(add_leg_nodes(m, i, a[i], t, u[i], p("lower_tube_length")));
+    const std::string k1 = std::to_string(i + 1);
+    ln.push_back(detail::add_ups_leg_nodes(
+        m, leg(i), {a[i], t, u[i], p("lower_tube_length"), "base.A" + k1, "platform.B" + k1}));
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
-  add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
-  for (int i = 0; i < legs_; ++i) {
-    BeamOrientation o;
-    o.up = u[i].cross(s[i]).normalized();  // normal to the leg (the U's psi axis)
-    m.add_beam(leg(i) + ".lower", ln[i].bottom, ln[i].slide_lo, lower, steel,
-               static_cast<int>(p("lower_elements")), o);
-    m.add_beam(leg(i) + ".upper", ln[i].slide_hi, ln[i].top, upper, steel,
-               static_cast<int>(p("upper_elements")), o);
-  }
-  for (int i = 0; i < legs_; ++i) add_leg_joints(m, i, ln[i], s[i], u[i], spec);
-  for (int i = 0; i < legs_; ++i) {
-    if (p("lower_extra_mass") > 0.0) m.add_point_mass(ln[i].bottom, p("lower_extra_mass"));
-    if (p("upper_extra_mass") > 0.0) m.add_point_mass(ln[i].top, p("upper_extra_mass"));
-  }
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(1), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
+  for (int i = 0; i < legs_; ++i)  // up normal to the leg (the U's psi axis)
+    detail::add_ups_leg_tubes(m, leg(i), ln[i], tubes, u[i].cross(s[i]).normalized());
+  for (int i = 0; i < legs_; ++i)
+    detail::add_ups_leg_joints(m, leg(i), ln[i], s[i], u[i], actuators);
+  detail::add_ups_leg_masses(m, ln, tubes);
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 
