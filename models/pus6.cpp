@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/family_parts.hpp>
 #include <pkmfe/models/pus6.hpp>
 
 namespace pkmfe {
@@ -278,38 +279,15 @@ struct LegNodes {
   int rail, carriage, bottom, top, plat;
 };
 
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
 /// Leg i's P joint (carriage on the rail, axis z; act with stiffness k_act in N/m), U joint
 /// (link on the carriage: axes a1 fixed in the carriage, e x a1 fixed in the link) and S joint
 /// (platform on the link).
 void add_leg_joints(Model& m, int i, const LegNodes& k, const Vec3& e, const Vec3& a1,
                     Actuation act, double k_act) {
   const std::string n = leg(i);
-  Joint P;
-  P.name = n + ".P";
-  P.type = JointType::prismatic;
-  P.node_a = k.carriage;
-  P.node_b = k.rail;
-  P.axes = {Vec3::UnitZ()};
-  P.actuation = {act};
-  P.actuator_stiffness = {k_act};
-  m.add_joint(P);
-  Joint U;
-  U.name = n + ".U";
-  U.type = JointType::universal;
-  U.node_a = k.bottom;
-  U.node_b = k.carriage;
-  U.axes = {a1, e.cross(a1).normalized()};
-  m.add_joint(U);
-  Joint S;
-  S.name = n + ".S";
-  S.type = JointType::spherical;
-  S.node_a = k.plat;
-  S.node_b = k.top;
-  m.add_joint(S);
+  detail::add_prismatic_joint(m, n + ".P", k.carriage, k.rail, Vec3::UnitZ(), act, k_act);
+  detail::add_universal_joint(m, n + ".U", k.bottom, k.carriage, a1, e);
+  detail::add_spherical_joint(m, n + ".S", k.plat, k.top);
 }
 
 }  // namespace
@@ -326,12 +304,7 @@ Model Pus6::build(const Pose& pose) const {
   m.name = "pus6";
   std::vector<LegNodes> ln(6);
   std::vector<LegPoints> legs(6);
-  RigidBody ground;
-  ground.name = "ground";
-  ground.fixed = true;
-  RigidBody plat = posed_platform(
-      "platform", pose, p("platform_mass"),
-      Vec3(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz")));
+  std::vector<int> ground, plat;
   for (int i = 0; i < 6; ++i) {
     legs[i] = leg_points(B[i], pose.position + pose.rotation * a[i], l[i]);
     const std::string n = leg(i);
@@ -339,11 +312,13 @@ Model Pus6::build(const Pose& pose) const {
              m.add_node(n + ".carriage", legs[i].C), m.add_node(n + ".bottom", legs[i].C),
              m.add_node(n + ".top", legs[i].A),
              m.add_node("platform.A" + std::to_string(i + 1), legs[i].A)};
-    ground.nodes.push_back(ln[i].rail);
-    plat.nodes.push_back(ln[i].plat);
+    ground.push_back(ln[i].rail);
+    plat.push_back(ln[i].plat);
   }
-  m.add_rigid_body(ground);
-  m.add_rigid_body(plat);
+  detail::add_ground_and_platform(
+      m, pose, p("platform_mass"),
+      Vec3(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz")), ground,
+      plat);
   for (int i = 0; i < 6; ++i) {
     const LegPoints s0 = leg_points(B[i], home.position + home.rotation * a[i], l[i]);
     const Vec3 a1 = Vec3::UnitZ().cross(s0.e).normalized();  // horizontal, fixed in the carriage
@@ -352,14 +327,11 @@ Model Pus6::build(const Pose& pose) const {
     m.add_beam(leg(i) + ".link", ln[i].bottom, ln[i].top, tube, steel,
                static_cast<int>(p("link_elements")), o);
     add_leg_joints(m, i, ln[i], legs[i].e, a1,
-                   actuation_from_mode(static_cast<int>(p("actuator_mode"))),
+                   detail::actuation_from_mode(static_cast<int>(p("actuator_mode"))),
                    p("actuator_stiffness"));
     if (p("carriage_mass") > 0.0) m.add_point_mass(ln[i].carriage, p("carriage_mass"));
   }
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(1), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 

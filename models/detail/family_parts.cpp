@@ -13,4 +13,53 @@ void add_fx_1000N_load_case(Model& m) {
   m.add_load_case(lc);
 }
 
+void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia,
+                             const std::vector<int>& ground_nodes,
+                             const std::vector<int>& platform_nodes) {
+  RigidBody ground;
+  ground.name = "ground";
+  ground.fixed = true;
+  ground.nodes = ground_nodes;
+  m.add_rigid_body(ground);
+  RigidBody plat = posed_platform("platform", pose, mass, inertia);
+  plat.nodes.insert(plat.nodes.end(), platform_nodes.begin(), platform_nodes.end());
+  m.add_rigid_body(plat);
+}
+
+void add_universal_joint(Model& m, const std::string& name, int node_a, int node_b, const Vec3& a1,
+                         const Vec3& along, const std::vector<Actuation>& actuation,
+                         const std::vector<double>& stiffness) {
+  Joint U;
+  U.name = name;
+  U.type = JointType::universal;
+  U.node_a = node_a;
+  U.node_b = node_b;
+  U.axes = {a1, along.cross(a1).normalized()};
+  U.actuation = actuation;
+  U.actuator_stiffness = stiffness;
+  m.add_joint(U);
+}
+
+void add_prismatic_joint(Model& m, const std::string& name, int node_a, int node_b,
+                         const Vec3& axis, Actuation act, double stiffness) {
+  Joint P;
+  P.name = name;
+  P.type = JointType::prismatic;
+  P.node_a = node_a;
+  P.node_b = node_b;
+  P.axes = {axis};
+  P.actuation = {act};
+  P.actuator_stiffness = {stiffness};
+  m.add_joint(P);
+}
+
+void add_spherical_joint(Model& m, const std::string& name, int node_a, int node_b) {
+  Joint S;
+  S.name = name;
+  S.type = JointType::spherical;
+  S.node_a = node_a;
+  S.node_b = node_b;
+  m.add_joint(S);
+}
+
 }  // namespace pkmfe::detail

@@ -1,3 +1,4 @@
+#include <pkmfe/models/detail/family_parts.hpp>
 #include <pkmfe/models/detail/ups_leg.hpp>
 
 namespace pkmfe::detail {
@@ -16,42 +17,19 @@ UpsLegNodes add_ups_leg_nodes(Model& m, const std::string& name, const UpsLegPoi
 
 void add_ground_and_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia,
                              const std::vector<UpsLegNodes>& legs) {
-  RigidBody ground;
-  ground.name = "ground";
-  ground.fixed = true;
-  for (const auto& k : legs) ground.nodes.push_back(k.base);
-  m.add_rigid_body(ground);
-  RigidBody plat = posed_platform("platform", pose, mass, inertia);
-  for (const auto& k : legs) plat.nodes.push_back(k.plat);
-  m.add_rigid_body(plat);
+  std::vector<int> ground, plat;
+  for (const auto& k : legs) {
+    ground.push_back(k.base);
+    plat.push_back(k.plat);
+  }
+  add_ground_and_platform(m, pose, mass, inertia, ground, plat);
 }
 
 void add_ups_leg_joints(Model& m, const std::string& name, const UpsLegNodes& k, const Vec3& a1,
                         const Vec3& u, const UpsLegActuators& act) {
-  Joint U;
-  U.name = name + ".U";
-  U.type = JointType::universal;
-  U.node_a = k.bottom;
-  U.node_b = k.base;
-  U.axes = {a1, u.cross(a1).normalized()};
-  U.actuation = act.u_actuation;
-  U.actuator_stiffness = act.u_stiffness;
-  m.add_joint(U);
-  Joint P;
-  P.name = name + ".P";
-  P.type = JointType::prismatic;
-  P.node_a = k.slide_hi;
-  P.node_b = k.slide_lo;
-  P.axes = {u};
-  P.actuation = {act.p_actuation};
-  P.actuator_stiffness = {act.p_stiffness};
-  m.add_joint(P);
-  Joint S;
-  S.name = name + ".S";
-  S.type = JointType::spherical;
-  S.node_a = k.plat;
-  S.node_b = k.top;
-  m.add_joint(S);
+  add_universal_joint(m, name + ".U", k.bottom, k.base, a1, u, act.u_actuation, act.u_stiffness);
+  add_prismatic_joint(m, name + ".P", k.slide_hi, k.slide_lo, u, act.p_actuation, act.p_stiffness);
+  add_spherical_joint(m, name + ".S", k.plat, k.top);
 }
 
 void add_ups_leg_tubes(Model& m, const std::string& name, const UpsLegNodes& k,
