@@ -2,6 +2,7 @@
 #include <limits>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/models/delta.hpp>
+#include <pkmfe/models/detail/family_parts.hpp>
 
 namespace pkmfe {
 
@@ -244,10 +245,6 @@ struct LegNodes {
   int base, arm_a, arm_b, bar1, bar2, rod1a, rod1b, rod2a, rod2b, plat1, plat2;
 };
 
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
 /// The eleven nodes of leg i at its solved configuration s; w2 = forearm_width / 2 (m).
 LegNodes add_leg_nodes(Model& m, int i, const LegState& s, double w2) {
   const std::string n = leg(i) + ".";
@@ -319,7 +316,7 @@ Model Delta::build(const Pose& pose) const {
   const Material rod_mat = Material::from_nu(p("rod_youngs_modulus"), nu, p("rod_density"));
   const Section arm = Section::tube(p("arm_diameter"), p("arm_wall"));
   const Section rod = Section::tube(p("rod_diameter"), p("rod_wall"));
-  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
   const int arm_el = static_cast<int>(p("arm_elements"));
   const int rod_el = static_cast<int>(p("rod_elements"));
 
@@ -342,10 +339,7 @@ Model Delta::build(const Pose& pose) const {
     m.add_beam(n + "rod2", ln[i].rod2a, ln[i].rod2b, rod, rod_mat, rod_el, o);
   }
   for (int i = 0; i < 3; ++i) add_leg_joints(m, i, st[i], ln[i], act, p("actuator_stiffness"));
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 

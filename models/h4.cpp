@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/family_parts.hpp>
 #include <pkmfe/models/h4.hpp>
 
 namespace pkmfe {
@@ -202,10 +203,6 @@ struct ChainNodes {
   int guide, carriage, top1, top2, rod1a, rod1b, rod2a, rod2b, bar1, bar2;
 };
 
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
 /// The ten nodes of chain i; w2 = rod_width / 2 (m).
 ChainNodes add_chain_nodes(Model& m, int i, const ChainState& s, double w2) {
   const std::string n = chain(i) + ".";
@@ -282,7 +279,7 @@ Model H4::build(const Pose& pose) const {
   require_reachable(pose);
   const Material mat = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
   const Section rod = Section::tube(p("rod_diameter"), p("rod_wall"));
-  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
 
   Model m;
   m.name = "h4";
@@ -318,10 +315,7 @@ Model H4::build(const Pose& pose) const {
     R.axes = {Vec3::UnitZ()};
     m.add_joint(R);
   }
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
+#include <pkmfe/models/detail/family_parts.hpp>
 #include <pkmfe/models/schonflies_4leg.hpp>
 
 namespace pkmfe {
@@ -301,10 +302,6 @@ struct LinkSpec {
   double density;  ///< kg/m^3, for the rigid links' masses
 };
 
-Actuation actuation_from_mode(int mode) {
-  return mode == 0 ? Actuation::passive : (mode == 1 ? Actuation::locked : Actuation::elastic);
-}
-
 /// The sixteen nodes of leg i at its solved configuration s; w2 = pa_width / 2 (m).
 LegNodes add_leg_nodes(Model& m, int i, const LegState& s, double w2) {
   const std::string n = leg(i) + ".";
@@ -419,7 +416,7 @@ Model Schonflies4Leg::build(const Pose& pose) const {
                        static_cast<int>(p("link2_elements")),
                        p("rigid_links") != 0.0,
                        p("density")};
-  const Actuation act = actuation_from_mode(static_cast<int>(p("actuator_mode")));
+  const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
 
   Model m;
   m.name = "schonflies_4leg";
@@ -436,10 +433,7 @@ Model Schonflies4Leg::build(const Pose& pose) const {
   add_platform(m, pose, p("platform_mass"), inertia, ln);
   for (int i = 0; i < 4; ++i) add_leg_links(m, links, i, st[i], ln[i]);
   for (int i = 0; i < 4; ++i) add_leg_joints(m, i, st[i], ln[i], act, p("actuator_stiffness"));
-  LoadCase lc;
-  lc.name = "fx_1000N";
-  lc.loads.push_back({DofOwner::body(*m.find_body("platform")), Vec3(1000.0, 0, 0), Vec3::Zero()});
-  m.add_load_case(lc);
+  detail::add_fx_1000N_load_case(m);
   return m;
 }
 
