@@ -241,14 +241,7 @@ Model Stewart6Ups::build(const Pose& pose) const {
   const auto B = base_points();
   const auto g = platform_points();
   const Pose home = home_pose();
-  const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
-  const detail::UpsLegTubes tubes{Section::tube(p("lower_tube_diameter"), p("lower_tube_wall")),
-                                  Section::tube(p("upper_tube_diameter"), p("upper_tube_wall")),
-                                  steel,
-                                  static_cast<int>(p("lower_elements")),
-                                  static_cast<int>(p("upper_elements")),
-                                  p("lower_extra_mass"),
-                                  p("upper_extra_mass")};
+  const detail::UpsLegTubes tubes = detail::ups_leg_tubes(*this);
   const detail::UpsLegActuators act{
       {},
       {},

@@ -233,14 +233,7 @@ Model UpsLegged::build(const Pose& pose) const {
   const auto a = base_points();
   const auto b = platform_points();
   const auto s = shaft_axes();
-  const Material steel = Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density"));
-  const detail::UpsLegTubes tubes{Section::tube(p("lower_tube_diameter"), p("lower_tube_wall")),
-                                  Section::tube(p("upper_tube_diameter"), p("upper_tube_wall")),
-                                  steel,
-                                  static_cast<int>(p("lower_elements")),
-                                  static_cast<int>(p("upper_elements")),
-                                  p("lower_extra_mass"),
-                                  p("upper_extra_mass")};
+  const detail::UpsLegTubes tubes = detail::ups_leg_tubes(*this);
   // The U's theta about the shaft s is actuated, psi about u x s passive; the P is actuated.
   const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
   const detail::UpsLegActuators actuators{{act, Actuation::passive},

@@ -32,6 +32,17 @@ void add_ups_leg_joints(Model& m, const std::string& name, const UpsLegNodes& k,
   add_spherical_joint(m, name + ".S", k.plat, k.top);
 }
 
+UpsLegTubes ups_leg_tubes(const Family& f) {
+  const auto p = [&f](const char* name) { return f.parameter(name); };
+  return {Section::tube(p("lower_tube_diameter"), p("lower_tube_wall")),
+          Section::tube(p("upper_tube_diameter"), p("upper_tube_wall")),
+          Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density")),
+          static_cast<int>(p("lower_elements")),
+          static_cast<int>(p("upper_elements")),
+          p("lower_extra_mass"),
+          p("upper_extra_mass")};
+}
+
 void add_ups_leg_tubes(Model& m, const std::string& name, const UpsLegNodes& k,
                        const UpsLegTubes& t, const Vec3& up) {
   BeamOrientation o;

@@ -56,6 +56,11 @@ struct UpsLegTubes {
   double lower_extra_mass = 0.0, upper_extra_mass = 0.0;
 };
 
+/// The tubes from a UPS family's parameters youngs_modulus, poisson_ratio, density,
+/// {lower,upper}_tube_diameter, {lower,upper}_tube_wall, {lower,upper}_elements and
+/// {lower,upper}_extra_mass.
+UpsLegTubes ups_leg_tubes(const Family& f);
+
 /// Leg `name`'s beams "<name>.lower" and "<name>.upper" (local up along `up`).
 void add_ups_leg_tubes(Model& m, const std::string& name, const UpsLegNodes& k,
                        const UpsLegTubes& t, const Vec3& up);
