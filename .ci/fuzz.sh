@@ -45,7 +45,8 @@ flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,$sani
        -fno-sanitize-recover=all -I"$out/include" -I"$out/generated" -isystem /usr/include/eigen3
        -isystem /usr/include/suitesparse)
 # The reader builds family models and validates sweep grids: it needs the whole library.
-sources=(io/input/*.cpp models/*.cpp elements/*.cpp solver/*.cpp solver/detail/*.cpp studies/*.cpp
+sources=(io/input/*.cpp models/*.cpp models/detail/*.cpp elements/*.cpp solver/*.cpp
+         solver/detail/*.cpp studies/*.cpp
          kinematics/*.cpp
          tests/fuzz/model_reader_fuzz.cpp)
 objects=()
