@@ -41,3 +41,16 @@ add_executable(pkmfe_bench_mobility bench_mobility.cpp)
 target_link_libraries(pkmfe_bench_mobility PRIVATE pkmfe::pkmfe pkmfe_warnings)
 add_test(NAME bench_mobility_smoke COMMAND pkmfe_bench_mobility --smoke)
 set_tests_properties(bench_mobility_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Dense against sparse generalized eigen solve on small models (EigenOptions::dense_threshold).
+add_executable(pkmfe_bench_eigen_crossover bench_eigen_crossover.cpp)
+target_link_libraries(pkmfe_bench_eigen_crossover PRIVATE pkmfe::pkmfe pkmfe_warnings)
+add_test(NAME bench_eigen_crossover_smoke COMMAND pkmfe_bench_eigen_crossover --smoke)
+set_tests_properties(bench_eigen_crossover_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
+
+# Sweep throughput of each family at its example grid (one thread, CPU time per pose).
+add_executable(pkmfe_bench_family_sweeps bench_family_sweeps.cpp)
+target_compile_definitions(pkmfe_bench_family_sweeps PRIVATE PKMFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(pkmfe_bench_family_sweeps PRIVATE pkmfe::pkmfe pkmfe_warnings)
+add_test(NAME bench_family_sweeps_smoke COMMAND pkmfe_bench_family_sweeps --smoke)
+set_tests_properties(bench_family_sweeps_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)

@@ -190,8 +190,8 @@ class Family {
   std::vector<FamilyParameter> params_;
 };
 
-/// The registry: "stewart_6ups", "schonflies_4leg", "delta", "rrr3_planar", "h4" or "pus6" with
-/// default parameters. Throws InputError for an unknown name (listing the known ones).
+/// The registry: a family of family_names() (docs/families.md) with its default parameters.
+/// Throws InputError for an unknown name (listing the known ones).
 std::unique_ptr<Family> make_family(const std::string& name);
 /// Names known to make_family().
 std::vector<std::string> family_names();

@@ -22,9 +22,10 @@ struct EigenOptions {
   double tolerance = 1e-10;   ///< Spectra's relative convergence tolerance
   /// Dense path when n <= dense_threshold, or when 2 modes > n (unless force_sparse), and
   /// always when modes = n (Spectra's Lanczos needs modes < n; force_sparse cannot change that).
-  /// Measured crossover (cantilevers, 10 modes): dense 0.05 / 0.29 / 1.3 / 5.2 ms against sparse
-  /// 0.14 / 0.24 / 0.38 / 0.68 ms at n = 30 / 60 / 102 / 180.
-  int dense_threshold = 64;
+  /// Measured crossover (bench/bench_eigen_crossover.cpp, 3-10 modes): dense 0.09 / 0.17 /
+  /// 0.28 ms against sparse 0.10-0.18 / 0.12-0.22 / 0.14-0.26 ms at n = 36 / 48 / 60 (tubes); at
+  /// n = 60-78 (the ups3, ups4, pus6 families) the sparse path costs 0.5-0.8 of the dense one.
+  int dense_threshold = 48;
   bool force_dense = false;
   bool force_sparse = false;
   /// Sparse path: after convergence, check that no eigenvalue below the highest one found was

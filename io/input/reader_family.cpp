@@ -70,7 +70,7 @@ void Reader::read_family_parameters(const YAML::Node& root, Family& family,
     collect_parameters(ps, "parameters", true, known, fname);
   }
   add_family_defaults(family);
-  apply_overrides(ps.IsDefined() ? ps : root);
+  apply_overrides();
   resolve_parameters();
   for (const ParameterEntry& e : params_)
     if (e.family && e.written)

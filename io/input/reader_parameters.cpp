@@ -48,7 +48,7 @@ void Reader::add_family_defaults(const Family& family) {
   }
 }
 
-void Reader::apply_overrides(const YAML::Node& root) {
+void Reader::apply_overrides() {
   Names known;
   for (const ParameterEntry& e : params_) known.push_back(e.name);
   for (const ParameterOverride& o : options_.set) {
@@ -58,7 +58,8 @@ void Reader::apply_overrides(const YAML::Node& root) {
     if (it == params_.end()) {
       std::string hint = suggestion(o.name, known);
       if (known.empty()) hint = " (the file has no parameters)";
-      fail(root, key, "unknown parameter '" + clean_key(o.name) + "'" + hint);
+      // A command-line key: no line of the file is at fault ("FILE: --set NAME: ...").
+      fail(YAML::Node(), key, "unknown parameter '" + clean_key(o.name) + "'" + hint);
     }
     it->value.reset(YAML::Node(o.value));      // operator= would assign into the tree
     it->key = key + "=" + clean_key(o.value);  // its errors: "FILE: --set L=2*: ..."

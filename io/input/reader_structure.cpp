@@ -15,7 +15,7 @@ void Reader::read_structure_file(const YAML::Node& root) {
   check_keys(root, "", keys);
   if (const YAML::Node ps = root["parameters"]; ps.IsDefined() && !ps.IsNull())
     collect_parameters(ps, "parameters", false, {}, "");
-  apply_overrides(root["parameters"].IsDefined() ? root["parameters"] : root);
+  apply_overrides();
   resolve_parameters();
   if (const YAML::Node n = root["repeat"]; n.IsDefined()) read_repeats(n);
 

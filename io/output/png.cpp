@@ -202,10 +202,11 @@ std::string encode_png(const Canvas& canvas) {
   image.width = static_cast<png_uint_32>(canvas.width());
   image.height = static_cast<png_uint_32>(canvas.height());
   image.format = PNG_FORMAT_RGB;
+  // Speed over size (the maps are flat colour fields: a few kB either way), and one encoding
+  // into a buffer of libpng's upper bound instead of a sizing pass and a second encoding.
+  image.flags = PNG_IMAGE_FLAG_FAST;
   const png_int_32 stride = canvas.width() * 3;
-  png_alloc_size_t size = 0;
-  if (!png_image_write_get_memory_size(image, size, 0, canvas.data().data(), stride, nullptr))
-    throw InputError(std::string("PNG encoding failed: ") + image.message);
+  png_alloc_size_t size = PNG_IMAGE_PNG_SIZE_MAX(image);
   std::string out(size, '\0');
   if (!png_image_write_to_memory(&image, &out[0], &size, 0, canvas.data().data(), stride, nullptr))
     throw InputError(std::string("PNG encoding failed: ") + image.message);

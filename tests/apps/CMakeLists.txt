@@ -104,7 +104,7 @@ pkmfe_cli_test(info.param_cantilever_set 0
                ARGS "info|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|n=10"
                STDOUT "beams 1 (10 elements)")
 pkmfe_cli_test(bad.set_unknown 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|Lx=2"
-               STDERR "param_cantilever.yaml:12: --set Lx: unknown parameter 'Lx' (did you mean 'L'?)"
+               STDERR "param_cantilever.yaml: --set Lx: unknown parameter 'Lx' (did you mean 'L'?)"
                ONE_LINE)
 pkmfe_cli_test(bad.set_expression 2
                ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=2*"
@@ -121,6 +121,10 @@ pkmfe_cli_test(bad.set_not_finite 2
                ONE_LINE)
 pkmfe_cli_test(bad.set_cycle 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|b=h"
                STDERR "param_cantilever.yaml: --set b=h: expression 'h': the parameters depend on each other in a cycle: b -> h -> b"
+               ONE_LINE)
+pkmfe_cli_test(bad.set_trailing_operator 2
+               ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=b*+"
+               STDERR "param_cantilever.yaml: --set L=b*+: expression 'b*+': Unexpected end of expression"
                ONE_LINE)
 pkmfe_cli_test(bad.set_mechanism 2
                ARGS "sweep|${PKMFE_EXAMPLES}/mechanism_delta.yaml|--set|forearm_length=0.8*"

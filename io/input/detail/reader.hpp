@@ -93,7 +93,7 @@ class Reader : public Checks {
   /// A family's parameters the file does not set, as defaults usable in expressions.
   void add_family_defaults(const Family& family);
   /// options_.set applied to params_ (an unknown name is an error with a suggestion).
-  void apply_overrides(const YAML::Node& root);
+  void apply_overrides();
   /// Every entry evaluated in dependency order into variables() and out_.parameters (cycles,
   /// unknown names and bad values are errors at the entry).
   void resolve_parameters();

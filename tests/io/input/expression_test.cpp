@@ -81,6 +81,12 @@ TEST(ExpressionTest, MuparserExtrasAreRefused) {
 
 TEST(ExpressionTest, Errors) {
   EXPECT_NE(reason("L*2+", {{"L", 1.0}}).find("Unexpected end of expression"), std::string::npos);
+  // muparser calls a trailing operator an "Internal error": the message says what is wrong.
+  for (const char* s : {"L*+", "+", "2*-"}) {
+    const std::string r = reason(s, {{"L", 1.0}});
+    EXPECT_NE(r.find("Unexpected end of expression"), std::string::npos) << s << ": " << r;
+    EXPECT_EQ(r.find("Internal"), std::string::npos) << s << ": " << r;
+  }
   EXPECT_NE(reason("(1+2").find("parenthes"), std::string::npos);
   EXPECT_NE(reason("3 2").find("Unexpected value"), std::string::npos);
   EXPECT_NE(reason("Lx*2", {{"L", 1.0}, {"h", 2.0}}).find("unknown name 'Lx' (did you mean 'L'?)"),

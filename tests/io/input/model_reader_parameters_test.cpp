@@ -169,8 +169,11 @@ TEST(ReaderParametersTest, UseErrors) {
 }
 
 TEST(ReaderParametersTest, SetErrors) {
-  expect_error(kParam, 3, "--set Lx", "unknown parameter 'Lx' (did you mean 'L'?)",
-               {{{"Lx", "2"}}});
+  // An unknown name is a command-line error: no line of the file is at fault.
+  EXPECT_EQ(error_of(kParam, {{{"Lx", "2"}}})
+                .rfind("p.yaml: --set Lx: unknown parameter 'Lx' (did you mean 'L'?)", 0),
+            0u)
+      << error_of(kParam, {{{"Lx", "2"}}});
   // A bad value comes from the command line: no line of the file, the option as given.
   EXPECT_EQ(error_of(kParam, {{{"L", "2*"}}})
                 .rfind("p.yaml: --set L=2*: expression '2*': Unexpected end", 0),
