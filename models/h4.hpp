@@ -19,7 +19,10 @@
 /// direction of its chain (the chapter gives no width). Inverse kinematics (eq 11, the "+"
 /// root: the carriage above the lateral bar): q_i = d_i.z + sqrt((d_i.z)^2 + M_i^2 - |d_i|^2),
 /// d_i = B_i - P_i.
+#include <optional>
 #include <pkmfe/models/family.hpp>
+#include <string>
+#include <vector>
 
 namespace pkmfe {
 
@@ -63,6 +66,33 @@ class H4 : public Family {
 
  protected:
   void validate_parameters() const override;
+
+ public:
+  // ---- forward kinematics (models/h4_forward.cpp) ------------------------------------------
+  /// One real solution of the forward kinematics.
+  struct ForwardSolution {
+    Pose pose;               ///< B (m) and Rz(theta), theta in (-pi, pi]
+    double residual = 0;     ///< max_i | |B_i - A_i| - M_i | after polishing (m)
+    bool on_branch = false;  ///< every carriage at or above its ball joints (eq 11's "+" root)
+    bool reachable = false;  ///< on the branch and accepted by inverse_kinematics()
+    std::string reason;      ///< why not reachable ("" when reachable)
+  };
+  /// Every real solution for carriage positions q (m, size 4), sorted by theta: the real roots
+  /// of forward_polynomial(q) (and theta = pi when its leading coefficient vanishes), each
+  /// completed by Cramer's rule (x, y, z) and polished by Newton's method on the four sphere
+  /// equations; a root whose polished residual exceeds 1e-10 m is dropped. Empty when the rods
+  /// cannot close the chains. Throws InputError unless q has 4 finite entries.
+  std::vector<ForwardSolution> forward_kinematics_all(const VecX& q) const;
+  /// The reachable on-branch solution nearest to `near` (assembly-mode continuity: along a path
+  /// of q, passing the previous pose keeps the mode), by the distance
+  /// sqrt(|B - B_near|^2 + (L dtheta)^2), dtheta wrapped to (-pi, pi], L the family's
+  /// characteristic length (characteristic_length() of models/kinematic_indices.hpp at the home
+  /// pose; h when the home pose is unreachable). Nothing when no solution is reachable.
+  std::optional<Pose> forward_kinematics(const VecX& q, const Pose& near) const;
+  /// The univariate forward-kinematics polynomial in T = tan(theta / 2) (coefficients in
+  /// ascending powers, size 9: degree eight, Ch.20 eq 24), scaled to a largest magnitude of 1.
+  /// Throws InputError unless q has 4 finite entries.
+  VecX forward_polynomial(const VecX& q) const;
 };
 
 }  // namespace pkmfe
