@@ -43,6 +43,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 /// Largest accepted residual of a polished solution (m).
 constexpr double kResidualTol = 1e-10;
+/// Newton steps at most: a root's T is accurate to ~1e-8 (a double root) or better, and two or
+/// three steps reach rounding; a wrong root must not be rescued from afar.
+constexpr int kNewtonSteps = 4;
 /// Roots with |Im T| below this times (1 + |T|) are tried as real (Newton decides).
 constexpr double kRealTol = 1e-5;
 
@@ -242,7 +245,7 @@ Vec4 sphere_residuals(const Chains& ch, const VecX& q, const Vec4& x) {
 
 /// Newton's method on sphere_residuals (row i: u_i^T [I, dB_i/dtheta], u_i the unit rod).
 Vec4 polished(const Chains& ch, const VecX& q, Vec4 x) {
-  for (int it = 0; it < 20; ++it) {
+  for (int it = 0; it < kNewtonSteps; ++it) {
     const Vec4 f = sphere_residuals(ch, q, x);
     if (!f.allFinite() || f.cwiseAbs().maxCoeff() < 1e-15) break;
     Mat4 J;

@@ -154,6 +154,15 @@ TEST(H4Forward, RoundTripsAndNearestPickAtRandomPoses) {
     const VecX q = f.inverse_kinematics(pose).q;
     const std::vector<H4::ForwardSolution> all = f.forward_kinematics_all(q);
     EXPECT_TRUE(contains(all, pose, 1e-10));
+    // The polynomial vanishes at the pose's T = tan(theta / 2), relative to its terms' size.
+    const VecX F = f.forward_polynomial(q);
+    const double T = std::tan(pose.rotation_z() / 2);
+    double value = 0.0, size = 0.0;
+    for (int k = 0; k < F.size(); ++k) {
+      value += F(k) * std::pow(T, k);
+      size += std::abs(F(k) * std::pow(T, k));
+    }
+    EXPECT_LT(std::abs(value), 1e-12 * size);
     for (const auto& s : all) {
       EXPECT_LT(s.residual, 1e-10);
       EXPECT_LT(sphere_residual(f, q, s.pose), 1e-10);
