@@ -7,8 +7,9 @@
 /// 3-5 digits), not of the exact q of the pose x = (5, -5, -30 cm, pi/6): its T7 = 0.267957 is
 /// the root of the printed q (0.2679575), while tan(pi/12) = 0.2679492 is 7.8e-6 away, and its
 /// T12 = -0.61309 +- 0.56609i differs from the exact q's root by 1.8e-5. The test compares
-/// with the printed q's roots, each within two units of the last digit printed (the chapter
-/// truncates: -0.6130957 is printed -0.61309, -2.8822773 is printed -2.8822).
+/// with the printed q's roots, real and imaginary parts each within two units of the last
+/// digit printed (the chapter mostly truncates: -0.6130957 is printed -0.61309, -2.8822773 is
+/// printed -2.8822, and 0.0731738 is printed 0.073172).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -97,17 +98,19 @@ TEST(H4Forward, ThePolynomialHasTheChaptersEightRoots) {
   ASSERT_EQ(F.size(), 9);
   EXPECT_GT(std::abs(F(8)), 1e-3);  // degree eight, theta = pi is no solution
   const std::vector<std::complex<double>> roots = roots_of(F);
+  // Eq 27, with the unit of the last digit printed of the real and the imaginary part.
   const struct {
-    double re, im, unit;  // unit: the last digit printed
-  } eq27[] = {{-0.61309, 0.56609, 1e-5},  {-0.61309, -0.56609, 1e-5}, {0.073172, 0.84245, 1e-6},
-              {0.073172, -0.84245, 1e-6}, {0.028294, 0.88575, 1e-6},  {0.028294, -0.88575, 1e-6},
-              {0.267957, 0.0, 1e-6},      {-2.8822, 0.0, 1e-4}};
+    double re, im, re_unit, im_unit;
+  } eq27[] = {{-0.61309, 0.56609, 1e-5, 1e-5}, {-0.61309, -0.56609, 1e-5, 1e-5},
+              {0.073172, 0.84245, 1e-6, 1e-5}, {0.073172, -0.84245, 1e-6, 1e-5},
+              {0.028294, 0.88575, 1e-6, 1e-5}, {0.028294, -0.88575, 1e-6, 1e-5},
+              {0.267957, 0.0, 1e-6, 1e-6},     {-2.8822, 0.0, 1e-4, 1e-4}};
   for (const auto& r : eq27) {
-    bool found = false;
+    int found = 0;
     for (const auto& T : roots)
-      found = found || (std::abs(T.real() - r.re) <= 2 * r.unit &&
-                        std::abs(T.imag() - r.im) <= std::max(2 * r.unit, 2e-5));
-    EXPECT_TRUE(found) << r.re << " + " << r.im << "i";
+      if (std::abs(T.real() - r.re) <= 2 * r.re_unit && std::abs(T.imag() - r.im) <= 2 * r.im_unit)
+        ++found;
+    EXPECT_EQ(found, 1) << r.re << " + " << r.im << "i";
   }
   // T7 is the printed q's root, not the exact pose's tan(pi / 12).
   const std::vector<std::complex<double>> exact =
