@@ -217,7 +217,8 @@ std::vector<Vec3> positions_at(const std::array<Sphere, 4>& sp, double theta) {
     r(row) = ls.r[row].at(c, s);
     g1(row) = sp[0].g[row].at(c, s);
   }
-  const Eigen::JacobiSVD<Mat3> svd(G, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::JacobiSVD<Mat3> svd(G, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  svd.setThreshold(1e-8);  // below: z free, p0 the minimum-norm least-squares point
   const Vec3 sv = svd.singularValues();
   const Vec3 p0 = svd.solve(r);
   if (sv(2) > 1e-8 * sv(0)) return {p0};
