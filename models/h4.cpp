@@ -12,7 +12,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Ch.20 sec 3.2.1: A_i at q = 0 (cm) and the sign vectors of eq 13 (reproducing eq 26).
+// Ch.20 sec 3.2.1: A_i at q = 0 (cm) as printed, and the sign vectors of eq 13 (reproducing
+// eq 26).
 constexpr double kGuides[4][2] = {{-48, -48}, {-48, 48}, {6, 48}, {48, -6}};
 constexpr double kE1[4] = {-1, -1, 1, 1};
 constexpr double kE2[4] = {-1, 1, 1, -1};
@@ -54,7 +55,13 @@ Params geometry_parameters() {
                             "singularity A_iB_i . z = 0)",
                             false),
       FamilyParameter::make("ball_joint_max_angle", 40.0 * kDeg, "rad", 0.0, kPi / 2,
-                            "largest tilt of the rods towards their pair's width direction")};
+                            "largest tilt of the rods towards their pair's width direction"),
+      FamilyParameter::make(
+          "guide_mode", 0, "-", 0, 1,
+          "guide origins P_i: 0 fixed at Ch.20 sec 3.2.1's printed A_i (cm: "
+          "(-48, -48), (-48, 48), (6, 48), (48, -6)); 1 following h, d and Qz as "
+          "eq 25 places them: (-h-Qz, -d-Qz), (-h-Qz, d+Qz), (h, d+Qz), (h+Qz, -d)",
+          false, true)};
 }
 
 /// Tubes, masses, actuators and mesh: pkmfe's own realistic values.
@@ -121,6 +128,11 @@ std::vector<std::string> H4::actuated_joint_names() const {
 
 std::vector<Vec3> H4::guide_points() const {
   std::vector<Vec3> out;
+  if (p("guide_mode") == 1) {
+    const double h = p("h"), d = p("d"), Qz = p("Qz");
+    return {Vec3(-h - Qz, -d - Qz, 0), Vec3(-h - Qz, d + Qz, 0), Vec3(h, d + Qz, 0),
+            Vec3(h + Qz, -d, 0)};
+  }
   for (const auto& g : kGuides) out.emplace_back(0.01 * g[0], 0.01 * g[1], 0.0);
   return out;
 }

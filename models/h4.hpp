@@ -49,7 +49,10 @@ class H4 : public Family {
 
   Model build(const Pose& pose) const override;
 
-  /// Guide origins P_i (m, z = 0): the chapter's example A_i at q = 0 (Ch.20 sec 3.2.1).
+  /// Guide origins P_i (m, z = 0, chains 1..4). guide_mode 0 (default): the chapter's example
+  /// A_i at q = 0 as printed (Ch.20 sec 3.2.1); 1: eq 25's A_i at q = 0 of the current h, d, Qz,
+  /// (-h-Qz, -d-Qz), (-h-Qz, d+Qz), (h, d+Qz), (h+Qz, -d), so that the home pose has q = 0
+  /// with the rods of eq 25 (M1 = M2 = sqrt(3) Qz, M3 = M4 = sqrt(2) Qz) for any design.
   std::vector<Vec3> guide_points() const;
 
   /// The solved configuration of one chain (q m, points global).

@@ -31,7 +31,8 @@ bool is_kinematic(const std::string& q) {
 }
 
 bool is_sweep_only(const std::string& q) {
-  return q == "omega_1" || q == "omega_k" || q == "gdi" || q == "dexterity_uniformity";
+  return q == "omega_1" || q == "omega_k" || q == "gdi" || q == "dexterity_uniformity" ||
+         q == "workspace_volume" || q == "reachable_fraction";
 }
 
 /// Why `file` does not compute `q` ("" when it does).
@@ -49,6 +50,9 @@ std::string missing_reason(const std::string& q, const ModelFile& file) {
   if (q == "k_min" && !sweep && !a.run_cartesian)
     return "needs analysis.cartesian_stiffness (or a sweep grid)";
   if (is_sweep_only(q) && !sweep) return "is a global index of a sweep: needs a 'sweep' grid";
+  if (q == "workspace_volume")
+    if (const std::string why = sweep_rotation_problem(file.family->sweep); !why.empty())
+      return "needs a step of the rotation: " + why;
   if (is_kinematic(q) && !file.family)
     return "is a kinematic index: needs a family or mechanism file";
   return "";
@@ -96,11 +100,35 @@ void sweep_quantities(const SweepResult& r, const std::vector<std::string>& name
       v = ks.gdi;
     } else if (q == "dexterity_uniformity") {
       v = ks.uniformity;
+    } else if (q == "workspace_volume") {
+      v = r.reachable * sweep_cell_measure(r.grid);
+    } else if (q == "reachable_fraction") {
+      v = static_cast<double>(r.reachable) / r.grid.size();
     } else {
       for (const auto& s : ks.indices)
         if (s.name == q) v = s.worst;
     }
     if (q != "mass") e.quantities[q] = v;
+  }
+}
+
+/// The weighted-sum objectives' values sum_i w_i Q_i from their terms' quantities and weights
+/// (a weight parameter's value in the design's file `f`; NaN when a term is missing).
+void weighted_sums(const OptimizeSpec& spec, const ModelFile& f, DesignEvaluation& e) {
+  for (const auto& o : spec.objectives) {
+    if (o.terms.empty()) continue;
+    double v = 0.0;
+    for (const auto& t : o.terms) {
+      double w = t.weight;
+      if (!t.weight_parameter.empty()) {
+        const auto p = std::find_if(f.parameters.begin(), f.parameters.end(),
+                                    [&](const auto& q) { return q.first == t.weight_parameter; });
+        w = p == f.parameters.end() ? kNaN : p->second;
+      }
+      const auto it = e.quantities.find(t.quantity);
+      v += w * (it == e.quantities.end() ? kNaN : it->second);
+    }
+    e.quantities[o.quantity] = v;
   }
 }
 
@@ -120,6 +148,38 @@ void judge(const OptimizeSpec& spec, DesignEvaluation& e) {
 }
 
 }  // namespace
+
+double sweep_cell_measure(const SweepGrid& grid) {
+  double w = grid.cell_volume(0);
+  if (grid.nr() > 1) w *= (grid.rotations_z.back() - grid.rotations_z.front()) / (grid.nr() - 1);
+  return w;
+}
+
+std::string sweep_cell_unit(const SweepGrid& grid) {
+  int lengths = 0;
+  for (const SweepRange* r : {&grid.x, &grid.y, &grid.z})
+    if (r->count() > 1) ++lengths;
+  std::string u = lengths == 0 ? "" : lengths == 1 ? "m" : "m^" + std::to_string(lengths);
+  if (grid.nr() > 1) u += u.empty() ? "rad" : " rad";
+  return u.empty() ? "-" : u;
+}
+
+std::string sweep_rotation_problem(const SweepGrid& grid) {
+  const std::vector<double>& r = grid.rotations_z;
+  if (r.size() < 2) return "";
+  const double step = (r.back() - r.front()) / (r.size() - 1);
+  char text[256];
+  for (std::size_t k = 1; k < r.size(); ++k)
+    if (!(std::abs(r[k] - r[k - 1] - step) <= 1e-9 * std::abs(r.back() - r.front())) ||
+        !(step > 0.0)) {
+      std::snprintf(text, sizeof text,
+                    "sweep.rotation_z must be evenly spaced and increasing (values %zu and %zu "
+                    "are %.6g rad apart, the mean step is %.6g rad)",
+                    k - 1, k, r[k] - r[k - 1], step);
+      return text;
+    }
+  return "";
+}
 
 double model_mass(const Model& model) {
   double m = 0.0;
@@ -144,8 +204,14 @@ DesignEvaluator::DesignEvaluator(std::string yaml, std::string source, const Mod
       throw InputError(where + ": '" + q + "' " + why + ": the file's analyses do not compute it");
     if (std::find(names_.begin(), names_.end(), q) == names_.end()) names_.push_back(q);
   };
-  for (const auto& o : spec_.objectives) add(o.quantity, o.where);
+  for (const auto& o : spec_.objectives) {
+    if (o.terms.empty()) add(o.quantity, o.where);
+    for (const auto& t : o.terms) add(t.quantity, o.where + "." + t.quantity);
+  }
   for (const auto& c : spec_.constraints) add(c.quantity, c.where);
+  for (const auto& o : spec_.objectives)
+    if (!o.terms.empty() && std::find(names_.begin(), names_.end(), o.quantity) == names_.end())
+      names_.push_back(o.quantity);
 }
 
 DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x) const {
@@ -175,6 +241,7 @@ DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x) const {
     } else {
       pose_quantities(run_analyses(f), names_, e);
     }
+    weighted_sums(spec_, f, e);
     e.status = Status::ok;
     for (const auto& [q, v] : e.quantities)
       if (!std::isfinite(v)) {

@@ -15,6 +15,7 @@
 namespace pkmfe {
 
 struct ModelFile;
+struct SweepGrid;
 
 /// The outcome of one design.
 struct DesignEvaluation {
@@ -30,6 +31,18 @@ struct DesignEvaluation {
   std::vector<double> violations;
   bool feasible = false;  ///< ok and every violation 0
 };
+
+/// The measure of one cell of a sweep grid for `workspace_volume` (docs/optimisation.md
+/// "Quantities"): the product of the steps of the coordinates with more than one value, x, y, z
+/// in m and the platform rotation about z in rad (its values must then be evenly spaced; see
+/// sweep_rotation_problem()); 1 for a grid of one pose. Unit: sweep_cell_unit().
+double sweep_cell_measure(const SweepGrid& grid);
+/// The unit of sweep_cell_measure(): "m", "m^2", "m^3", with " rad" when the rotation varies
+/// ("rad" alone for a rotation-only grid, "-" for a grid of one pose).
+std::string sweep_cell_unit(const SweepGrid& grid);
+/// Why the grid's rotations have no step ("" when they have one: one value, or evenly spaced
+/// values to 1e-9 of their range).
+std::string sweep_rotation_problem(const SweepGrid& grid);
 
 /// Total mass of a model, kg: beams (rho A L per element), moving rigid bodies, point masses
 /// and joint masses. Fixed (ground) bodies are left out.

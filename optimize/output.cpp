@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <pkmfe/io/output/output.hpp>
 #include <pkmfe/io/output/png.hpp>
@@ -21,6 +22,16 @@ std::string exact(double v) {
   char s[40];
   std::snprintf(s, sizeof s, "%.17g", v);
   return s;
+}
+
+/// The objectives' and constraints' units that depend on the file (Objective::unit).
+std::map<std::string, std::string> file_units(const OptimizeSpec& spec) {
+  std::map<std::string, std::string> out;
+  for (const auto& o : spec.objectives)
+    if (!o.unit.empty()) out[o.quantity] = o.unit;
+  for (const auto& c : spec.constraints)
+    if (!c.unit.empty()) out[c.quantity] = c.unit;
+  return out;
 }
 
 json design_json(const OptimizeSpec& spec, const DesignEvaluation& e) {
@@ -210,6 +221,8 @@ std::string csv_header(const OptimizeSpec& spec, const std::vector<std::string>&
 json optimize_json(const OptimizeSpec& spec, const OptimizeResult& r) {
   json j;
   j["best"] = r.best >= 0 ? design_json(spec, r.history[r.best]) : json();
+  if (r.best >= 0)  // the units that depend on the file, next to the best design's values
+    for (const auto& [q, unit] : file_units(spec)) j["best"]["units"][q] = unit;
   j["pareto"] = json::array();
   for (const long i : r.pareto) j["pareto"].push_back(design_json(spec, r.history[i]));
   j["history"] = json::array();
@@ -227,14 +240,19 @@ json optimize_json(const OptimizeSpec& spec, const OptimizeResult& r) {
   for (const auto& v : spec.variables)
     j["variables"][v.name] = {{"min", v.min}, {"max", v.max}, {"nominal", v.nominal}};
   j["objectives"] = json::array();
-  for (std::size_t k = 0; k < spec.objectives.size(); ++k)
-    j["objectives"].push_back({{"quantity", spec.objectives[k].quantity},
-                               {"sense", spec.objectives[k].maximize ? "maximize" : "minimize"},
-                               {"scale", k < r.scales.size() ? r.scales[k] : 1.0}});
+  for (std::size_t k = 0; k < spec.objectives.size(); ++k) {
+    json o = {{"quantity", spec.objectives[k].quantity},
+              {"sense", spec.objectives[k].maximize ? "maximize" : "minimize"},
+              {"scale", k < r.scales.size() ? r.scales[k] : 1.0}};
+    if (!spec.objectives[k].unit.empty()) o["unit"] = spec.objectives[k].unit;
+    j["objectives"].push_back(std::move(o));
+  }
   j["constraints"] = json::array();
-  for (const auto& c : spec.constraints)
-    j["constraints"].push_back(
-        {{"quantity", c.quantity}, {"op", c.lower ? ">=" : "<="}, {"bound", c.bound}});
+  for (const auto& c : spec.constraints) {
+    json o = {{"quantity", c.quantity}, {"op", c.lower ? ">=" : "<="}, {"bound", c.bound}};
+    if (!c.unit.empty()) o["unit"] = c.unit;
+    j["constraints"].push_back(std::move(o));
+  }
   return j;
 }
 

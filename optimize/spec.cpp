@@ -1,11 +1,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/models/kinematic_indices.hpp>
+#include <pkmfe/optimize/evaluate.hpp>
 #include <pkmfe/optimize/spec.hpp>
 #include <pkmfe/studies/sweep_kinematics.hpp>
 #include <set>
@@ -125,8 +127,36 @@ std::vector<DesignVariable> read_variables(const std::string& yaml, const std::s
   return out;
 }
 
-/// {minimize: Q} or {maximize: Q}.
-std::vector<Objective> read_objectives(const std::string& source, const YAML::Node& n) {
+/// A weighted sum {Q1: w1, Q2: w2, ...} into ob.terms and its name "w1*Q1 + w2*Q2": at least
+/// one term, no quantity twice, each weight a finite number or a parameter of the file.
+void read_weighted_sum(const std::string& source, const YAML::Node& n, const std::string& key,
+                       const ModelFile& file, Objective& ob) {
+  if (n.size() == 0) fail(source, n, key, "expected {QUANTITY: weight, ...} with one term or more");
+  std::vector<std::string> names;
+  for (const auto& [name, value] : file.parameters) names.push_back(name);
+  ob.quantity.clear();
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    ObjectiveTerm t;
+    t.quantity = it->first.Scalar();
+    const std::string k = key + "." + t.quantity, w = it->second.Scalar();
+    for (const auto& u : ob.terms)
+      if (u.quantity == t.quantity) fail(source, it->first, k, "quantity given twice");
+    if (std::find(names.begin(), names.end(), w) != names.end() && !w.empty())
+      t.weight_parameter = w;
+    else if (!w.empty() && (std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_'))
+      fail(source, it->second, k,
+           "the weight '" + w + "' is no number and no parameter of the file" +
+               suggestion(w, names));
+    else
+      t.weight = number(source, it->second, k);
+    ob.terms.push_back(t);
+    ob.quantity += (ob.quantity.empty() ? "" : " + ") + w + "*" + t.quantity;
+  }
+}
+
+/// {minimize: Q}, {maximize: Q} or a weighted sum {minimize|maximize: {Q1: w1, ...}}.
+std::vector<Objective> read_objectives(const std::string& source, const YAML::Node& n,
+                                       const ModelFile& file) {
   const std::string key = "optimize.objectives";
   if (!n.IsSequence() || n.size() == 0)
     fail(source, n, key, "expected a non-empty list of {minimize|maximize: QUANTITY}");
@@ -141,6 +171,8 @@ std::vector<Objective> read_objectives(const std::string& source, const YAML::No
     ob.maximize = it->first.Scalar() == "maximize";
     ob.quantity = it->second.IsScalar() ? it->second.Scalar() : std::string();
     ob.where = where(source, it->second, k + "." + it->first.Scalar());
+    if (it->second.IsMap())
+      read_weighted_sum(source, it->second, k + "." + it->first.Scalar(), file, ob);
     out.push_back(ob);
   }
   return out;
@@ -217,10 +249,27 @@ AlgorithmSpec read_algorithm(const std::string& source, const YAML::Node& n) {
   return a;
 }
 
+/// The unit of a quantity where it depends on the file (workspace_volume: the sweep grid's
+/// cell unit), "" otherwise (the fixed units of docs/optimisation.md "Quantities").
+std::string quantity_unit(const std::string& q, const ModelFile& file) {
+  if (q == "workspace_volume" && file.family && file.family->has_sweep)
+    return sweep_cell_unit(file.family->sweep);
+  return "";
+}
+
 void check_quantity(const std::string& q, const std::string& at) {
   if (is_known_quantity(q)) return;
-  std::vector<std::string> names{
-      "mass", "f1", "f2", "f3", "k_min", "omega_1", "omega_k", "gdi", "dexterity_uniformity"};
+  std::vector<std::string> names{"mass",
+                                 "f1",
+                                 "f2",
+                                 "f3",
+                                 "k_min",
+                                 "omega_1",
+                                 "omega_k",
+                                 "gdi",
+                                 "dexterity_uniformity",
+                                 "workspace_volume",
+                                 "reachable_fraction"};
   for (const auto& f : kinematic_measure_fields()) names.push_back(f.name);
   std::string s;
   for (const auto& n : names) {
@@ -228,8 +277,8 @@ void check_quantity(const std::string& q, const std::string& at) {
     if (d <= 2 && s.empty()) s = " (did you mean '" + n + "'?)";
   }
   throw InputError(at + ": unknown quantity '" + q + "'" + s +
-                   " (mass, f1..fK, k_min, omega_1, omega_k, gdi, dexterity_uniformity or a "
-                   "kinematic index of docs/indices.md)");
+                   " (mass, f1..fK, k_min, omega_1, omega_k, gdi, dexterity_uniformity, "
+                   "workspace_volume, reachable_fraction or a kinematic index of docs/indices.md)");
 }
 
 }  // namespace
@@ -240,8 +289,14 @@ const std::vector<std::string>& optimize_algorithm_names() {
 }
 
 bool is_known_quantity(const std::string& q) {
-  static const std::set<std::string> fixed{"mass",    "k_min", "omega_1",
-                                           "omega_k", "gdi",   "dexterity_uniformity"};
+  static const std::set<std::string> fixed{"mass",
+                                           "k_min",
+                                           "omega_1",
+                                           "omega_k",
+                                           "gdi",
+                                           "dexterity_uniformity",
+                                           "workspace_volume",
+                                           "reachable_fraction"};
   if (fixed.count(q)) return true;
   if (q.size() >= 2 && q[0] == 'f' && q.find_first_not_of("0123456789", 1) == std::string::npos &&
       q[1] != '0')
@@ -271,11 +326,18 @@ OptimizeSpec read_optimize_spec(const std::string& yaml, const std::string& sour
   if (!n["variables"]) fail(source, n, "optimize.variables", "missing");
   if (!n["objectives"]) fail(source, n, "optimize.objectives", "missing");
   spec.variables = read_variables(yaml, source, n["variables"], file);
-  spec.objectives = read_objectives(source, n["objectives"]);
+  spec.objectives = read_objectives(source, n["objectives"], file);
   if (n["constraints"]) spec.constraints = read_constraints(source, n["constraints"]);
   spec.algorithm = read_algorithm(source, n["algorithm"]);
-  for (const auto& o : spec.objectives) check_quantity(o.quantity, o.where);
-  for (const auto& c : spec.constraints) check_quantity(c.quantity, c.where);
+  for (auto& o : spec.objectives) {
+    if (o.terms.empty()) check_quantity(o.quantity, o.where);
+    for (const auto& t : o.terms) check_quantity(t.quantity, o.where + "." + t.quantity);
+    o.unit = quantity_unit(o.quantity, file);
+  }
+  for (auto& c : spec.constraints) {
+    check_quantity(c.quantity, c.where);
+    c.unit = quantity_unit(c.quantity, file);
+  }
   const bool multi = spec.objectives.size() > 1;
   if (multi != (spec.algorithm.name == "nsga2"))
     throw InputError(

@@ -23,12 +23,27 @@ struct DesignVariable {
 };
 
 /// A quantity computed for a design (docs/optimisation.md "Quantities"): "mass", "f1".."fK",
-/// "k_min", the sweep's global indices ("omega_1", "omega_k", "gdi", "dexterity_uniformity")
-/// and the kinematic indices by their names (docs/indices.md).
+/// "k_min", the sweep's global indices ("omega_1", "omega_k", "gdi", "dexterity_uniformity"),
+/// its reach ("workspace_volume", "reachable_fraction") and the kinematic indices by their
+/// names (docs/indices.md).
+///
+/// A weighted sum `{maximize: {Q1: w1, Q2: w2, ...}}` is one objective: `terms` holds the
+/// quantities with their weights, and `quantity` the sum's name "w1*Q1 + w2*Q2" (the weights as
+/// written), under which the evaluator records its value sum_i w_i Q_i.
+struct ObjectiveTerm {
+  std::string quantity;
+  double weight = 1.0;
+  /// The weight is this parameter of the file (a family file's `variables` or parameters, a
+  /// structure file's `parameters`), taken from each design as read; "": `weight`.
+  std::string weight_parameter;
+};
+
 struct Objective {
   std::string quantity;
   bool maximize = false;
   std::string where;
+  std::vector<ObjectiveTerm> terms;  ///< a weighted sum's; empty otherwise
+  std::string unit;                  ///< where it depends on the file: workspace_volume's
 };
 
 /// QUANTITY >= bound (lower = true) or QUANTITY <= bound.
@@ -37,6 +52,7 @@ struct Constraint {
   bool lower = true;
   double bound = 0.0;
   std::string where;
+  std::string unit;  ///< as Objective::unit
 };
 
 /// optimize.algorithm. `population` individuals over `generations` generations; `seed` seeds
