@@ -43,6 +43,10 @@ json design_json(const OptimizeSpec& spec, const DesignEvaluation& e) {
   for (const auto& o : spec.objectives) {
     const auto it = e.quantities.find(o.quantity);
     d["objectives"][o.quantity] = it == e.quantities.end() ? json() : json(it->second);
+    for (const auto& t : o.terms) {  // a weighted sum's quantities
+      const auto q = e.quantities.find(t.quantity);
+      d["terms"][t.quantity] = q == e.quantities.end() ? json() : json(q->second);
+    }
   }
   d["constraints"] = json::object();
   for (const auto& c : spec.constraints) {

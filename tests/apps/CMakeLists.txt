@@ -209,7 +209,9 @@ set(PKMFE_BAD_OPTIMIZE
     "population|19|optimize.algorithm.population|expected an integer in [5, 10000]"
     "nsga2_single|19|optimize.algorithm.name|nsga2 is for several objectives"
     "unknown_key|19|optimize.generations|unknown key"
-    "missing|1|optimize|missing")
+    "missing|1|optimize|missing"
+    "volume_no_sweep|8|optimize.objectives[0].maximize|'workspace_volume' is a global index of a sweep: needs a 'sweep' grid"
+    "weight|10|optimize.objectives[0].maximize.gdi|the weight 'w_dd' is no number and no parameter of the file (did you mean 'w_d'?)")
 pkmfe_bad_input_tests(bad.optimize_ optimize "optimize_" ${PKMFE_BAD_OPTIMIZE})
 # The other commands read a file with an optimize block at its nominal parameters.
 pkmfe_cli_test(solve.optimize_example 0 ARGS "solve|${PKMFE_EXAMPLES}/optimize_cantilever.yaml"
@@ -424,6 +426,10 @@ if(Python3_Interpreter_FOUND)
   pkmfe_python_test(optimize_study.h4 check_optimize_study.py TIMEOUT 120
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/optimize_h4.yaml
                          ${PKMFE_CLI_OUT}/optimize_study_h4 sga)
+  # The Ch.20 studies of Tables 1 and 3 (workspace volume, mixed index) on a tiny budget: the
+  # volume against the reachable poses of `pkmfe sweep best.yaml`, eq 36 recomputed.
+  pkmfe_python_test(optimize_study.h4_ch20 check_optimize_h4_ch20.py TIMEOUT 300
+                    ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES} ${PKMFE_CLI_OUT}/optimize_study_h4_ch20)
   # `mpirun -np 2` and `-np 3 pkmfe optimize` give the threaded run's optimize.json (MPI builds).
   if(PKMFE_MPI AND MPIEXEC_EXECUTABLE AND EXISTS "${MPIEXEC_EXECUTABLE}")
     pkmfe_python_test(optimize_mpi check_mpi.py TIMEOUT 600 LABELS mpi
