@@ -14,17 +14,20 @@ namespace pkmfe {
 
 namespace {
 
-/// The designs [begin, end) of `xs` evaluated on `threads` threads (null evaluator: failed).
+/// The designs [begin, end) of `xs` evaluated on `threads` threads (null evaluator: failed);
+/// with fewer designs than threads, each design's sweep gets the spare ones.
 std::vector<DesignEvaluation> evaluate_range(const DesignEvaluator* ev,
                                              const std::vector<std::vector<double>>& xs,
                                              std::size_t begin, std::size_t end, int threads) {
   const std::size_t n = end - begin;
   std::vector<DesignEvaluation> out(n);
   std::atomic<std::size_t> next{0};
+  const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
+  const int per_design = std::max(1, threads / t);
   auto work = [&] {
     for (std::size_t i = next++; i < n; i = next++) {
       if (ev != nullptr) {
-        out[i] = ev->evaluate(xs[begin + i]);
+        out[i] = ev->evaluate(xs[begin + i], per_design);
       } else {
         out[i].x = xs[begin + i];
         out[i].status = Status::failed;
@@ -33,7 +36,6 @@ std::vector<DesignEvaluation> evaluate_range(const DesignEvaluator* ev,
     }
   };
   std::vector<std::thread> pool;
-  const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
   for (int k = 1; k < t; ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();

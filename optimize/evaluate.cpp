@@ -214,7 +214,7 @@ DesignEvaluator::DesignEvaluator(std::string yaml, std::string source, const Mod
       names_.push_back(o.quantity);
 }
 
-DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x) const {
+DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x, int sweep_threads) const {
   DesignEvaluation e;
   e.x = x;
   ReadOptions read;
@@ -229,7 +229,7 @@ DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x) const {
     e.quantities["mass"] = model_mass(f.model);
     if (sweep_) {
       SweepOptions so;
-      so.threads = 1;
+      so.threads = std::max(1, sweep_threads);
       so.modes = f.analysis.run_modal ? f.analysis.modal.modes : 3;
       so.system = f.analysis.system;
       const SweepResult r = run_sweep(*f.family->family, f.family->sweep, so);

@@ -59,8 +59,10 @@ class DesignEvaluator {
   DesignEvaluator(std::string yaml, std::string source, const ModelFile& file, OptimizeSpec spec);
 
   /// The quantities of design `x` (one value per variable). Never throws for a design that
-  /// cannot be analysed: the status says so.
-  DesignEvaluation evaluate(const std::vector<double>& x) const;
+  /// cannot be analysed: the status says so. `sweep_threads`: the threads of a sweep design's
+  /// run_sweep() (the quantities do not depend on it: a pose's result is a function of the
+  /// pose alone, whatever the schedule).
+  DesignEvaluation evaluate(const std::vector<double>& x, int sweep_threads = 1) const;
 
   const OptimizeSpec& spec() const { return spec_; }
   /// The quantity names computed per design (objectives and constraints, no duplicates).

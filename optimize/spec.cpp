@@ -10,7 +10,6 @@
 #include <pkmfe/optimize/evaluate.hpp>
 #include <pkmfe/optimize/spec.hpp>
 #include <pkmfe/studies/sweep_kinematics.hpp>
-#include <set>
 
 namespace pkmfe {
 
@@ -249,6 +248,19 @@ AlgorithmSpec read_algorithm(const std::string& source, const YAML::Node& n) {
   return a;
 }
 
+/// The quantities of fixed names (the others: fK and the kinematic indices).
+const std::vector<std::string>& fixed_quantities() {
+  static const std::vector<std::string> names{"mass",
+                                              "k_min",
+                                              "omega_1",
+                                              "omega_k",
+                                              "gdi",
+                                              "dexterity_uniformity",
+                                              "workspace_volume",
+                                              "reachable_fraction"};
+  return names;
+}
+
 /// The unit of a quantity where it depends on the file (workspace_volume: the sweep grid's
 /// cell unit), "" otherwise (the fixed units of docs/optimisation.md "Quantities").
 std::string quantity_unit(const std::string& q, const ModelFile& file) {
@@ -259,17 +271,9 @@ std::string quantity_unit(const std::string& q, const ModelFile& file) {
 
 void check_quantity(const std::string& q, const std::string& at) {
   if (is_known_quantity(q)) return;
-  std::vector<std::string> names{"mass",
-                                 "f1",
-                                 "f2",
-                                 "f3",
-                                 "k_min",
-                                 "omega_1",
-                                 "omega_k",
-                                 "gdi",
-                                 "dexterity_uniformity",
-                                 "workspace_volume",
-                                 "reachable_fraction"};
+  std::vector<std::string> names{"mass", "f1", "f2", "f3"};
+  for (const auto& n : fixed_quantities())
+    if (n != "mass") names.push_back(n);
   for (const auto& f : kinematic_measure_fields()) names.push_back(f.name);
   std::string s;
   for (const auto& n : names) {
@@ -289,15 +293,8 @@ const std::vector<std::string>& optimize_algorithm_names() {
 }
 
 bool is_known_quantity(const std::string& q) {
-  static const std::set<std::string> fixed{"mass",
-                                           "k_min",
-                                           "omega_1",
-                                           "omega_k",
-                                           "gdi",
-                                           "dexterity_uniformity",
-                                           "workspace_volume",
-                                           "reachable_fraction"};
-  if (fixed.count(q)) return true;
+  const auto& fixed = fixed_quantities();
+  if (std::find(fixed.begin(), fixed.end(), q) != fixed.end()) return true;
   if (q.size() >= 2 && q[0] == 'f' && q.find_first_not_of("0123456789", 1) == std::string::npos &&
       q[1] != '0')
     return q.size() <= 6;

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/optimize/distributed.hpp>
 #include <pkmfe/optimize/evaluate.hpp>
 #include <pkmfe/optimize/optimizer.hpp>
 #include <pkmfe/optimize/output.hpp>
@@ -213,6 +214,28 @@ TEST(OptimizeWorkspace, BadUsesNameFileAndLine) {
                            "  variables: {Qz: [0.35, 0.55]}\n"
                            "  objectives: [{maximize: reachable_fraction}]\n")),
             "");
+}
+
+// A batch of fewer designs than threads gives each design's sweep the spare threads; the
+// quantities are the one-thread sweep's, bit for bit (a pose's result does not depend on the
+// schedule).
+TEST(OptimizeWorkspace, SpareThreadsGoToTheSweepWithoutChangingIt) {
+  const Problem s =
+      setup(h4("{x: [-0.1, 0.1, 0.05], y: [-0.1, 0.1, 0.05], z: [-0.5, -0.3, 0.1], "
+               "rotation_z: [-0.3, 0, 0.3]}",
+               "  variables: {Qz: [0.35, 0.55]}\n"
+               "  objectives: [{maximize: gdi}]\n"
+               "  constraints: [{f1: \">= 1\"}, {k_min: \">= 1\"}, "
+               "{workspace_volume: \">= 0\"}]\n"));
+  const DesignEvaluator ev(s.yaml, "t.yaml", s.file, s.spec);
+  const DesignEvaluation one = ev.evaluate({0.45}, 1);
+  ASSERT_TRUE(one.ok()) << one.message;
+  const DesignEvaluation two = ev.evaluate({0.45}, 2);
+  const std::vector<DesignEvaluation> batch = evaluate_batch(ev, {{0.45}}, 2);
+  ASSERT_EQ(batch.size(), 1u);
+  EXPECT_EQ(one.quantities, two.quantities);
+  EXPECT_EQ(one.quantities, batch[0].quantities);
+  EXPECT_EQ(one.quantities.size(), 5u);  // with the mass
 }
 
 }  // namespace
