@@ -9,7 +9,8 @@
 #   pkmfe optimize examples/optimize_h4.yaml --out out/opt_h4
 #
 # The rods follow Qz as in eq 25 (M1 = M2 = sqrt(3) Qz, M3 = M4 = sqrt(2) Qz); the guides stay
-# at the family's eq 25 points. The workspace is a grid of positions and platform rotations
+# at the family's eq 25 points (guide_mode 0; examples/optimize_h4_volume.yaml and
+# optimize_h4_mixed.yaml let them follow the design). The workspace is a grid of positions and platform rotations
 # (81 poses); a design that reaches none of them is infeasible.
 pkmfe: 1
 name: optimize_h4
