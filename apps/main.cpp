@@ -81,8 +81,10 @@ constexpr int kMaxThreads = 1024;  ///< --threads
 // --t-end and --dt-out: positive finite numbers here; their ranges (the longest simulated time,
 // the most output times) are checked with the model file, before any work.
 
-/// Installs the SIGINT/SIGTERM handlers for the lifetime of the object. SA_RESETHAND: a second
-/// signal takes the default action (the partial file keeps every completed row anyway).
+/// Installs the SIGINT/SIGTERM handlers for the lifetime of the object (and SIGUSR1 in a job of
+/// several processes: OpenMPI's mpirun forwards it to every rank without ending the job).
+/// SA_RESETHAND: a second signal takes the default action (the partial file keeps every
+/// completed row anyway).
 class StopSignals {
  public:
   StopSignals() {
@@ -93,10 +95,12 @@ class StopSignals {
     sa.sa_flags = SA_RESETHAND;
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
+    if (pkmfe::process_count() > 1) sigaction(SIGUSR1, &sa, &old_usr1_);
   }
   ~StopSignals() {
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    if (pkmfe::process_count() > 1) sigaction(SIGUSR1, &old_usr1_, nullptr);
   }
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
@@ -104,6 +108,7 @@ class StopSignals {
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_usr1_ {};
 };
 
 /// The parsed command line: the global flags and each subcommand's arguments.
@@ -323,16 +328,25 @@ int run_reporting_errors(const Arguments& a) {
 }
 
 /// Ranks > 0 of an MPI job (`mpirun -np N pkmfe ...`): for optimize, evaluate rank 0's
-/// batches; for the other commands (run by rank 0 alone), wait. Rank 0's exit code.
+/// batches; for sweep, compute this rank's share of the poses; for the other commands (run by
+/// rank 0 alone), wait. Rank 0's exit code.
 int serve_as_worker(Arguments a) {
-  if (!*a.optimize_cmd) return pkmfe::serve_batches(nullptr, 1);
+  if (!*a.optimize_cmd && !*a.sweep_cmd) return pkmfe::serve_batches(nullptr, 1);
   try {
-    for (const std::string& s : a.set)
+    for (const std::string& s : a.set) {
       a.optimize.read.set.push_back(pkmfe::parse_parameter_override(s));
+      a.sweep.read.set.push_back(a.optimize.read.set.back());
+    }
   } catch (const std::exception&) {
     return pkmfe::serve_batches(nullptr, 1);  // rank 0 reports the bad --set
   }
-  return pkmfe::optimize_worker(a.optimize);
+  if (*a.optimize_cmd) return pkmfe::optimize_worker(a.optimize);
+  std::ostream null(nullptr);  // a rank > 0 prints nothing: rank 0 reports its errors
+  try {
+    pkmfe::sweep_command(a.sweep, pkmfe::Console{null, null, true, false});
+  } catch (const std::exception&) {
+  }
+  return pkmfe::serve_batches(nullptr, 1);
 }
 
 }  // namespace
@@ -356,6 +370,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (pkmfe::process_rank() != 0)
+      return e.get_exit_code() == 0 ? 0 : kExitInput;  // rank 0 prints
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitInput;
   }
@@ -368,6 +384,9 @@ int main(int argc, char** argv) {
   };
   args.optimize.cancel = [] { return g_stop_signal.load() != 0; };
   args.optimize.program = args.sweep.program;
+  if (pkmfe::process_count() > 1)
+    args.sweep.processes = {pkmfe::process_rank(), pkmfe::process_count(), pkmfe::broadcast_bytes,
+                            pkmfe::gather_bytes};
   if (pkmfe::process_rank() != 0) return serve_as_worker(args);
   install_cleanup_handlers();
   const int rc = run_reporting_errors(args);

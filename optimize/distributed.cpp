@@ -92,16 +92,8 @@ std::vector<DesignEvaluation> split_batch(const DesignEvaluator* ev,
   for (std::size_t i = 0; i < n; ++i) std::copy(&flat[i * nx], &flat[i * nx] + nx, xs[i].begin());
   const auto mine =
       pack(evaluate_range(ev, xs, block_begin(n, rank, p), block_begin(n, rank + 1, p), threads));
-  int size = static_cast<int>(mine.size());
-  std::vector<int> sizes(p), offsets(p, 0);
-  MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-  for (int r = 1; r < p; ++r) offsets[r] = offsets[r - 1] + sizes[r - 1];
-  std::vector<std::uint8_t> all(rank == 0 ? offsets[p - 1] + sizes[p - 1] : 0);
-  MPI_Gatherv(mine.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0,
-              MPI_COMM_WORLD);
   std::vector<DesignEvaluation> out;
-  if (rank == 0)
-    for (int r = 0; r < p; ++r) unpack(all.data() + offsets[r], sizes[r], out);
+  for (const auto& bytes : gather_bytes(mine)) unpack(bytes.data(), bytes.size(), out);
   return out;
 }
 
@@ -147,6 +139,32 @@ int process_count() {
   return n;
 }
 
+std::vector<std::uint8_t> broadcast_bytes(const std::vector<std::uint8_t>& bytes) {
+  if (process_count() < 2) return bytes;
+  unsigned long long size = bytes.size();
+  MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  std::vector<std::uint8_t> out = process_rank() == 0 ? bytes : std::vector<std::uint8_t>(size);
+  MPI_Bcast(out.data(), static_cast<int>(size), MPI_BYTE, 0, MPI_COMM_WORLD);
+  return out;
+}
+
+std::vector<std::vector<std::uint8_t>> gather_bytes(const std::vector<std::uint8_t>& bytes) {
+  const int rank = process_rank(), p = process_count();
+  if (p < 2) return {bytes};
+  int size = static_cast<int>(bytes.size());
+  std::vector<int> sizes(p), offsets(p, 0);
+  MPI_Gather(&size, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  for (int r = 1; r < p; ++r) offsets[r] = offsets[r - 1] + sizes[r - 1];
+  std::vector<std::uint8_t> all(rank == 0 ? offsets[p - 1] + sizes[p - 1] : 0);
+  MPI_Gatherv(bytes.data(), size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE, 0,
+              MPI_COMM_WORLD);
+  std::vector<std::vector<std::uint8_t>> out;
+  if (rank == 0)
+    for (int r = 0; r < p; ++r)
+      out.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + sizes[r]);
+  return out;
+}
+
 std::vector<DesignEvaluation> evaluate_batch(const DesignEvaluator& evaluator,
                                              const std::vector<std::vector<double>>& xs,
                                              int threads) {
@@ -180,6 +198,10 @@ ProcessGroup::ProcessGroup(int&, char**&) {}
 ProcessGroup::~ProcessGroup() = default;
 int process_rank() { return 0; }
 int process_count() { return 1; }
+std::vector<std::uint8_t> broadcast_bytes(const std::vector<std::uint8_t>& bytes) { return bytes; }
+std::vector<std::vector<std::uint8_t>> gather_bytes(const std::vector<std::uint8_t>& bytes) {
+  return {bytes};
+}
 
 std::vector<DesignEvaluation> evaluate_batch(const DesignEvaluator& evaluator,
                                              const std::vector<std::vector<double>>& xs,

@@ -8,6 +8,12 @@
 /// design's evaluation is a pure function of the design (evaluate.hpp) and is sent bit for bit,
 /// so the result does not depend on the number of processes or threads. The other ranks serve
 /// batches until rank 0 releases them with its exit code. Without MPI there is one process.
+///
+/// The job's processes and two collectives on bytes (broadcast_bytes(), gather_bytes()) are
+/// also what `mpirun -np N pkmfe sweep` shares its grid with (io/pipelines/sweep.hpp,
+/// SweepProcesses): this is the only translation unit compiled with MPI, so the installed
+/// library (pkmfe::io) does not depend on it.
+#include <cstdint>
 #include <pkmfe/optimize/evaluate.hpp>
 #include <vector>
 
@@ -28,6 +34,14 @@ class ProcessGroup {
 int process_rank();
 /// The number of processes of the job (1 without MPI).
 int process_count();
+
+/// Every rank calls it with its bytes; rank 0's are returned on every rank (the others'
+/// arguments are ignored). The argument itself on one process.
+std::vector<std::uint8_t> broadcast_bytes(const std::vector<std::uint8_t>& bytes);
+
+/// Every rank calls it with its bytes; rank 0 gets each rank's, in rank order (the others get
+/// nothing). {bytes} on one process.
+std::vector<std::vector<std::uint8_t>> gather_bytes(const std::vector<std::uint8_t>& bytes);
 
 /// The evaluations of designs `xs` (each one value per variable), in the order of `xs`: on
 /// `threads` threads (>= 1) of each process, split over the processes when called on rank 0

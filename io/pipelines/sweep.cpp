@@ -1,13 +1,19 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <exception>
 #include <filesystem>
+#include <memory>
+#include <optional>
+#include <ostream>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/output/output.hpp>
 #include <pkmfe/io/output/output_lock.hpp>
 #include <pkmfe/io/output/sweep_output.hpp>
+#include <pkmfe/io/pipelines/detail/sweep_share.hpp>
 #include <pkmfe/io/pipelines/sweep.hpp>
 #include <pkmfe/io/pipelines/sweep_partial.hpp>
 #include <pkmfe/solver/system.hpp>
@@ -175,6 +181,7 @@ std::string resume_command(const SweepCommand& a) {
 std::string stop_reason(int sig, int max_poses) {
   if (sig == SIGINT) return "interrupted by SIGINT";
   if (sig == SIGTERM) return "terminated by SIGTERM";
+  if (sig == SIGUSR1) return "stopped by SIGUSR1";
   return "--max-poses " + std::to_string(max_poses) + " reached";
 }
 
@@ -223,54 +230,244 @@ void check_some_pose_succeeded(const SweepCommand& a, const SweepResult& result)
                        " reachable poses failed (first: " + first + "; see " + a.out + ")");
 }
 
+/// What rank 0 (or the one process) sets up before the computation: the sweep options, the
+/// output directory locked, the partial file's rows of an earlier run and its writer.
+struct SweepSetup {
+  SweepOptions so;
+  std::string stem;
+  std::string partial_path;
+  std::unique_ptr<OutputLock> lock;  ///< one run at a time in a.out
+  SweepPartialHeader header;
+  std::vector<SweepPoint> earlier;
+  std::unique_ptr<SweepPartialWriter> writer;
+};
+
+/// Every check of the command and file before any work; the partial file opened (its earlier
+/// rows read back with --resume).
+SweepSetup set_up_sweep(const SweepCommand& a, const Console& c, const ModelFile& file) {
+  SweepSetup s;
+  s.so = sweep_options(a, file);
+  s.so.validate();
+  check_sweep_modes(a, file, s.so);
+  s.stem = sweep_stem(file.model.name);
+  s.lock = std::make_unique<OutputLock>(a.out);
+  s.partial_path = a.out + "/" + s.stem + ".partial.csv";
+  s.header = partial_header(a, file, s.so.modes);
+  s.earlier = earlier_points(a, c, s.partial_path, file.family->sweep, s.header);
+  for (const SweepPoint& p : s.earlier) s.so.skip.insert(p.index);
+  s.writer = std::make_unique<SweepPartialWriter>(s.partial_path, s.header, s.earlier);
+  return s;
+}
+
+/// What a sweep computes, as one line: the processes of a job must agree on it.
+std::string sweep_check(const SweepPartialHeader& h) {
+  return h.input_sha256 + "\n" + h.parameters + "\n" + h.grid + "\n" + std::to_string(h.modes) +
+         "\n" + h.formulation + "\n" + h.mass + "\n" + h.beam;
+}
+
+/// The share of a rank that failed with the exception in flight.
+detail::SweepShare failed_share() {
+  detail::SweepShare share;
+  try {
+    throw;
+  } catch (const InputError& e) {
+    share.exit_code = 2;
+    share.error = e.what();
+  } catch (const std::exception& e) {
+    share.exit_code = 1;
+    share.error = e.what();
+  } catch (...) {
+    share.exit_code = 1;
+    share.error = "unknown error";
+  }
+  return share;
+}
+
+/// Runs `compute` in the command's guard (signal handlers), or directly without one.
+void guarded(const SweepCommand& a, const std::function<void()>& compute) {
+  if (a.guard)
+    a.guard(compute);
+  else
+    compute();
+}
+
+/// A rank > 0 of a job: reads the file, takes rank 0's start, computes its share of the poses
+/// and sends it to rank 0 (its errors included). Writes and prints nothing.
+void sweep_as_rank(const SweepCommand& a) {
+  std::ostream null(nullptr);
+  const Console quiet{null, null, true, false};
+  const SweepProcesses& pr = a.processes;
+  detail::SweepShare share;
+  std::optional<ModelFile> file;
+  SweepOptions so;
+  std::string check;
+  try {
+    file = read_family_file(a, quiet);
+    so = sweep_options(a, *file);
+    so.validate();
+    check_sweep_modes(a, *file, so);
+    check = sweep_check(partial_header(a, *file, so.modes));
+  } catch (...) {
+    share = failed_share();
+  }
+  const detail::SweepStart start = detail::unpack_start(pr.broadcast({}));
+  if (!start.ok) return;  // rank 0 reports its error
+  if (share.exit_code == 0 && check != start.check) {
+    share.exit_code = 2;
+    share.error = a.model +
+                  ": the file or the options differ from those of process 0 (the "
+                  "same file on every host?)";
+  }
+  const auto compute = [&] {
+    if (share.exit_code == 0) try {
+        const SweepGrid& grid = file->family->sweep;
+        so.skip =
+            detail::poses_not_of_rank(grid.size(), {start.earlier.begin(), start.earlier.end()},
+                                      a.max_poses, pr.rank, pr.count);
+        so.max_poses = 0;  // the share is the limit
+        so.on_point = [&share](const SweepPoint& p) { share.points.push_back(p); };
+        if (a.stop_signal) so.cancel = [&a] { return a.stop_signal() != 0; };
+        const SweepResult r = run_sweep(*file->family->family, grid, so);
+        share.threads = r.threads;
+        share.systems_built = r.systems_built;
+        share.rebuilds = r.rebuilds;
+      } catch (...) {
+        share = failed_share();
+      }
+    pr.gather(detail::pack_share(share));
+  };
+  guarded(a, compute);
+}
+
+/// Rank 0 of a job: the other ranks' shares (shares[0] is its own, without points) put into
+/// its result, which then holds this run's points as skipped placeholders and the totals of
+/// the job; returns the points computed by the job (as computed, rank 0's `own` first).
+/// Their rows are appended to the partial file. Throws the first error of a rank (InputError
+/// for bad input), "process R: ...", after the rows of the others are written.
+std::vector<SweepPoint> combine_shares(const std::vector<std::vector<std::uint8_t>>& shares,
+                                       std::vector<SweepPoint> own, SweepPartialWriter& writer,
+                                       SweepResult& result) {
+  std::vector<SweepPoint> points = std::move(own);
+  int failed_rank = 0;
+  detail::SweepShare failure;
+  for (std::size_t r = 1; r < shares.size(); ++r) {
+    detail::SweepShare s = detail::unpack_share(shares[r], result.grid);
+    if (s.exit_code != 0 && failed_rank == 0) {
+      failed_rank = static_cast<int>(r);
+      failure = s;
+    }
+    for (const SweepPoint& p : s.points) writer.append(p);
+    points.insert(points.end(), s.points.begin(), s.points.end());
+    result.threads += s.threads;
+    result.systems_built += s.systems_built;
+    result.rebuilds += s.rebuilds;
+  }
+  if (failed_rank != 0) {
+    const std::string what = "process " + std::to_string(failed_rank) + ": " + failure.error;
+    if (failure.exit_code == 2) throw InputError(what);
+    throw NumericalError(what);
+  }
+  for (SweepPoint& p : result.points) p.skipped = true;  // merged back from `points`
+  return points;
+}
+
+/// The totals of a job's result before its points are merged: `computed` poses this run of
+/// `total`, `earlier` from the partial file, in `seconds` of wall time.
+void set_job_totals(SweepResult& result, int computed, int earlier, int total, double seconds) {
+  result.computed = computed;
+  result.pending = total - earlier - computed;
+  result.stopped = result.pending > 0;
+  result.seconds = seconds;
+  result.poses_per_s = seconds > 0.0 ? computed / seconds : 0.0;
+}
+
 }  // namespace
 
 CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
-  const ModelFile file = read_family_file(a, c);
+  const SweepProcesses& pr = a.processes;
+  if (pr.count > 1 && pr.rank > 0) {
+    sweep_as_rank(a);
+    return CommandOutcome::done;
+  }
+  const bool job = pr.count > 1;
+  std::optional<ModelFile> file_read;
+  SweepSetup s;
+  std::exception_ptr error;
+  try {
+    file_read = read_family_file(a, c);
+    s = set_up_sweep(a, c, *file_read);
+  } catch (...) {
+    if (!job) throw;
+    error = std::current_exception();
+  }
+  if (job) {
+    detail::SweepStart start;
+    start.ok = !error;
+    if (start.ok) start.check = sweep_check(s.header);
+    for (const SweepPoint& p : s.earlier) start.earlier.push_back(p.index);
+    std::sort(start.earlier.begin(), start.earlier.end());
+    pr.broadcast(detail::pack_start(start));
+  }
+  if (error) std::rethrow_exception(error);
+  const ModelFile& file = *file_read;
   const FamilySpec& spec = *file.family;
-  SweepOptions so = sweep_options(a, file);
-  so.validate();
-  check_sweep_modes(a, file, so);
+  SweepOptions& so = s.so;
   const int total = spec.sweep.size();
-  const std::string stem = sweep_stem(file.model.name);
-
-  // The partial file: what this run computes, and the rows of an earlier run to resume.
-  const OutputLock lock(a.out);  // one run at a time in a.out
-  const std::string partial_path = a.out + "/" + stem + ".partial.csv";
-  const SweepPartialHeader header = partial_header(a, file, so.modes);
-  const std::vector<SweepPoint> earlier = earlier_points(a, c, partial_path, spec.sweep, header);
-  const int n_earlier = static_cast<int>(earlier.size());
-  for (const SweepPoint& p : earlier) so.skip.insert(p.index);
-  SweepPartialWriter writer(partial_path, header, earlier);
-  so.on_point = [&writer](const SweepPoint& p) { writer.append(p); };
+  const int n_earlier = static_cast<int>(s.earlier.size());
+  std::vector<SweepPoint> own;  // as computed, in a job
+  if (job) {
+    so.skip = detail::poses_not_of_rank(total, so.skip, a.max_poses, 0, pr.count);
+    so.max_poses = 0;  // the share is the limit
+  }
+  so.on_point = [&](const SweepPoint& p) {
+    s.writer->append(p);
+    if (job) own.push_back(p);
+  };
   if (a.stop_signal) so.cancel = [&a] { return a.stop_signal() != 0; };
 
   SweepProgressBar bar(c.err);
   if (!c.quiet) so.progress = [&bar](int done, int n, double rate) { bar.update(done, n, rate); };
   c.note("sweeping " + std::to_string(total - n_earlier) + " of " + std::to_string(total) +
-         " poses of " + spec.family->name());
+         " poses of " + spec.family->name() +
+         (job ? " on " + std::to_string(pr.count) + " processes" : std::string()));
   SweepResult result;
-  const auto compute = [&] { result = run_sweep(*spec.family, spec.sweep, so); };
-  if (a.guard)
-    a.guard(compute);
-  else
-    compute();
-  writer.close();
+  std::vector<std::vector<std::uint8_t>> shares;
+  const auto t0 = Clock::now();
+  const auto compute = [&] {
+    try {
+      result = run_sweep(*spec.family, spec.sweep, so);
+    } catch (...) {
+      if (!job) throw;
+      error = std::current_exception();
+    }
+    if (job) shares = pr.gather(detail::pack_share({}));
+  };
+  guarded(a, compute);
+  if (error) std::rethrow_exception(error);
+  std::vector<SweepPoint> computed;
+  if (job) {
+    computed = combine_shares(shares, std::move(own), *s.writer, result);
+    set_job_totals(result, static_cast<int>(computed.size()), n_earlier, total,
+                   std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  s.writer->close();
   bar.finish();
   c.note("systems built: " + std::to_string(result.systems_built) +
          ", tape rebuilds: " + std::to_string(result.rebuilds));
 
   if (result.stopped) {
-    report_stopped(a, c, result, n_earlier, total, partial_path);
+    report_stopped(a, c, result, n_earlier, total, s.partial_path);
     return CommandOutcome::stopped;
   }
-  merge_sweep_points(result, earlier, so.singular_ratio);
+  computed.insert(computed.end(), s.earlier.begin(), s.earlier.end());
+  merge_sweep_points(result, computed, so.singular_ratio);
   const std::vector<std::string> written =
-      write_sweep(a.out, stem, *spec.family, result, sweep_images(a.images), file.parameters);
+      write_sweep(a.out, s.stem, *spec.family, result, sweep_images(a.images), file.parameters);
   std::error_code ec;
-  std::filesystem::remove(partial_path, ec);  // every result is in the final files now
+  std::filesystem::remove(s.partial_path, ec);  // every result is in the final files now
   for (const auto& p : written) c.note("wrote " + p);
   print_sweep_summary(a, c, result, n_earlier, written.size());
+  if (job) c.print("processes: " + std::to_string(pr.count) + "\n");
   check_some_pose_succeeded(a, result);
   return CommandOutcome::done;
 }

@@ -9,12 +9,30 @@
 ///
 /// Nothing here prints but to the Console it is given; signal handlers are the caller's (it
 /// passes a stop_signal poll and a guard around the computation).
+///
+/// Several processes (`mpirun -np N pkmfe sweep`, SweepProcesses) share one sweep: each
+/// computes an interleaved share of the poses, rank 0 alone reads and writes the partial file
+/// and the final files, and the result is the same, byte for byte, as one process's.
+#include <cstdint>
 #include <functional>
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/io/pipelines/command.hpp>
 #include <string>
+#include <vector>
 
 namespace pkmfe {
+
+/// The processes of a job that share one sweep: this process's rank, the job's size and the
+/// two collective operations the sweep needs (every process calls them in the same order).
+/// The default is one process, which needs neither operation.
+struct SweepProcesses {
+  int rank = 0;   ///< this process, 0 .. count - 1; rank 0 reads and writes the files
+  int count = 1;  ///< processes of the job, >= 1
+  /// Rank 0's bytes, returned on every rank (the others' arguments are ignored).
+  std::function<std::vector<std::uint8_t>(const std::vector<std::uint8_t>&)> broadcast;
+  /// Every rank's bytes, in rank order, on rank 0 (empty on the others).
+  std::function<std::vector<std::vector<std::uint8_t>>(const std::vector<std::uint8_t>&)> gather;
+};
 
 /// The arguments of `pkmfe sweep MODEL`.
 struct SweepCommand {
@@ -34,6 +52,11 @@ struct SweepCommand {
   /// Runs the computation it is given (e.g. with signal handlers installed for its duration,
   /// and only then). Empty: the computation is run directly.
   std::function<void(const std::function<void()>& compute)> guard;
+  /// The processes sharing the sweep (default: this one alone). Ranks > 0 read the file, compute
+  /// their share and send it to rank 0; they write no file and print nothing (their errors are
+  /// reported by rank 0, "process R: ..."); sweep_command() returns CommandOutcome::done on
+  /// them, the job's exit code is rank 0's.
+  SweepProcesses processes;
 };
 
 /// `pkmfe sweep`: reads the family file, resumes or refuses an existing partial file, runs the

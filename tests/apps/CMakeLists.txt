@@ -429,6 +429,11 @@ if(Python3_Interpreter_FOUND)
     pkmfe_python_test(optimize_mpi check_mpi.py TIMEOUT 600 LABELS mpi
                       ARGS ${PKMFE_EXE} ${MPIEXEC_EXECUTABLE}
                            ${PKMFE_EXAMPLES}/optimize_cantilever.yaml ${PKMFE_CLI_OUT}/optimize_mpi)
+    # `mpirun -np 2` and `-np 3 pkmfe sweep` give the one-process run's files byte for byte,
+    # sliced, interrupted and resumed; errors reported once, without a hang.
+    pkmfe_python_test(sweep_mpi check_sweep_mpi.py TIMEOUT 600 LABELS mpi
+                      ARGS ${PKMFE_EXE} ${MPIEXEC_EXECUTABLE}
+                           ${PKMFE_EXAMPLES}/schonflies_sweep.yaml ${PKMFE_CLI_OUT}/sweep_mpi)
   endif()
   pkmfe_python_test(sweep_resume check_sweep_resume.py TIMEOUT 600
                     ARGS ${PKMFE_EXE} ${PKMFE_EXAMPLES}/schonflies_sweep.yaml
