@@ -381,6 +381,51 @@ void set_job_totals(SweepResult& result, int computed, int earlier, int total, d
   result.poses_per_s = seconds > 0.0 ? computed / seconds : 0.0;
 }
 
+/// Rank 0 (or the one process): reads the file into `file` and sets the sweep up; in a job,
+/// tells the other ranks (even when this failed: they then stop) what the sweep computes and
+/// which poses are done. Throws what the set-up threw.
+SweepSetup start_sweep(const SweepCommand& a, const Console& c, std::optional<ModelFile>& file) {
+  const SweepProcesses& pr = a.processes;
+  if (pr.count <= 1) {
+    file = read_family_file(a, c);
+    return set_up_sweep(a, c, *file);
+  }
+  SweepSetup s;
+  std::exception_ptr error;
+  try {
+    file = read_family_file(a, c);
+    s = set_up_sweep(a, c, *file);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  detail::SweepStart start;
+  start.ok = !error;
+  if (start.ok) start.check = sweep_check(s.header);
+  for (const SweepPoint& p : s.earlier) start.earlier.push_back(p.index);
+  std::sort(start.earlier.begin(), start.earlier.end());
+  pr.broadcast(detail::pack_start(start));
+  if (error) std::rethrow_exception(error);
+  return s;
+}
+
+/// A complete sweep: every point (`computed` as computed, with the earlier ones) merged into
+/// `result`, the final files written, the partial file removed, the summary printed.
+void finish_complete_sweep(const SweepCommand& a, const Console& c, const ModelFile& file,
+                           const SweepSetup& s, SweepResult& result,
+                           std::vector<SweepPoint> computed) {
+  computed.insert(computed.end(), s.earlier.begin(), s.earlier.end());
+  merge_sweep_points(result, computed, s.so.singular_ratio);
+  const std::vector<std::string> written = write_sweep(a.out, s.stem, *file.family->family, result,
+                                                       sweep_images(a.images), file.parameters);
+  std::error_code ec;
+  std::filesystem::remove(s.partial_path, ec);  // every result is in the final files now
+  for (const auto& p : written) c.note("wrote " + p);
+  const int n_earlier = static_cast<int>(s.earlier.size());
+  print_sweep_summary(a, c, result, n_earlier, written.size());
+  if (a.processes.count > 1) c.print("processes: " + std::to_string(a.processes.count) + "\n");
+  check_some_pose_succeeded(a, result);
+}
+
 }  // namespace
 
 CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
@@ -391,26 +436,8 @@ CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
   }
   const bool job = pr.count > 1;
   std::optional<ModelFile> file_read;
-  SweepSetup s;
-  std::exception_ptr error;
-  try {
-    file_read = read_family_file(a, c);
-    s = set_up_sweep(a, c, *file_read);
-  } catch (...) {
-    if (!job) throw;
-    error = std::current_exception();
-  }
-  if (job) {
-    detail::SweepStart start;
-    start.ok = !error;
-    if (start.ok) start.check = sweep_check(s.header);
-    for (const SweepPoint& p : s.earlier) start.earlier.push_back(p.index);
-    std::sort(start.earlier.begin(), start.earlier.end());
-    pr.broadcast(detail::pack_start(start));
-  }
-  if (error) std::rethrow_exception(error);
-  const ModelFile& file = *file_read;
-  const FamilySpec& spec = *file.family;
+  SweepSetup s = start_sweep(a, c, file_read);
+  const FamilySpec& spec = *file_read->family;
   SweepOptions& so = s.so;
   const int total = spec.sweep.size();
   const int n_earlier = static_cast<int>(s.earlier.size());
@@ -432,17 +459,17 @@ CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
          (job ? " on " + std::to_string(pr.count) + " processes" : std::string()));
   SweepResult result;
   std::vector<std::vector<std::uint8_t>> shares;
+  std::exception_ptr error;
   const auto t0 = Clock::now();
-  const auto compute = [&] {
+  guarded(a, [&] {
     try {
       result = run_sweep(*spec.family, spec.sweep, so);
     } catch (...) {
       if (!job) throw;
-      error = std::current_exception();
+      error = std::current_exception();  // thrown once the other ranks have sent theirs
     }
     if (job) shares = pr.gather(detail::pack_share({}));
-  };
-  guarded(a, compute);
+  });
   if (error) std::rethrow_exception(error);
   std::vector<SweepPoint> computed;
   if (job) {
@@ -454,21 +481,11 @@ CommandOutcome sweep_command(const SweepCommand& a, const Console& c) {
   bar.finish();
   c.note("systems built: " + std::to_string(result.systems_built) +
          ", tape rebuilds: " + std::to_string(result.rebuilds));
-
   if (result.stopped) {
     report_stopped(a, c, result, n_earlier, total, s.partial_path);
     return CommandOutcome::stopped;
   }
-  computed.insert(computed.end(), s.earlier.begin(), s.earlier.end());
-  merge_sweep_points(result, computed, so.singular_ratio);
-  const std::vector<std::string> written =
-      write_sweep(a.out, s.stem, *spec.family, result, sweep_images(a.images), file.parameters);
-  std::error_code ec;
-  std::filesystem::remove(s.partial_path, ec);  // every result is in the final files now
-  for (const auto& p : written) c.note("wrote " + p);
-  print_sweep_summary(a, c, result, n_earlier, written.size());
-  if (job) c.print("processes: " + std::to_string(pr.count) + "\n");
-  check_some_pose_succeeded(a, result);
+  finish_complete_sweep(a, c, *file_read, s, result, std::move(computed));
   return CommandOutcome::done;
 }
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""pkmfe sweep over MPI processes (docs/workspace.md, "On several processes").
+"""pkmfe sweep over MPI processes (docs/model-format.md, "Sweep results", "On several processes").
 
   check_sweep_mpi.py PKMFE MPIEXEC FAMILY_FILE WORKDIR
 
