@@ -291,6 +291,28 @@ void guarded(const SweepCommand& a, const std::function<void()>& compute) {
     compute();
 }
 
+/// A rank > 0 of a job: computes its share of the poses not in `earlier` into `share` (the
+/// points as computed; an error in it, with the points computed before).
+void compute_share(const SweepCommand& a, const ModelFile& file, const std::vector<int>& earlier,
+                   SweepOptions so, detail::SweepShare& share) {
+  try {
+    const SweepGrid& grid = file.family->sweep;
+    so.skip = detail::poses_not_of_rank(grid.size(), {earlier.begin(), earlier.end()}, a.max_poses,
+                                        a.processes.rank, a.processes.count);
+    so.max_poses = 0;  // the share is the limit
+    so.on_point = [&share](const SweepPoint& p) { share.points.push_back(p); };
+    if (a.stop_signal) so.cancel = [&a] { return a.stop_signal() != 0; };
+    const SweepResult r = run_sweep(*file.family->family, grid, so);
+    share.threads = r.threads;
+    share.systems_built = r.systems_built;
+    share.rebuilds = r.rebuilds;
+  } catch (...) {
+    std::vector<SweepPoint> done = std::move(share.points);  // kept: rank 0 writes them
+    share = failed_share();
+    share.points = std::move(done);
+  }
+}
+
 /// A rank > 0 of a job: reads the file, takes rank 0's start, computes its share of the poses
 /// and sends it to rank 0 (its errors included). Writes and prints nothing.
 void sweep_as_rank(const SweepCommand& a) {
@@ -318,25 +340,10 @@ void sweep_as_rank(const SweepCommand& a) {
                   ": the file or the options differ from those of process 0 (the "
                   "same file on every host?)";
   }
-  const auto compute = [&] {
-    if (share.exit_code == 0) try {
-        const SweepGrid& grid = file->family->sweep;
-        so.skip =
-            detail::poses_not_of_rank(grid.size(), {start.earlier.begin(), start.earlier.end()},
-                                      a.max_poses, pr.rank, pr.count);
-        so.max_poses = 0;  // the share is the limit
-        so.on_point = [&share](const SweepPoint& p) { share.points.push_back(p); };
-        if (a.stop_signal) so.cancel = [&a] { return a.stop_signal() != 0; };
-        const SweepResult r = run_sweep(*file->family->family, grid, so);
-        share.threads = r.threads;
-        share.systems_built = r.systems_built;
-        share.rebuilds = r.rebuilds;
-      } catch (...) {
-        share = failed_share();
-      }
+  guarded(a, [&] {
+    if (share.exit_code == 0) compute_share(a, *file, start.earlier, so, share);
     pr.gather(detail::pack_share(share));
-  };
-  guarded(a, compute);
+  });
 }
 
 /// Rank 0 of a job: the other ranks' shares (shares[0] is its own, without points) put into
