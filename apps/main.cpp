@@ -345,6 +345,7 @@ int serve_as_worker(Arguments a) {
   try {
     pkmfe::sweep_command(a.sweep, pkmfe::Console{null, null, true, false});
   } catch (const std::exception&) {
+    // Not expected: sweep_command() sends a rank's errors to rank 0, which prints them.
   }
   return pkmfe::serve_batches(nullptr, 1);
 }
