@@ -153,6 +153,9 @@ void TrajectoryResponseOptions::validate() const {
     reject("settle_window", "must be >= 0 s", number_text(settle_window));
   if (!(update_interval >= 0.0))
     reject("update_interval", "must be >= 0 s", number_text(update_interval));
+  if (!(update_tolerance >= 0.0) || !std::isfinite(update_tolerance))
+    reject("update_tolerance", "must be >= 0 (m or rad; 0: fixed updates)",
+           number_text(update_tolerance));
   if (!(fd_step > 0.0)) reject("fd_step", "must be > 0 s", number_text(fd_step));
   if (!(settle_tolerance > 0.0))
     reject("settle_tolerance", "must be > 0 m", number_text(settle_tolerance));
@@ -190,10 +193,12 @@ double checked_end_time(const Trajectory& trajectory, const TrajectoryResponseOp
   return t_end;
 }
 
-/// Update times: the grid of interval ui over [0, t_end), the stop T and the end.
-std::vector<double> update_times(double T, double t_end, double ui) {
+/// Update times: the grid of interval ui over [0, t_end), the stop T and the end; with
+/// `adaptive`, none after the stop (the pose and the load are constant there).
+std::vector<double> update_times(double T, double t_end, double ui, bool adaptive) {
   std::vector<double> up;
-  for (long k = 0; k * ui < t_end - 1e-12 * t_end; ++k) up.push_back(k * ui);
+  const double last = adaptive ? std::min(T, t_end) : t_end;
+  for (long k = 0; k * ui < last - 1e-12 * t_end; ++k) up.push_back(k * ui);
   up.push_back(T);
   up.push_back(t_end);
   std::sort(up.begin(), up.end());
@@ -232,7 +237,7 @@ struct TrajectoryRun {
   const TransientOptions to;
   const Vec3 com0_minus_p0;
   const Mat3 R0;
-  const std::vector<double> up;    ///< update times
+  const std::vector<double> up;    ///< update times (load re-evaluations)
   const std::vector<double> outs;  ///< output times
   TransientResult tr;
   detail::Recorder rec;
@@ -241,6 +246,15 @@ struct TrajectoryRun {
   std::size_t next_out = 0;
   std::unique_ptr<detail::SundialsDriver> driver;
   bool carry_on = false;  // continue with the integrator's history across updates
+  /// The matrices of the last evaluation with their factorisations, kept across the update
+  /// times that do not re-evaluate them (adaptive updates); its counters already added.
+  std::unique_ptr<detail::LinearDynamics> ld;
+  long ld_setups = 0, ld_solves = 0;
+  Pose evaluated;  ///< the pose of the last evaluation of K, M and T
+  /// The rigid-motion load (reduced) at time f_next_t with the current matrices, for the next
+  /// interval when they are kept.
+  VecX f_next;
+  double f_next_t = -1.0;
 
   TrajectoryRun(const Family& family_, const Trajectory& trajectory_, const SystemOptions& so_,
                 const TrajectoryResponseOptions& o_, double t_end_, TrajectoryResponseResult& res_)
@@ -259,11 +273,13 @@ struct TrajectoryRun {
         com0_minus_p0(model.bodies()[pb].com - start.position),
         R0(start.rotation),
         up(update_times(T, t_end_,
-                        o_.update_interval > 0.0 ? o_.update_interval : o_.integrator.dt_out)),
+                        o_.update_interval > 0.0 ? o_.update_interval : o_.integrator.dt_out,
+                        o_.update_tolerance > 0.0)),
         outs(detail::output_times(t_end_, o_.integrator.dt_out)),
         rec(to, tr, static_cast<int>(outs.size())),
         z(VecX::Zero(sys.reduced_dofs())),
-        v(VecX::Zero(sys.reduced_dofs())) {}
+        v(VecX::Zero(sys.reduced_dofs())),
+        evaluated(start) {}
 
   bool fail(Status status, const std::string& message) {
     res.status = status;
@@ -315,13 +331,29 @@ struct TrajectoryRun {
     return true;
   }
 
-  /// The rigid-motion load over [a, b], linear between its values at a and b (reduced).
-  detail::SegmentLoad interval_load(double a, double b) const {
-    const VecX fa = sys.reduce(rigid_motion_load(family, trajectory, model, sys, a, o));
-    const VecX fb = sys.reduce(rigid_motion_load(family, trajectory, model, sys, b, o));
+  /// Whether K, M and T must be re-evaluated at time a: always with fixed updates, else when
+  /// the pose has moved by more than update_tolerance since their last evaluation.
+  /// At the stop any motion since the last evaluation counts (the settling keeps the matrices).
+  bool needs_update(double a) const {
+    if (!(o.update_tolerance > 0.0)) return true;
+    const Pose p = trajectory.at(a).pose;
+    const double moved = (p.position - evaluated.position).norm();
+    const double turned = Eigen::AngleAxisd(evaluated.rotation.transpose() * p.rotation).angle();
+    const double tol = a >= T - 1e-12 * t_end ? 0.0 : o.update_tolerance;
+    return moved > tol || turned > tol;
+  }
+
+  /// The rigid-motion load over [a, b], linear between its values at a and b (reduced); the
+  /// value at a is the previous interval's at its end when the matrices were kept (`kept`).
+  detail::SegmentLoad interval_load(double a, double b, bool kept) {
+    const VecX fa = kept && f_next_t == a
+                        ? f_next
+                        : sys.reduce(rigid_motion_load(family, trajectory, model, sys, a, o));
     MatX F(sys.reduced_dofs(), 2);
     F.col(0) = fa;
-    F.col(1) = fb;
+    F.col(1) = sys.reduce(rigid_motion_load(family, trajectory, model, sys, b, o));
+    f_next = F.col(1);
+    f_next_t = b;
     return detail::SegmentLoad(F, {LoadHistory::make_table({a, b}, {1.0, 0.0}),
                                    LoadHistory::make_table({a, b}, {0.0, 1.0})});
   }
@@ -355,9 +387,8 @@ struct TrajectoryRun {
     return ok;
   }
 
-  /// Integrates update interval k, [a, b], with K, M and the load of the current pose.
-  bool integrate_interval(std::size_t k, double a, double b) {
-    detail::SegmentLoad load = interval_load(a, b);
+  /// The matrices of the current pose (K, M, C, the mass factorisation) for the integrator.
+  bool new_matrices() {
     MatX Phi;
     VecX omega;
     if (o.integrator.damping.kind == Damping::Kind::modal) {
@@ -366,22 +397,34 @@ struct TrajectoryRun {
                                                  Phi, omega, res.message);
       if (modes != Status::ok) return fail(modes, res.message);
     }
-    detail::LinearDynamics ld(sys.K(), sys.M(), o.integrator.damping, Phi, omega);
-    if (!ld.factor_mass(res.message, sys)) return fail(Status::not_positive_definite, res.message);
+    ld = std::make_unique<detail::LinearDynamics>(sys.K(), sys.M(), o.integrator.damping, Phi,
+                                                  omega);
+    ld_setups = ld_solves = 0;
+    if (!ld->factor_mass(res.message, sys)) return fail(Status::not_positive_definite, res.message);
     rec.set_matrices(sys.T(), sys.K(), sys.M());
+    return true;
+  }
+
+  /// Integrates update interval k, [a, b], with the load of the current pose and the matrices
+  /// of the last evaluation (new ones if `refilled`).
+  bool integrate_interval(std::size_t k, double a, double b, bool refilled) {
+    detail::SegmentLoad load = interval_load(a, b, !refilled);
+    if (refilled && !new_matrices()) return false;
     std::vector<double> local;
     while (next_out < outs.size() && outs[next_out] <= b + 1e-12 * t_end)
       local.push_back(outs[next_out++]);
     bool ok = false;
     try {
-      ok = drive(ld, load, k, a, b, local);
+      ok = drive(*ld, load, k, a, b, local);
       carry_on = true;
     } catch (const NumericalError& e) {
       tr.status = Status::failed;
       tr.message = std::string("transient: ") + e.what();
     }
-    tr.stats.setups += ld.setups();
-    tr.stats.solves += ld.solves();
+    tr.stats.setups += ld->setups() - ld_setups;
+    tr.stats.solves += ld->solves() - ld_solves;
+    ld_setups = ld->setups();
+    ld_solves = ld->solves();
     if (!ok) return fail(tr.status, tr.message);
     return true;
   }
@@ -391,9 +434,14 @@ struct TrajectoryRun {
     rebuilds0 = sys.rebuilds();
     for (std::size_t k = 0; k + 1 < up.size(); ++k) {
       const double a = up[k], b = up[k + 1];
-      if (k > 0 && !move_to(a)) return false;
-      ++res.updates;
-      if (!integrate_interval(k, a, b)) return false;
+      const bool refill = k == 0 || needs_update(a);
+      if (k > 0 && refill) {
+        if (!move_to(a)) return false;
+        evaluated = trajectory.at(a).pose;
+      }
+      res.updates += refill ? 1 : 0;
+      ++res.intervals;
+      if (!integrate_interval(k, a, b, refill)) return false;
     }
     if (rec.count != static_cast<int>(outs.size()))
       return fail(Status::failed, "trajectory response: internal error: missing output times");

@@ -39,8 +39,15 @@ struct TrajectoryResponseOptions {
   /// not used: the response runs to the end of the move plus settle_window and records the
   /// platform body.
   TransientOptions integrator = default_integrator();
-  double settle_window = 0.5;      ///< time simulated after the end of the move, s
-  double update_interval = 0.0;    ///< re-evaluation of K, M and the load, s (0: dt_out)
+  double settle_window = 0.5;    ///< time simulated after the end of the move, s
+  double update_interval = 0.0;  ///< re-evaluation of K, M and the load, s (0: dt_out)
+  /// Adaptive updates (> 0): at an update time K, M and T are re-evaluated only when the platform
+  /// pose has moved by more than this since their last evaluation (position m, or rotation
+  /// angle rad), and never after the stop (the pose is constant: the settling is one interval
+  /// with the matrices and the gravity load of the end pose). The rigid-motion load is still
+  /// re-evaluated at every update time of the move (with the matrices of the last evaluation).
+  /// 0: fixed updates, K, M, T and the load at every update time, also during the settling.
+  double update_tolerance = 1e-5;
   Vec3 gravity = Vec3::Zero();     ///< m/s^2, e.g. (0, 0, -9.81)
   double settle_tolerance = 1e-5;  ///< m: the platform has settled when its residual deviation
                                    ///< stays within this
@@ -58,7 +65,8 @@ struct TrajectoryResponseOptions {
 
   /// Throws InputError("<key>: <what is wrong> (got <value>)"), the key as
   /// analysis.transient spells it (method, dt_out, settle_window, update_interval,
-  /// settle_tolerance, gravity, snapshot_every; fd_step by its name here), for a setting the
+  /// update_tolerance, settle_tolerance, gravity, snapshot_every; fd_step by its name here), for
+  /// a setting the
   /// response cannot take. The integrator's tolerances are checked by solve_transient
   /// (TransientOptions::validate).
   void validate() const;
@@ -88,8 +96,9 @@ struct TrajectoryResponseResult {
   double settling_time = -1.0;
   std::vector<VecX> snapshots;  ///< elastic x (full unknowns) at the snapshot times
   VecX snapshot_time;
-  int updates = 0;   ///< re-evaluations of the configuration
-  int rebuilds = 0;  ///< of those, how many had to redo the symbolic work
+  int updates = 0;    ///< re-evaluations of K, M and T (the first at t = 0 included)
+  int intervals = 0;  ///< integration intervals (re-evaluations of the rigid-motion load)
+  int rebuilds = 0;   ///< of those, how many had to redo the symbolic work
   TransientStats stats;
 };
 

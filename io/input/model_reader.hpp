@@ -52,10 +52,12 @@ struct TransientSettings {
   // Along a family file's `trajectory` (docs/model-format.md "Along a trajectory"); the keys
   // below are errors without one, and t_end, loads, initial, outputs, snapshot_every and
   // control_velocities are errors with one.
-  bool trajectory = false;         ///< the file has a trajectory: `pkmfe simulate` follows it
-  double move_duration = 0.0;      ///< s, the trajectory's duration (t_end = it + settle_window)
-  double settle_window = 0.5;      ///< s simulated after the end of the move
-  double update_interval = 0.0;    ///< s between re-evaluations of K, M and the load (0: dt_out)
+  bool trajectory = false;       ///< the file has a trajectory: `pkmfe simulate` follows it
+  double move_duration = 0.0;    ///< s, the trajectory's duration (t_end = it + settle_window)
+  double settle_window = 0.5;    ///< s simulated after the end of the move
+  double update_interval = 0.0;  ///< s between re-evaluations of K, M and the load (0: dt_out)
+  /// m or rad: K, M re-evaluated only after the pose moved this much (0: at every update time)
+  double update_tolerance = 1e-5;
   Vec3 gravity = Vec3::Zero();     ///< m/s^2 (zero: none)
   double settle_tolerance = 1e-5;  ///< m, for the settling time
   /// "FILE:LINE: analysis.transient" and the same for some keys, prefixes of errors found

@@ -31,7 +31,7 @@ void Reader::check_transient_keys(const YAML::Node& t, const std::string& p) con
   check_keys(t, p,
              {"method", "t_end", "dt_out", "rtol", "atol", "max_step", "control_velocities",
               "modes", "damping", "initial", "loads", "outputs", "snapshot_every", "settle_window",
-              "update_interval", "gravity", "settle_tolerance"});
+              "update_interval", "update_tolerance", "gravity", "settle_tolerance"});
   if (has_trajectory_) {
     if (const YAML::Node n = t["t_end"]; n.IsDefined())
       fail(n, p + ".t_end",
@@ -44,7 +44,8 @@ void Reader::check_transient_keys(const YAML::Node& t, const std::string& p) con
              "not used along a trajectory (the load is the inertia of the rigid motion and "
              "gravity, the output the platform's deviation from the path)");
   } else {
-    for (const char* k : {"settle_window", "update_interval", "gravity", "settle_tolerance"})
+    for (const char* k :
+         {"settle_window", "update_interval", "update_tolerance", "gravity", "settle_tolerance"})
       if (const YAML::Node n = t[k]; n.IsDefined())
         fail(n, p + "." + k,
              "only along a trajectory (a family file's 'trajectory:', docs/model-format.md)");
@@ -79,8 +80,9 @@ void Reader::read_trajectory_span(const YAML::Node& t, const std::string& p,
     s.settle_tolerance = positive(n, p + ".settle_tolerance");
 }
 
-/// The time span (t_end, or the move plus settle_window), dt_out, update_interval, and the
-/// trajectory's gravity and settle_tolerance; the number of output times is bounded.
+/// The time span (t_end, or the move plus settle_window), dt_out, update_interval,
+/// update_tolerance, and the trajectory's gravity and settle_tolerance; the number of output
+/// times is bounded.
 void Reader::read_transient_times(const YAML::Node& t, const std::string& p,
                                   TransientSettings& s) const {
   TransientOptions& o = s.integrator;
@@ -103,6 +105,8 @@ void Reader::read_transient_times(const YAML::Node& t, const std::string& p,
            "gives " + short_number(count) + " updates of K and M over " + short_number(o.t_end) +
                " s (at most 1,000,000)");
   }
+  if (const YAML::Node n = t["update_tolerance"]; n.IsDefined())
+    s.update_tolerance = non_negative(n, p + ".update_tolerance");
   if (o.t_end > 0.0) {
     const double dt = o.dt_out > 0.0 ? o.dt_out : o.t_end / 1000.0;
     const double count = transient_output_times(o.t_end, dt);

@@ -216,6 +216,7 @@ TrajectoryResponseOptions trajectory_options(const FamilySpec& spec, const Trans
   o.integrator.snapshot_every = 0;
   o.settle_window = ts.settle_window;
   o.update_interval = ts.update_interval;
+  o.update_tolerance = ts.update_tolerance;
   o.gravity = ts.gravity;
   o.settle_tolerance = ts.settle_tolerance;
   if (options.snapshots) {

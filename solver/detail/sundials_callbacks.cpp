@@ -14,10 +14,10 @@ namespace detail {
 
 bool Integration::prepare(double c, double& ratio) {
   ratio = c_fact > 0.0 ? c / c_fact : 0.0;
-  const bool fresh = !factor_ok || std::abs(ratio - 1.0) > refactor;
+  const bool fresh = !ld->factored() || std::abs(ratio - 1.0) > refactor;
   if (fresh) {
-    factor_ok = which == Which::ida ? ld->factor(1.0, c * c, c) : ld->factor(c * c, 1.0, c);
-    if (!factor_ok) {
+    const bool ok = which == Which::ida ? ld->factor(1.0, c * c, c) : ld->factor(c * c, 1.0, c);
+    if (!ok) {
       ++factor_failures;
       return false;
     }
@@ -35,10 +35,8 @@ int ida_residual(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void* data) 
   auto r = map(rr);
   r.head(n) = d.head(n) - y.tail(n);
   I.load->f(t, I.f);
-  I.ld->apply_C(y.tail(n), I.cv);
-  r.tail(n).noalias() = I.ld->M() * d.tail(n);
-  r.tail(n).noalias() += I.ld->K() * y.head(n);
-  r.tail(n) += I.cv - I.f;
+  I.ld->apply_dynamic(y.head(n), y.tail(n), d.tail(n), r.tail(n));
+  r.tail(n) -= I.f;
   return 0;
 }
 
@@ -49,9 +47,8 @@ int cvode_rhs(realtype t, N_Vector yy, N_Vector ydot, void* data) {
   auto d = map(ydot);
   d.head(n) = y.tail(n);
   I.load->f(t, I.f);
-  I.ld->apply_C(y.tail(n), I.cv);
-  I.tmp.noalias() = I.f - I.cv;
-  I.tmp.noalias() -= I.ld->K() * y.head(n);
+  I.ld->apply_static(y.head(n), y.tail(n), I.cv);
+  I.tmp = I.f - I.cv;
   d.tail(n) = I.ld->solve_M(I.tmp);
   return 0;
 }
@@ -94,19 +91,17 @@ int ls_solve(SUNLinearSolver S, SUNMatrix, N_Vector xv, N_Vector bv, realtype) {
   const double cf = I.c_fact;
   const auto b = map(bv);
   auto x = map(xv);
-  const VecX b1 = b.head(n), b2 = b.tail(n);
   if (I.which == Integration::Which::ida) {
     // (K + cj C + cj^2 M) dz = b2 + (C + cj M) b1,  dv = cj dz - b1
-    VecX rhs = b2;
-    I.ld->apply_C(b1, I.cv);
-    rhs += I.cv;
-    rhs.noalias() += cf * (I.ld->M() * b1);
-    const VecX dz = I.ld->solve_A(rhs);
+    I.ld->apply_damped_mass(b.head(n), cf, I.cv);
+    I.tmp = b.tail(n) + I.cv;
+    const VecX dz = I.ld->solve_A(I.tmp);
+    x.tail(n) = cf * dz - b.head(n);  // before x.head: x and b may be the same vector
     x.head(n) = dz;
-    x.tail(n) = cf * dz - b1;
   } else {
     // (M + g C + g^2 K) dv = M b2 - g K b1,  dz = b1 + g dv
-    VecX rhs = I.ld->M() * b2;
+    const VecX b1 = b.head(n);
+    VecX rhs = I.ld->M() * b.tail(n);
     rhs.noalias() -= cf * (I.ld->K() * b1);
     const VecX dv = I.ld->solve_A(rhs);
     x.head(n) = b1 + cf * dv;

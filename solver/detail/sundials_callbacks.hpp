@@ -22,13 +22,13 @@ struct Integration {
   void* mem = nullptr;   ///< the IDA or CVODE memory (for cj / gamma)
   int n = 0;             ///< reduced unknowns; y has 2 n entries
   VecX f, cv, tmp;       ///< work vectors of size n
-  double c_fact = -1.0;  ///< cj (IDA) or gamma (CVODE) of the current factorisation
-  bool factor_ok = false;
+  double c_fact = -1.0;  ///< cj (IDA) or gamma (CVODE) of ld's current factorisation
   long factor_failures = 0;
   double refactor = 0.3;   ///< TransientOptions::refactor_ratio
   std::string last_error;  ///< the integrator's own message of its last error
 
-  /// Ensures a factorisation close enough to coefficient c; returns the ratio c / c_fact.
+  /// Ensures a factorisation close enough to coefficient c; returns the ratio c / c_fact. The
+  /// factorisation is ld's: kept while ld is (the same matrices), redone for a new one.
   bool prepare(double c, double& ratio);
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <pkmfe/solver/detail/fast_nvector.hpp>
 #include <pkmfe/solver/detail/sundials_callbacks.hpp>
 #include <pkmfe/solver/detail/sundials_driver.hpp>
 #include <pkmfe/solver/detail/sundials_handles.hpp>
@@ -49,6 +50,8 @@ struct SundialsDriver::Impl {
     I.cv = VecX::Zero(n);
     I.tmp = VecX::Zero(n);
     I.refactor = o.refactor_ratio;
+    // Compiled kernels for the vector operations (clones copy them): the same results, faster.
+    for (N_Vector v : {y.v, yp.v, id.v}) use_fast_serial_ops(v);
     ls.S = make_linear_solver(sc.ctx, &I);
   }
 
@@ -99,10 +102,8 @@ void SundialsDriver::Impl::set_state(double t, const VecX& z, const VecX& v) {
   y.map().head(n) = z;
   y.map().tail(n) = v;
   I.load->f(t, f);
-  VecX rhs = f;
-  ld.apply_C(v, I.cv);
-  rhs -= I.cv;
-  rhs.noalias() -= ld.K() * z;
+  ld.apply_static(z, v, I.cv);
+  const VecX rhs = f - I.cv;
   yp.map().head(n) = v;
   yp.map().tail(n) = ld.solve_M(rhs);
 }
@@ -220,7 +221,7 @@ bool SundialsDriver::Impl::run(LinearDynamics& ld, SegmentLoad& load,
                                bool record_start, bool carry_on) {
   I.ld = &ld;
   I.load = &load;
-  I.factor_ok = false;  // new matrices
+  // A new ld (new matrices) is unfactorised; the same one keeps its Newton matrix.
   f = VecX::Zero(n);
   const bool keep_history = carry_on && (ida || cv);
 
