@@ -220,7 +220,8 @@ set(PKMFE_BAD_TRAJECTORY
     "unknown_key|8|analysis.transient.settle_windw|did you mean 'settle_window'"
     "t_end|9|analysis.transient.t_end|not allowed with a trajectory: the simulated time is the move (0.221 s) plus settle_window"
     "explicit|13|trajectory|'trajectory' belongs to a family file"
-    "unreachable|6|trajectory.to|the end pose (t = 1.02 s: position [0.9, 0, -0.7] m, rotation_z 0 rad) is unreachable: leg1")
+    "unreachable|6|trajectory.to|the end pose (t = 1.02 s: position [0.9, 0, -0.7] m, rotation_z 0 rad) is unreachable: leg1"
+    "update_tolerance|9|analysis.transient.update_tolerance|must not be negative, got -1.0e-5")
 pkmfe_bad_input_tests(bad.trajectory_ simulate "trajectory_" ${PKMFE_BAD_TRAJECTORY})
 # No transient block and no --t-end; a --dt-out larger than the file's t_end; too many modes.
 pkmfe_cli_test(bad.simulate_no_transient 2 ARGS "simulate|${PKMFE_EXAMPLES}/cantilever.yaml"
