@@ -59,6 +59,7 @@ struct PagmoProblem {
   std::shared_ptr<Recorder> recorder;
   std::vector<double> scales;
   double penalty = 1.0;
+  int threads = 1;  ///< for a design evaluated alone: the sweep's threads (evaluate_batch)
 
   /// Ch.16 eqs 3-5: FF = OF + R sum max(0, g_i)^2, per objective.
   pagmo::vector_double fitness_of(const DesignEvaluation& e) const {
@@ -72,7 +73,9 @@ struct PagmoProblem {
   }
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     const DesignEvaluation* c = recorder->cached(static_cast<std::size_t>(recorder->size()), x);
-    DesignEvaluation e = c ? *c : evaluator->evaluate(x);
+    // The algorithms that evaluate one design at a time (sga, de, cmaes, sa after the initial
+    // population) give it every thread (and the processes of an MPI job).
+    DesignEvaluation e = c ? *c : std::move(evaluate_batch(*evaluator, {x}, threads)[0]);
     pagmo::vector_double f = fitness_of(e);
     recorder->add(std::move(e));
     return f;
@@ -252,6 +255,7 @@ OptimizeResult run_optimization(const DesignEvaluator& evaluator, const Optimize
   rec->replay = options.replay;
   PagmoProblem udp{std::shared_ptr<const DesignEvaluator>(&evaluator, [](const auto*) {}), rec,
                    r.scales, spec.algorithm.penalty};
+  udp.threads = r.threads;
   const pagmo::bfe bfe{ParallelBfe{r.threads}};
   try {
     const pagmo::problem prob{udp};
