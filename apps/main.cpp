@@ -21,6 +21,7 @@
 #include <pkmfe/io/pipelines/sweep.hpp>
 #include <pkmfe/optimize/command.hpp>
 #include <pkmfe/optimize/distributed.hpp>
+#include <pkmfe/solver/blas_threads.hpp>
 #include <pkmfe/version.hpp>
 #include <string>
 
@@ -339,6 +340,13 @@ int serve_as_worker(Arguments a) {
 
 int main(int argc, char** argv) {
   const pkmfe::ProcessGroup processes(argc, argv);  // MPI_Init/Finalize in an MPI build
+  // BLAS threads: all cores for one process's factorisations, one per process under MPI (the
+  // sweeps and design batches set one per worker thread themselves: solver/blas_threads.hpp).
+  if (pkmfe::process_count() > 1) {
+    pkmfe::set_blas_threads(1);
+  } else {
+    pkmfe::use_all_cores_for_blas();
+  }
   CLI::App app{"pkmfe " + std::string(pkmfe::version_string) +
                ": finite-element stiffness and elastodynamics of parallel kinematic machines"};
   Arguments args;

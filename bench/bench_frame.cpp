@@ -10,11 +10,22 @@
 ///   --sizes=100,1000,...   element-count targets (default 100,1000,10000,100000)
 ///   --shapes=block,bar     lattice shapes (default block,bar)
 ///   --smoke                one iteration per benchmark (the bench-smoke test)
+///   --ordering=automatic   CHOLMOD ordering of the analyze/factorize stages and of the
+///                          reported nnz(L) and flops: automatic, default (CHOLMOD's), amd,
+///                          metis, nesdis (CholmodFactor::Ordering)
+///   --pipeline             instead of the benchmarks: once per case, what `pkmfe solve` does
+///                          for a 10-mode modal analysis (model, System, mobility check with
+///                          the L L' of K, solve_modal), with wall and CPU time, peak RSS per
+///                          stage and the operator-solve share of the modal time, one Markdown
+///                          row per case on stdout
+///   --ncv=30 --nocheck     EigenOptions of the pipeline (ncv, check_missing_modes = false)
 #include <benchmark/benchmark.h>
 #include <cholmod.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -22,8 +33,10 @@
 #include <memory>
 #include <optional>
 #include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/blas_threads.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/mobility.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -44,6 +57,7 @@ using pkmfe::VecX;
 using pkmfe::bench::FrameShape;
 using pkmfe::bench::FrameSpec;
 using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -75,8 +89,22 @@ class Stopwatch {
   double c0_;
 };
 
+/// The ordering of every factorisation this program makes itself (--ordering).
+CholmodFactor::Ordering g_ordering = CholmodFactor::Ordering::automatic;
+
+/// The CHOLMOD methods of `ordering` for an n x n matrix, as CholmodFactor sets them.
+void set_cholmod_ordering(cholmod_common& c, CholmodFactor::Ordering ordering, int n) {
+  using O = CholmodFactor::Ordering;
+  if (ordering == O::automatic)
+    ordering = n >= CholmodFactor::kMetisMinRows ? O::metis : O::cholmod_default;
+  c.nmethods = ordering == O::cholmod_default ? 0 : 1;
+  c.method[0].ordering = ordering == O::amd     ? CHOLMOD_AMD
+                         : ordering == O::metis ? CHOLMOD_METIS
+                                                : CHOLMOD_NESDIS;
+}
+
 /// What CHOLMOD's analysis predicts for the numeric factorisation of K (same settings as
-/// CholmodFactor: supernodal, default orderings).
+/// CholmodFactor: supernodal, the ordering of --ordering).
 struct FactorStats {
   double lnz = 0.0;    ///< nonzeros of L
   double flops = 0.0;  ///< floating-point operations of the numeric factorisation
@@ -88,6 +116,7 @@ FactorStats factor_stats(const SparseMat& K) {
   cholmod_start(&c);
   c.print = 0;
   c.supernodal = CHOLMOD_SUPERNODAL;
+  set_cholmod_ordering(c, g_ordering, static_cast<int>(K.rows()));
   const SparseMat U = K.triangularView<Eigen::Upper>();
   cholmod_sparse A;
   A.nrow = static_cast<std::size_t>(U.rows());
@@ -207,6 +236,7 @@ void bm_refill(benchmark::State& state, Case c) {
 void bm_analyze(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
   CholmodFactor f(CholmodFactor::Kind::llt);
+  f.set_ordering(g_ordering);
   for (auto _ : state) f.analyze(d.system->K());
   set_common_counters(state, d);
 }
@@ -215,6 +245,7 @@ void bm_analyze(benchmark::State& state, Case c) {
 void bm_factorize(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
   CholmodFactor f(CholmodFactor::Kind::llt);
+  f.set_ordering(g_ordering);
   f.analyze(d.system->K());
   const Stopwatch watch;
   for (auto _ : state)
@@ -321,13 +352,122 @@ void bm_modal(benchmark::State& state, Case c, EigenOptions options, double shif
   state.counters["ratio_cpu"] = t.cpu / median(d.factorize_cpu);
 }
 
-// ---- registration ------------------------------------------------------------------------------
-
+/// The options of this program (parse_settings).
 struct Settings {
   std::vector<long long> sizes{100, 1000, 10000, 100000};
   std::vector<FrameShape> shapes{FrameShape::block, FrameShape::bar};
   bool smoke = false;
+  bool pipeline = false;
+  int ncv = 0;
+  bool check_missing_modes = true;
 };
+
+// ---- pipeline (--pipeline) -------------------------------------------------------------------
+
+/// Peak resident set size of the process so far, GiB.
+double peak_rss_gib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss is in KiB
+}
+
+/// One stage of the pipeline: wall and CPU time, s, and the peak RSS after it, GiB.
+struct Stage {
+  std::string name;
+  Timing t;
+  double rss = 0.0;
+};
+
+/// Runs `f` as a stage, prints it to stderr at once (the runs are long) and appends it.
+template <class F>
+void run_stage(std::vector<Stage>& stages, const std::string& name, F&& f) {
+  const Stopwatch watch;
+  f();
+  stages.push_back({name, watch.per(1), peak_rss_gib()});
+  const Stage& s = stages.back();
+  std::fprintf(stderr, "  %-12s wall %8.2f s  cpu %8.2f s  peak RSS %.2f GiB\n", name.c_str(),
+               s.t.wall, s.t.cpu, s.rss);
+}
+
+/// Mean time of one shift-invert operator application on `f` (the factor of K - sigma M), s.
+Timing opsolve_time(const CholmodFactor& f, const SparseMat& M, int repetitions) {
+  VecX x = VecX::Ones(M.rows()), t(M.rows()), u(M.rows()), y(M.rows());
+  const Stopwatch watch;
+  for (int r = 0; r < repetitions; ++r) {
+    f.apply_Pt_Ltinv(x.data(), t.data());
+    u.noalias() = M.selfadjointView<Eigen::Upper>() * t;
+    f.apply_Linv_P(u.data(), y.data());
+    x = y / y.norm();
+  }
+  return watch.per(repetitions);
+}
+
+/// Builds the case and runs `pkmfe solve`'s stages for a 10-mode modal analysis once; prints
+/// one Markdown row: shape, N, unknowns, nnz(L), ordering, then wall (cpu) s per stage, solves,
+/// restarts, solve share, f1 .. f10, peak RSS.
+void run_pipeline(const Case& c, const Settings& settings) {
+  std::vector<Stage> st;
+  std::fprintf(stderr, "%s (BLAS: %s)\n", c.key().c_str(), pkmfe::blas_description().c_str());
+  const FrameSpec spec = pkmfe::bench::frame_for_elements(c.target, c.shape);
+  Model model;
+  run_stage(st, "model", [&] { model = pkmfe::bench::make_frame(spec); });
+  std::unique_ptr<System> sys;
+  run_stage(st, "setup", [&] { sys = std::make_unique<System>(model); });
+  FactorStats fs;
+  run_stage(st, "analyse", [&] { fs = factor_stats(sys->K()); });
+  run_stage(st, "factor K", [&] { sys->stiffness_factor(); });
+  pkmfe::MobilityResult mob;
+  run_stage(st, "mobility", [&] { mob = pkmfe::mobility_of(*sys); });
+  EigenOptions o;
+  o.modes = 10;
+  o.ncv = settings.ncv;
+  o.check_missing_modes = settings.check_missing_modes;
+  pkmfe::EigenResult er;
+  run_stage(st, "modal", [&] {
+    er = pkmfe::solve_generalized_eigs(sys->K(), sys->M(), o, sys->shifted_factor());
+  });
+  if (!er.ok()) std::fprintf(stderr, "  modal failed: %s\n", er.message.c_str());
+  const Timing op = er.ok() ? opsolve_time(sys->shifted_factor(), sys->M(), 3) : Timing{};
+  double total_wall = 0.0, total_cpu = 0.0;
+  for (const Stage& s : st) total_wall += s.t.wall, total_cpu += s.t.cpu;
+  std::printf("| %s | %lld | %d | %.0fM | %s |", pkmfe::bench::shape_name(c.shape),
+              static_cast<long long>(model.beams().size()), sys->reduced_dofs(), fs.lnz * 1e-6,
+              fs.ordering.c_str());
+  for (const Stage& s : st) std::printf(" %.1f (%.1f) |", s.t.wall, s.t.cpu);
+  std::printf(" %.1f (%.1f) | %d | %d | %.2f (%.2f) | %d | %.3g-%.3g | %.2e | %.2f |\n", total_wall,
+              total_cpu, er.operator_solves, er.iterations, op.wall * er.operator_solves,
+              op.cpu * er.operator_solves, mob.mobility,
+              er.ok() ? std::sqrt(er.eigenvalues(0)) / (2 * kPi) : 0.0,
+              er.ok() ? std::sqrt(er.eigenvalues(er.eigenvalues.size() - 1)) / (2 * kPi) : 0.0,
+              er.ok() ? er.residuals.maxCoeff() : 0.0, peak_rss_gib());
+  std::fflush(stdout);
+}
+
+int run_pipelines(const Settings& s) {
+  std::printf(
+      "| shape | N | unknowns | nnz(L) | ordering | model s | setup s | analyse s | "
+      "factor K s | mobility s | modal s | total s | solves | restarts | "
+      "solves s | mobility | f1-f10 Hz | max residual | peak RSS GiB |\n");
+  for (const FrameShape shape : s.shapes)
+    for (const long long n : s.sizes) run_pipeline(Case{shape, n}, s);
+  return 0;
+}
+
+// ---- registration ------------------------------------------------------------------------------
+
+CholmodFactor::Ordering parse_ordering(const std::string& t) {
+  using O = CholmodFactor::Ordering;
+  const std::map<std::string, O> names{{"automatic", O::automatic},
+                                       {"default", O::cholmod_default},
+                                       {"amd", O::amd},
+                                       {"metis", O::metis},
+                                       {"nesdis", O::nesdis}};
+  const auto it = names.find(t);
+  if (it == names.end())
+    throw std::invalid_argument("unknown ordering " + t +
+                                " (automatic, default, amd, metis, nesdis)");
+  return it->second;
+}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -360,6 +500,14 @@ Settings parse_settings(int& argc, char** argv) {
       }
     } else if (a == "--smoke") {
       s.smoke = true;
+    } else if (a == "--pipeline") {
+      s.pipeline = true;
+    } else if (a == "--nocheck") {
+      s.check_missing_modes = false;
+    } else if (a.rfind("--ncv=", 0) == 0) {
+      s.ncv = std::stoi(a.substr(6));
+    } else if (a.rfind("--ordering=", 0) == 0) {
+      g_ordering = parse_ordering(a.substr(11));
     } else {
       argv[out++] = argv[i];
     }
@@ -429,7 +577,9 @@ void register_all(const Settings& s) {
 
 int main(int argc, char** argv) {
   try {
-    register_all(parse_settings(argc, argv));
+    const Settings settings = parse_settings(argc, argv);
+    if (settings.pipeline) return run_pipelines(settings);
+    register_all(settings);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pkmfe_bench_frame: %s\n", e.what());
     return 2;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/optimize/distributed.hpp>
+#include <pkmfe/solver/blas_threads.hpp>
 #include <thread>
 #ifdef PKMFE_WITH_MPI
 #include <mpi.h>
@@ -34,6 +35,7 @@ std::vector<DesignEvaluation> evaluate_range(const DesignEvaluator* ev,
   };
   std::vector<std::thread> pool;
   const int t = std::max(1, std::min<int>(threads, static_cast<int>(n)));
+  const ScopedBlasThreads blas(t);  // one BLAS thread per worker when t > 1
   for (int k = 1; k < t; ++k) pool.emplace_back(work);
   work();
   for (auto& th : pool) th.join();

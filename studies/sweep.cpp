@@ -10,6 +10,7 @@
 #include <mutex>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/blas_threads.hpp>
 #include <pkmfe/studies/sweep.hpp>
 #include <pkmfe/studies/sweep_kinematics.hpp>
 #include <sstream>
@@ -316,7 +317,10 @@ SweepResult run_sweep(const Family& family, const SweepGrid& grid, const SweepOp
     res.rebuilds += w.rebuilds();
   };
 
-  run_on_threads(threads, work);
+  {
+    const ScopedBlasThreads blas(threads);  // one BLAS thread per worker when threads > 1
+    run_on_threads(threads, work);
+  }
   if (error) std::rethrow_exception(error);
 
   res.seconds = elapsed();
