@@ -11,8 +11,10 @@
 ///   --shapes=block,bar     lattice shapes (default block,bar)
 ///   --smoke                one iteration per benchmark (the bench-smoke test)
 ///   --ordering=automatic   CHOLMOD ordering of the analyze/factorize stages and of the
-///                          reported nnz(L) and flops: automatic, default (CHOLMOD's), amd,
-///                          metis, nesdis (CholmodFactor::Ordering)
+///                          reported nnz(L) and flops (the pipeline's analyse stage): automatic
+///                          (= default: CHOLMOD's suite, as CholmodFactor), amd, metis, nesdis;
+///                          the System's own factors (solve_modal, the pipeline) always use
+///                          CHOLMOD's default suite
 ///   --pipeline             instead of the benchmarks: once per case, what `pkmfe solve` does
 ///                          for a 10-mode modal analysis (model, System, mobility check with
 ///                          the L L' of K, solve_modal), with wall and CPU time, peak RSS per
@@ -89,35 +91,23 @@ class Stopwatch {
   double c0_;
 };
 
-/// The ordering of every factorisation this program makes itself (--ordering).
-CholmodFactor::Ordering g_ordering = CholmodFactor::Ordering::automatic;
+/// Fill-reducing orderings of --ordering: CHOLMOD's default suite (what CholmodFactor uses:
+/// AMD, then METIS too when AMD's fill is high, the better kept) or one method forced.
+enum class Ordering { automatic, amd, metis, nesdis };
 
-/// The CHOLMOD methods of `ordering` for an n x n matrix, as CholmodFactor sets them.
-void set_cholmod_ordering(cholmod_common& c, CholmodFactor::Ordering ordering, int n) {
-  using O = CholmodFactor::Ordering;
-  if (ordering == O::automatic)
-    ordering = n >= CholmodFactor::kMetisMinRows ? O::metis : O::cholmod_default;
-  c.nmethods = ordering == O::cholmod_default ? 0 : 1;
-  c.method[0].ordering = ordering == O::amd     ? CHOLMOD_AMD
-                         : ordering == O::metis ? CHOLMOD_METIS
-                                                : CHOLMOD_NESDIS;
+/// The ordering of the analyze / factorize stages and of the reported nnz(L) and flops.
+Ordering g_ordering = Ordering::automatic;
+
+/// CHOLMOD's ordering methods for `ordering`.
+void set_cholmod_ordering(cholmod_common& c, Ordering ordering) {
+  c.nmethods = ordering == Ordering::automatic ? 0 : 1;
+  c.method[0].ordering = ordering == Ordering::amd     ? CHOLMOD_AMD
+                         : ordering == Ordering::metis ? CHOLMOD_METIS
+                                                       : CHOLMOD_NESDIS;
 }
 
-/// What CHOLMOD's analysis predicts for the numeric factorisation of K (same settings as
-/// CholmodFactor: supernodal, the ordering of --ordering).
-struct FactorStats {
-  double lnz = 0.0;    ///< nonzeros of L
-  double flops = 0.0;  ///< floating-point operations of the numeric factorisation
-  std::string ordering;
-};
-
-FactorStats factor_stats(const SparseMat& K) {
-  cholmod_common c;
-  cholmod_start(&c);
-  c.print = 0;
-  c.supernodal = CHOLMOD_SUPERNODAL;
-  set_cholmod_ordering(c, g_ordering, static_cast<int>(K.rows()));
-  const SparseMat U = K.triangularView<Eigen::Upper>();
+/// A cholmod_sparse header (stype = 1) over an upper-triangular Eigen matrix.
+cholmod_sparse upper_view(const SparseMat& U) {
   cholmod_sparse A;
   A.nrow = static_cast<std::size_t>(U.rows());
   A.ncol = static_cast<std::size_t>(U.cols());
@@ -133,17 +123,88 @@ FactorStats factor_stats(const SparseMat& K) {
   A.dtype = CHOLMOD_DOUBLE;
   A.sorted = 1;
   A.packed = 1;
+  return A;
+}
+
+std::string ordering_name(int o) {
+  return o == CHOLMOD_AMD      ? "amd"
+         : o == CHOLMOD_METIS  ? "metis"
+         : o == CHOLMOD_NESDIS ? "nesdis"
+         : o == CHOLMOD_COLAMD ? "colamd"
+                               : "other";
+}
+
+/// A supernodal CHOLMOD L L' of K with the ordering of --ordering (settings otherwise as
+/// CholmodFactor's for large matrices), for the analyze / factorize stages.
+class OrderedFactor {
+ public:
+  explicit OrderedFactor(const SparseMat& K) : U_(K.triangularView<Eigen::Upper>()) {
+    cholmod_start(&c_);
+    c_.print = 0;
+    c_.supernodal = CHOLMOD_SUPERNODAL;
+    c_.final_ll = 1;
+    set_cholmod_ordering(c_, g_ordering);
+    A_ = upper_view(U_);
+  }
+  ~OrderedFactor() {
+    if (L_ != nullptr) cholmod_free_factor(&L_, &c_);
+    cholmod_finish(&c_);
+  }
+  OrderedFactor(const OrderedFactor&) = delete;
+  OrderedFactor& operator=(const OrderedFactor&) = delete;
+
+  void analyze() {
+    if (L_ != nullptr) cholmod_free_factor(&L_, &c_);
+    L_ = cholmod_analyze(&A_, &c_);
+    if (L_ == nullptr) throw std::runtime_error("cholmod_analyze failed");
+  }
+  bool factorize() { return cholmod_factorize(&A_, L_, &c_) != 0 && c_.status == CHOLMOD_OK; }
+  /// x = K^{-1} b on the current factorisation.
+  VecX solve(const VecX& b) {
+    cholmod_dense B;
+    B.nrow = B.nzmax = B.d = static_cast<std::size_t>(b.size());
+    B.ncol = 1;
+    B.x = const_cast<double*>(b.data());
+    B.z = nullptr;
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* X = cholmod_solve(CHOLMOD_A, L_, &B, &c_);
+    if (X == nullptr) throw std::runtime_error("cholmod_solve failed");
+    VecX x = Eigen::Map<const VecX>(static_cast<const double*>(X->x), b.size());
+    cholmod_free_dense(&X, &c_);
+    return x;
+  }
+  std::string ordering() const { return L_ != nullptr ? ordering_name(L_->ordering) : ""; }
+
+ private:
+  SparseMat U_;
+  cholmod_common c_;
+  cholmod_sparse A_;
+  cholmod_factor* L_ = nullptr;
+};
+
+/// What CHOLMOD's analysis predicts for the numeric factorisation of K (supernodal, the
+/// ordering of --ordering).
+struct FactorStats {
+  double lnz = 0.0;    ///< nonzeros of L
+  double flops = 0.0;  ///< floating-point operations of the numeric factorisation
+  std::string ordering;
+};
+
+FactorStats factor_stats(const SparseMat& K) {
+  cholmod_common c;
+  cholmod_start(&c);
+  c.print = 0;
+  c.supernodal = CHOLMOD_SUPERNODAL;
+  set_cholmod_ordering(c, g_ordering);
+  const SparseMat U = K.triangularView<Eigen::Upper>();
+  cholmod_sparse A = upper_view(U);
   FactorStats s;
   cholmod_factor* L = cholmod_analyze(&A, &c);
   if (L != nullptr) {
     s.lnz = c.lnz;
     s.flops = c.fl;
-    const int o = c.method[c.selected].ordering;
-    s.ordering = o == CHOLMOD_AMD      ? "amd"
-                 : o == CHOLMOD_METIS  ? "metis"
-                 : o == CHOLMOD_NESDIS ? "nesdis"
-                 : o == CHOLMOD_COLAMD ? "colamd"
-                                       : "other";
+    s.ordering = ordering_name(c.method[c.selected].ordering);
     cholmod_free_factor(&L, &c);
   }
   cholmod_finish(&c);
@@ -235,27 +296,31 @@ void bm_refill(benchmark::State& state, Case c) {
 /// (c) CHOLMOD symbolic analysis (fill-reducing ordering, supernodal structure) of K.
 void bm_analyze(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
-  CholmodFactor f(CholmodFactor::Kind::llt);
-  f.set_ordering(g_ordering);
-  for (auto _ : state) f.analyze(d.system->K());
+  OrderedFactor f(d.system->K());
+  for (auto _ : state) f.analyze();
   set_common_counters(state, d);
 }
 
 /// (d) CHOLMOD numeric factorisation of K on a kept analysis: the floor of the modal solve.
+/// Counter rel_diff: ||x - x_lib|| / ||x_lib|| for K x = (1, ..., 1) solved on this factor and on
+/// the library's CholmodFactor (CHOLMOD's default ordering): the results do not depend on the
+/// ordering beyond round-off.
 void bm_factorize(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
-  CholmodFactor f(CholmodFactor::Kind::llt);
-  f.set_ordering(g_ordering);
-  f.analyze(d.system->K());
+  OrderedFactor f(d.system->K());
+  f.analyze();
   const Stopwatch watch;
   for (auto _ : state)
-    if (!f.factorize(d.system->K())) state.SkipWithError("K is not positive definite");
+    if (!f.factorize()) state.SkipWithError("K is not positive definite");
   const Timing t = watch.per(state.iterations());
   d.factorize_wall.push_back(t.wall);
   d.factorize_cpu.push_back(t.cpu);
   set_common_counters(state, d);
   state.counters["GFlop/s"] =
       benchmark::Counter(d.stats.flops * 1e-9 * state.iterations(), benchmark::Counter::kIsRate);
+  const VecX b = VecX::Ones(d.system->K().rows());
+  const VecX x_lib = d.system->stiffness_factor().solve(b);
+  state.counters["rel_diff"] = (f.solve(b) - x_lib).norm() / x_lib.norm();
 }
 
 /// One application of the shift-invert operator y = L^{-1} P M P' L^{-T} x (two triangular
@@ -430,7 +495,7 @@ void run_pipeline(const Case& c, const Settings& settings) {
   const Timing op = er.ok() ? opsolve_time(sys->shifted_factor(), sys->M(), 3) : Timing{};
   double total_wall = 0.0, total_cpu = 0.0;
   for (const Stage& s : st) total_wall += s.t.wall, total_cpu += s.t.cpu;
-  std::printf("| %s | %lld | %d | %.0fM | %s |", pkmfe::bench::shape_name(c.shape),
+  std::printf("| %s | %lld | %d | %.3gM | %s |", pkmfe::bench::shape_name(c.shape),
               static_cast<long long>(model.beams().size()), sys->reduced_dofs(), fs.lnz * 1e-6,
               fs.ordering.c_str());
   for (const Stage& s : st) std::printf(" %.1f (%.1f) |", s.t.wall, s.t.cpu);
@@ -455,13 +520,12 @@ int run_pipelines(const Settings& s) {
 
 // ---- registration ------------------------------------------------------------------------------
 
-CholmodFactor::Ordering parse_ordering(const std::string& t) {
-  using O = CholmodFactor::Ordering;
-  const std::map<std::string, O> names{{"automatic", O::automatic},
-                                       {"default", O::cholmod_default},
-                                       {"amd", O::amd},
-                                       {"metis", O::metis},
-                                       {"nesdis", O::nesdis}};
+Ordering parse_ordering(const std::string& t) {
+  const std::map<std::string, Ordering> names{{"automatic", Ordering::automatic},
+                                              {"default", Ordering::automatic},
+                                              {"amd", Ordering::amd},
+                                              {"metis", Ordering::metis},
+                                              {"nesdis", Ordering::nesdis}};
   const auto it = names.find(t);
   if (it == names.end())
     throw std::invalid_argument("unknown ordering " + t +

@@ -12,8 +12,6 @@
 ///   view of CHOLMOD's L instead (no CHOLMOD call, no copy), a supernodal one does the
 ///   permutation here and calls cholmod_solve2 once per half.
 /// - Method::automatic is CHOLMOD_AUTO with supernodal_switch = kSupernodalSwitch.
-/// - Ordering: Common->nmethods = 0 (CHOLMOD's default suite) or 1 with method[0] set; chosen
-///   at each analyze() from the matrix size (configure_ordering).
 /// - CHOLMOD never prints (Common->print = 0); its messages are recorded by an error handler
 ///   into thread-local storage and attached to the exceptions we throw.
 #include <cholmod.h>
@@ -47,21 +45,6 @@ std::string take_cholmod_message() {
   std::string m;
   m.swap(t_cholmod_message);
   return m.empty() ? std::string("no message") : m;
-}
-
-/// Sets CHOLMOD's ordering methods for an analysis of an n x n matrix.
-void configure_ordering(CholmodFactor::Ordering ordering, int n, cholmod_common& c) {
-  using Ordering = CholmodFactor::Ordering;
-  if (ordering == Ordering::automatic)
-    ordering = n >= CholmodFactor::kMetisMinRows ? Ordering::metis : Ordering::cholmod_default;
-  if (ordering == Ordering::cholmod_default) {
-    c.nmethods = 0;
-    return;
-  }
-  c.nmethods = 1;
-  c.method[0].ordering = ordering == Ordering::amd     ? CHOLMOD_AMD
-                         : ordering == Ordering::metis ? CHOLMOD_METIS
-                                                       : CHOLMOD_NESDIS;
 }
 
 }  // namespace
@@ -222,15 +205,11 @@ CholmodFactor::CholmodFactor(Kind kind)
     : kind_(kind), impl_(std::make_unique<Impl>(kind, Method::automatic)) {}
 CholmodFactor::~CholmodFactor() = default;
 CholmodFactor::CholmodFactor(CholmodFactor&& other) noexcept
-    : kind_(other.kind_),
-      method_(other.method_),
-      ordering_(other.ordering_),
-      impl_(std::move(other.impl_)) {}
+    : kind_(other.kind_), method_(other.method_), impl_(std::move(other.impl_)) {}
 CholmodFactor& CholmodFactor::operator=(CholmodFactor&& other) noexcept {
   if (this != &other) {
     kind_ = other.kind_;
     method_ = other.method_;
-    ordering_ = other.ordering_;
     impl_ = std::move(other.impl_);
   }
   return *this;
@@ -249,28 +228,6 @@ void CholmodFactor::set_method(Method method) {
 }
 
 CholmodFactor::Method CholmodFactor::method() const { return method_; }
-
-void CholmodFactor::set_ordering(Ordering ordering) {
-  if (ordering == ordering_ && impl_) return;
-  ordering_ = ordering;
-  impl_ = std::make_unique<Impl>(kind_, method_);
-}
-
-CholmodFactor::Ordering CholmodFactor::ordering() const { return ordering_; }
-
-CholmodFactor::Ordering CholmodFactor::analysed_ordering() const {
-  if (!analyzed()) return Ordering::automatic;
-  switch (impl_->L->ordering) {
-    case CHOLMOD_AMD:
-      return Ordering::amd;
-    case CHOLMOD_METIS:
-      return Ordering::metis;
-    case CHOLMOD_NESDIS:
-      return Ordering::nesdis;
-    default:
-      return Ordering::automatic;
-  }
-}
 
 bool CholmodFactor::supernodal() const {
   return impl_ && impl_->L != nullptr && impl_->L->is_super != 0;
@@ -309,7 +266,6 @@ void CholmodFactor::analyze(const SparseMat& A) {
   d.work.resize(d.n);
   if (kind_ == Kind::llt && method_ == Method::automatic)
     d.common.supernodal = d.n <= kSimplicialMaxRows ? CHOLMOD_AUTO : CHOLMOD_SUPERNODAL;
-  configure_ordering(ordering_, d.n, d.common);
   d.L = cholmod_analyze(d.A, &d.common);
   if (d.L == nullptr || d.common.status < CHOLMOD_OK)
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());

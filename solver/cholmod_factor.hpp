@@ -42,19 +42,6 @@ class CholmodFactor {
   /// the simplicial method is the per-call overhead of small supernodes, and large factors
   /// keep the supernodal arithmetic (and its round-off) they always had.
   static constexpr int kSimplicialMaxRows = 1000;
-  /// Fill-reducing ordering of the next analyze().
-  enum class Ordering {
-    automatic,        ///< cholmod_default below kMetisMinRows rows, metis from there on
-    cholmod_default,  ///< CHOLMOD's default: AMD, then METIS too when AMD's fill is high
-                      ///< (flops / nnz(L) >= 500 and nnz(L) / nnz(A) >= 5), the better kept
-    amd,              ///< AMD only
-    metis,            ///< METIS nested dissection only
-    nesdis            ///< CHOLMOD's own nested dissection (METIS separators, CAMD on the parts)
-  };
-  /// Ordering::automatic orders with METIS alone from this many rows on (skipping the AMD
-  /// ordering that CHOLMOD's default computes first). Measured on the 3D frames
-  /// (docs/performance.md, "Large frames with OpenBLAS").
-  static constexpr int kMetisMinRows = 200000;
 
   explicit CholmodFactor(Kind kind = Kind::llt);
   ~CholmodFactor();
@@ -66,12 +53,6 @@ class CholmodFactor {
   /// The method of the next analyze() (default automatic). Changing it drops the analysis.
   void set_method(Method method);
   Method method() const;
-  /// The ordering of the next analyze() (default automatic). Changing it drops the analysis.
-  void set_ordering(Ordering ordering);
-  Ordering ordering() const;
-  /// The ordering CHOLMOD used for the current analysis (amd, metis or nesdis; automatic when
-  /// nothing is analysed or CHOLMOD used another).
-  Ordering analysed_ordering() const;
   /// Whether the current analysis is supernodal (false: simplicial or nothing analysed).
   bool supernodal() const;
 
@@ -129,7 +110,6 @@ class CholmodFactor {
   void require_ok(const char* where) const;
   Kind kind_;
   Method method_ = Method::automatic;
-  Ordering ordering_ = Ordering::automatic;
   std::unique_ptr<Impl> impl_;
 };
 
