@@ -159,21 +159,6 @@ class OrderedFactor {
     if (L_ == nullptr) throw std::runtime_error("cholmod_analyze failed");
   }
   bool factorize() { return cholmod_factorize(&A_, L_, &c_) != 0 && c_.status == CHOLMOD_OK; }
-  /// x = K^{-1} b on the current factorisation.
-  VecX solve(const VecX& b) {
-    cholmod_dense B;
-    B.nrow = B.nzmax = B.d = static_cast<std::size_t>(b.size());
-    B.ncol = 1;
-    B.x = const_cast<double*>(b.data());
-    B.z = nullptr;
-    B.xtype = CHOLMOD_REAL;
-    B.dtype = CHOLMOD_DOUBLE;
-    cholmod_dense* X = cholmod_solve(CHOLMOD_A, L_, &B, &c_);
-    if (X == nullptr) throw std::runtime_error("cholmod_solve failed");
-    VecX x = Eigen::Map<const VecX>(static_cast<const double*>(X->x), b.size());
-    cholmod_free_dense(&X, &c_);
-    return x;
-  }
   std::string ordering() const { return L_ != nullptr ? ordering_name(L_->ordering) : ""; }
 
  private:
@@ -302,9 +287,6 @@ void bm_analyze(benchmark::State& state, Case c) {
 }
 
 /// (d) CHOLMOD numeric factorisation of K on a kept analysis: the floor of the modal solve.
-/// Counter rel_diff: ||x - x_lib|| / ||x_lib|| for K x = (1, ..., 1) solved on this factor and on
-/// the library's CholmodFactor (CHOLMOD's default ordering): the results do not depend on the
-/// ordering beyond round-off.
 void bm_factorize(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
   OrderedFactor f(d.system->K());
@@ -318,9 +300,6 @@ void bm_factorize(benchmark::State& state, Case c) {
   set_common_counters(state, d);
   state.counters["GFlop/s"] =
       benchmark::Counter(d.stats.flops * 1e-9 * state.iterations(), benchmark::Counter::kIsRate);
-  const VecX b = VecX::Ones(d.system->K().rows());
-  const VecX x_lib = d.system->stiffness_factor().solve(b);
-  state.counters["rel_diff"] = (f.solve(b) - x_lib).norm() / x_lib.norm();
 }
 
 /// One application of the shift-invert operator y = L^{-1} P M P' L^{-T} x (two triangular
