@@ -10,11 +10,24 @@
 ///   --sizes=100,1000,...   element-count targets (default 100,1000,10000,100000)
 ///   --shapes=block,bar     lattice shapes (default block,bar)
 ///   --smoke                one iteration per benchmark (the bench-smoke test)
+///   --ordering=automatic   CHOLMOD ordering of the analyze/factorize stages and of the
+///                          reported nnz(L) and flops (the pipeline's analyse stage): automatic
+///                          (= default: CHOLMOD's suite, as CholmodFactor), amd, metis, nesdis;
+///                          the System's own factors (solve_modal, the pipeline) always use
+///                          CHOLMOD's default suite
+///   --pipeline             instead of the benchmarks: once per case, what `pkmfe solve` does
+///                          for a 10-mode modal analysis (model, System, mobility check with
+///                          the L L' of K, solve_modal), with wall and CPU time, peak RSS per
+///                          stage and the operator-solve share of the modal time, one Markdown
+///                          row per case on stdout
+///   --ncv=30 --nocheck     EigenOptions of the pipeline (ncv, check_missing_modes = false)
 #include <benchmark/benchmark.h>
 #include <cholmod.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -22,8 +35,10 @@
 #include <memory>
 #include <optional>
 #include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/blas_threads.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
+#include <pkmfe/solver/mobility.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -44,6 +59,7 @@ using pkmfe::VecX;
 using pkmfe::bench::FrameShape;
 using pkmfe::bench::FrameSpec;
 using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -75,20 +91,23 @@ class Stopwatch {
   double c0_;
 };
 
-/// What CHOLMOD's analysis predicts for the numeric factorisation of K (same settings as
-/// CholmodFactor: supernodal, default orderings).
-struct FactorStats {
-  double lnz = 0.0;    ///< nonzeros of L
-  double flops = 0.0;  ///< floating-point operations of the numeric factorisation
-  std::string ordering;
-};
+/// Fill-reducing orderings of --ordering: CHOLMOD's default suite (what CholmodFactor uses:
+/// AMD, then METIS too when AMD's fill is high, the better kept) or one method forced.
+enum class Ordering { automatic, amd, metis, nesdis };
 
-FactorStats factor_stats(const SparseMat& K) {
-  cholmod_common c;
-  cholmod_start(&c);
-  c.print = 0;
-  c.supernodal = CHOLMOD_SUPERNODAL;
-  const SparseMat U = K.triangularView<Eigen::Upper>();
+/// The ordering of the analyze / factorize stages and of the reported nnz(L) and flops.
+Ordering g_ordering = Ordering::automatic;
+
+/// CHOLMOD's ordering methods for `ordering`.
+void set_cholmod_ordering(cholmod_common& c, Ordering ordering) {
+  c.nmethods = ordering == Ordering::automatic ? 0 : 1;
+  c.method[0].ordering = ordering == Ordering::amd     ? CHOLMOD_AMD
+                         : ordering == Ordering::metis ? CHOLMOD_METIS
+                                                       : CHOLMOD_NESDIS;
+}
+
+/// A cholmod_sparse header (stype = 1) over an upper-triangular Eigen matrix.
+cholmod_sparse upper_view(const SparseMat& U) {
   cholmod_sparse A;
   A.nrow = static_cast<std::size_t>(U.rows());
   A.ncol = static_cast<std::size_t>(U.cols());
@@ -104,17 +123,73 @@ FactorStats factor_stats(const SparseMat& K) {
   A.dtype = CHOLMOD_DOUBLE;
   A.sorted = 1;
   A.packed = 1;
+  return A;
+}
+
+std::string ordering_name(int o) {
+  return o == CHOLMOD_AMD      ? "amd"
+         : o == CHOLMOD_METIS  ? "metis"
+         : o == CHOLMOD_NESDIS ? "nesdis"
+         : o == CHOLMOD_COLAMD ? "colamd"
+                               : "other";
+}
+
+/// A supernodal CHOLMOD L L' of K with the ordering of --ordering (settings otherwise as
+/// CholmodFactor's for large matrices), for the analyze / factorize stages.
+class OrderedFactor {
+ public:
+  explicit OrderedFactor(const SparseMat& K) : U_(K.triangularView<Eigen::Upper>()) {
+    cholmod_start(&c_);
+    c_.print = 0;
+    c_.supernodal = CHOLMOD_SUPERNODAL;
+    c_.final_ll = 1;
+    set_cholmod_ordering(c_, g_ordering);
+    A_ = upper_view(U_);
+  }
+  ~OrderedFactor() {
+    if (L_ != nullptr) cholmod_free_factor(&L_, &c_);
+    cholmod_finish(&c_);
+  }
+  OrderedFactor(const OrderedFactor&) = delete;
+  OrderedFactor& operator=(const OrderedFactor&) = delete;
+
+  void analyze() {
+    if (L_ != nullptr) cholmod_free_factor(&L_, &c_);
+    L_ = cholmod_analyze(&A_, &c_);
+    if (L_ == nullptr) throw std::runtime_error("cholmod_analyze failed");
+  }
+  bool factorize() { return cholmod_factorize(&A_, L_, &c_) != 0 && c_.status == CHOLMOD_OK; }
+  std::string ordering() const { return L_ != nullptr ? ordering_name(L_->ordering) : ""; }
+
+ private:
+  SparseMat U_;
+  cholmod_common c_;
+  cholmod_sparse A_;
+  cholmod_factor* L_ = nullptr;
+};
+
+/// What CHOLMOD's analysis predicts for the numeric factorisation of K (supernodal, the
+/// ordering of --ordering).
+struct FactorStats {
+  double lnz = 0.0;    ///< nonzeros of L
+  double flops = 0.0;  ///< floating-point operations of the numeric factorisation
+  std::string ordering;
+};
+
+FactorStats factor_stats(const SparseMat& K) {
+  cholmod_common c;
+  cholmod_start(&c);
+  c.print = 0;
+  c.supernodal = CHOLMOD_SUPERNODAL;
+  set_cholmod_ordering(c, g_ordering);
+  const SparseMat U = K.triangularView<Eigen::Upper>();
+  cholmod_sparse A = upper_view(U);
   FactorStats s;
   cholmod_factor* L = cholmod_analyze(&A, &c);
   if (L != nullptr) {
     s.lnz = c.lnz;
     s.flops = c.fl;
-    const int o = c.method[c.selected].ordering;
-    s.ordering = o == CHOLMOD_AMD      ? "amd"
-                 : o == CHOLMOD_METIS  ? "metis"
-                 : o == CHOLMOD_NESDIS ? "nesdis"
-                 : o == CHOLMOD_COLAMD ? "colamd"
-                                       : "other";
+    s.ordering = ordering_name(c.method[c.selected].ordering);
     cholmod_free_factor(&L, &c);
   }
   cholmod_finish(&c);
@@ -206,19 +281,19 @@ void bm_refill(benchmark::State& state, Case c) {
 /// (c) CHOLMOD symbolic analysis (fill-reducing ordering, supernodal structure) of K.
 void bm_analyze(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
-  CholmodFactor f(CholmodFactor::Kind::llt);
-  for (auto _ : state) f.analyze(d.system->K());
+  OrderedFactor f(d.system->K());
+  for (auto _ : state) f.analyze();
   set_common_counters(state, d);
 }
 
 /// (d) CHOLMOD numeric factorisation of K on a kept analysis: the floor of the modal solve.
 void bm_factorize(benchmark::State& state, Case c) {
   CaseData& d = data_for(c);
-  CholmodFactor f(CholmodFactor::Kind::llt);
-  f.analyze(d.system->K());
+  OrderedFactor f(d.system->K());
+  f.analyze();
   const Stopwatch watch;
   for (auto _ : state)
-    if (!f.factorize(d.system->K())) state.SkipWithError("K is not positive definite");
+    if (!f.factorize()) state.SkipWithError("K is not positive definite");
   const Timing t = watch.per(state.iterations());
   d.factorize_wall.push_back(t.wall);
   d.factorize_cpu.push_back(t.cpu);
@@ -321,13 +396,121 @@ void bm_modal(benchmark::State& state, Case c, EigenOptions options, double shif
   state.counters["ratio_cpu"] = t.cpu / median(d.factorize_cpu);
 }
 
-// ---- registration ------------------------------------------------------------------------------
-
+/// The options of this program (parse_settings).
 struct Settings {
   std::vector<long long> sizes{100, 1000, 10000, 100000};
   std::vector<FrameShape> shapes{FrameShape::block, FrameShape::bar};
   bool smoke = false;
+  bool pipeline = false;
+  int ncv = 0;
+  bool check_missing_modes = true;
 };
+
+// ---- pipeline (--pipeline) -------------------------------------------------------------------
+
+/// Peak resident set size of the process so far, GiB.
+double peak_rss_gib() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss is in KiB
+}
+
+/// One stage of the pipeline: wall and CPU time, s, and the peak RSS after it, GiB.
+struct Stage {
+  std::string name;
+  Timing t;
+  double rss = 0.0;
+};
+
+/// Runs `f` as a stage, prints it to stderr at once (the runs are long) and appends it.
+template <class F>
+void run_stage(std::vector<Stage>& stages, const std::string& name, F&& f) {
+  const Stopwatch watch;
+  f();
+  stages.push_back({name, watch.per(1), peak_rss_gib()});
+  const Stage& s = stages.back();
+  std::fprintf(stderr, "  %-12s wall %8.2f s  cpu %8.2f s  peak RSS %.2f GiB\n", name.c_str(),
+               s.t.wall, s.t.cpu, s.rss);
+}
+
+/// Mean time of one shift-invert operator application on `f` (the factor of K - sigma M), s.
+Timing opsolve_time(const CholmodFactor& f, const SparseMat& M, int repetitions) {
+  VecX x = VecX::Ones(M.rows()), t(M.rows()), u(M.rows()), y(M.rows());
+  const Stopwatch watch;
+  for (int r = 0; r < repetitions; ++r) {
+    f.apply_Pt_Ltinv(x.data(), t.data());
+    u.noalias() = M.selfadjointView<Eigen::Upper>() * t;
+    f.apply_Linv_P(u.data(), y.data());
+    x = y / y.norm();
+  }
+  return watch.per(repetitions);
+}
+
+/// Builds the case and runs `pkmfe solve`'s stages for a 10-mode modal analysis once; prints
+/// one Markdown row: shape, N, unknowns, nnz(L), ordering, then wall (cpu) s per stage, solves,
+/// restarts, solve share, f1 .. f10, peak RSS.
+void run_pipeline(const Case& c, const Settings& settings) {
+  std::vector<Stage> st;
+  std::fprintf(stderr, "%s (BLAS: %s)\n", c.key().c_str(), pkmfe::blas_description().c_str());
+  const FrameSpec spec = pkmfe::bench::frame_for_elements(c.target, c.shape);
+  Model model;
+  run_stage(st, "model", [&] { model = pkmfe::bench::make_frame(spec); });
+  std::unique_ptr<System> sys;
+  run_stage(st, "setup", [&] { sys = std::make_unique<System>(model); });
+  FactorStats fs;
+  run_stage(st, "analyse", [&] { fs = factor_stats(sys->K()); });
+  run_stage(st, "factor K", [&] { sys->stiffness_factor(); });
+  pkmfe::MobilityResult mob;
+  run_stage(st, "mobility", [&] { mob = pkmfe::mobility_of(*sys); });
+  EigenOptions o;
+  o.modes = 10;
+  o.ncv = settings.ncv;
+  o.check_missing_modes = settings.check_missing_modes;
+  pkmfe::EigenResult er;
+  run_stage(st, "modal", [&] {
+    er = pkmfe::solve_generalized_eigs(sys->K(), sys->M(), o, sys->shifted_factor());
+  });
+  if (!er.ok()) std::fprintf(stderr, "  modal failed: %s\n", er.message.c_str());
+  const Timing op = er.ok() ? opsolve_time(sys->shifted_factor(), sys->M(), 3) : Timing{};
+  double total_wall = 0.0, total_cpu = 0.0;
+  for (const Stage& s : st) total_wall += s.t.wall, total_cpu += s.t.cpu;
+  std::printf("| %s | %lld | %d | %.3gM | %s |", pkmfe::bench::shape_name(c.shape),
+              static_cast<long long>(model.beams().size()), sys->reduced_dofs(), fs.lnz * 1e-6,
+              fs.ordering.c_str());
+  for (const Stage& s : st) std::printf(" %.1f (%.1f) |", s.t.wall, s.t.cpu);
+  std::printf(" %.1f (%.1f) | %d | %d | %.2f (%.2f) | %d | %.3g-%.3g | %.2e | %.2f |\n", total_wall,
+              total_cpu, er.operator_solves, er.iterations, op.wall * er.operator_solves,
+              op.cpu * er.operator_solves, mob.mobility,
+              er.ok() ? std::sqrt(er.eigenvalues(0)) / (2 * kPi) : 0.0,
+              er.ok() ? std::sqrt(er.eigenvalues(er.eigenvalues.size() - 1)) / (2 * kPi) : 0.0,
+              er.ok() ? er.residuals.maxCoeff() : 0.0, peak_rss_gib());
+  std::fflush(stdout);
+}
+
+int run_pipelines(const Settings& s) {
+  std::printf(
+      "| shape | N | unknowns | nnz(L) | ordering | model s | setup s | analyse s | "
+      "factor K s | mobility s | modal s | total s | solves | restarts | "
+      "solves s | mobility | f1-f10 Hz | max residual | peak RSS GiB |\n");
+  for (const FrameShape shape : s.shapes)
+    for (const long long n : s.sizes) run_pipeline(Case{shape, n}, s);
+  return 0;
+}
+
+// ---- registration ------------------------------------------------------------------------------
+
+Ordering parse_ordering(const std::string& t) {
+  const std::map<std::string, Ordering> names{{"automatic", Ordering::automatic},
+                                              {"default", Ordering::automatic},
+                                              {"amd", Ordering::amd},
+                                              {"metis", Ordering::metis},
+                                              {"nesdis", Ordering::nesdis}};
+  const auto it = names.find(t);
+  if (it == names.end())
+    throw std::invalid_argument("unknown ordering " + t +
+                                " (automatic, default, amd, metis, nesdis)");
+  return it->second;
+}
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
@@ -360,6 +543,14 @@ Settings parse_settings(int& argc, char** argv) {
       }
     } else if (a == "--smoke") {
       s.smoke = true;
+    } else if (a == "--pipeline") {
+      s.pipeline = true;
+    } else if (a == "--nocheck") {
+      s.check_missing_modes = false;
+    } else if (a.rfind("--ncv=", 0) == 0) {
+      s.ncv = std::stoi(a.substr(6));
+    } else if (a.rfind("--ordering=", 0) == 0) {
+      g_ordering = parse_ordering(a.substr(11));
     } else {
       argv[out++] = argv[i];
     }
@@ -429,7 +620,9 @@ void register_all(const Settings& s) {
 
 int main(int argc, char** argv) {
   try {
-    register_all(parse_settings(argc, argv));
+    const Settings settings = parse_settings(argc, argv);
+    if (settings.pipeline) return run_pipelines(settings);
+    register_all(settings);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pkmfe_bench_frame: %s\n", e.what());
     return 2;
