@@ -58,7 +58,7 @@ void scatter_reactions(const Model& model, const std::vector<ConstraintRow>& con
   }
   // Joint rows are written in the joint frame Q: back to global axes.
   for (std::size_t j = 0; j < model.joints().size(); ++j) {
-    const Mat3 Q = detail::joint_frame(model.joint_matrix(static_cast<int>(j)));
+    const Mat3 Q = detail::joint_frame(model, static_cast<int>(j));
     res.joint_wrenches[j].head<3>() = Q.transpose() * joint_local[j].head<3>();
     res.joint_wrenches[j].tail<3>() = Q.transpose() * joint_local[j].tail<3>();
   }

@@ -109,12 +109,9 @@ void set_attachment_coefficients(const Model& m, ConstraintRow& r) {
     t.second = t.first == 6 * node + r.local ? 1.0 : -G(r.local, t.first - body_base);
 }
 
-/// Row d of Q (u_a - u_b) - Q H theta (translation or rotation part).
-void set_joint_coefficients(const Model& m, ConstraintRow& r) {
-  static const std::string no_context;
-  const Joint& jt = m.joints()[r.owner];
-  const Mat6X H = pkmfe::joint_matrix(jt.type, jt.axes, jt.flexure_real, no_context);
-  const Mat3 Q = joint_frame(H);
+/// Row d of Q (u_a - u_b) - Q H theta (translation or rotation part) for the joint's H and frame
+/// Q.
+void set_joint_coefficients(const Mat6X& H, const Mat3& Q, ConstraintRow& r) {
   const int d = r.local % 3, g = r.local < 3 ? 0 : 3;
   for (int c = 0; c < 3; ++c) {
     r.terms[c].second = Q(d, c);
@@ -123,14 +120,49 @@ void set_joint_coefficients(const Model& m, ConstraintRow& r) {
   for (int k = 0; k < H.cols(); ++k) r.terms[6 + k].second = -Q.row(d).dot(H.col(k).segment<3>(g));
 }
 
-}  // namespace
+/// Smallest sine of the angle between a joint's axis e1 and the link-fixed direction its frame's
+/// second axis is taken from (below it the next candidate is tried): e2 is that direction's
+/// component normal to e1, normalised, so at most 1 / 0.25 = 4 times its round-off.
+constexpr double kMinReferenceSine = 0.25;
 
-/// Orthonormal joint frame (rows e1, e2, e3): e1 along the first column of H that has a
-/// direction (its rotation or translation part), e2 along the second one's component normal to
-/// e1 if there is one, e3 = e1 x e2; identity for joints without a direction (fixed, spherical,
-/// real flexure).
-Mat3 joint_frame(const Mat6X& H) {
-  Vec3 dirs[2];
+/// True (and ref = c) if c is a direction at least kMinReferenceSine away from e1.
+bool accept_reference(const Vec3& c, const Vec3& e1, Vec3& ref) {
+  const double n = c.norm();
+  if (!(n > 0.0) || !std::isfinite(n) || e1.cross(c).norm() < kMinReferenceSine * n) return false;
+  ref = c / n;
+  return true;
+}
+
+/// A direction fixed in the link that `node` belongs to, not within kMinReferenceSine of e1:
+/// the axis of each beam element at the node (from the node to the element's other end), then
+/// the direction to each other node and to the centre of mass of the node's rigid body, then the
+/// `up` vector of each beam element at the node that has one. False if none qualifies.
+bool link_reference(const Model& m, int node, const Vec3& e1, Vec3& ref) {
+  const Vec3& x = m.nodes()[node].x;
+  for (const BeamElement& be : m.beams()) {
+    if (be.node_a != node && be.node_b != node) continue;
+    const int other = be.node_a == node ? be.node_b : be.node_a;
+    if (accept_reference(m.nodes()[other].x - x, e1, ref)) return true;
+  }
+  const int b = m.body_of_node(node);
+  if (b >= 0) {
+    const RigidBody& body = m.bodies()[b];
+    for (int k : body.nodes)
+      if (k != node && accept_reference(m.nodes()[k].x - x, e1, ref)) return true;
+    if (accept_reference(body.com - x, e1, ref)) return true;
+  }
+  for (const BeamElement& be : m.beams())
+    if ((be.node_a == node || be.node_b == node) && accept_reference(be.orientation.up, e1, ref))
+      return true;
+  return false;
+}
+
+/// Directions of H (rotation-only or translation-only columns): the first one, then the second
+/// one's component normal to it if there is one. Returns their count (0 for joints without a
+/// direction: fixed, spherical, real flexure).
+int joint_directions(const Mat6X& H, Vec3 dirs[2]) {
+  if (H.cols() == 6) return 0;
+  if (H.cols() == 3 && H.block<3, 3>(3, 0).isIdentity() && H.topRows<3>().isZero()) return 0;
   int nd = 0;
   for (int k = 0; k < H.cols() && nd < 2; ++k) {
     const Vec3 t = H.col(k).head<3>(), w = H.col(k).tail<3>();
@@ -144,15 +176,20 @@ Mat3 joint_frame(const Mat6X& H) {
     }
     dirs[nd++] = v.normalized();
   }
-  if (H.cols() == 3 && H.block<3, 3>(3, 0).isIdentity() && H.topRows<3>().isZero()) nd = 0;
-  if (H.cols() == 6) nd = 0;
+  return nd;
+}
+
+/// The frame of joint `j` with matrix H at the model's pose (see joint_frame).
+Mat3 frame_of(const Model& m, const Joint& jt, const Mat6X& H) {
+  Vec3 dirs[2];
+  const int nd = joint_directions(H, dirs);
   if (nd == 0) return Mat3::Identity();
   const Vec3 e1 = dirs[0];
-  Vec3 e2;
-  if (nd == 2) {
-    e2 = dirs[1];
-  } else {
-    const Vec3 ref = std::abs(e1.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  Vec3 e2 = dirs[1];
+  if (nd == 1) {
+    Vec3 ref;
+    if (!link_reference(m, jt.node_a, e1, ref) && !link_reference(m, jt.node_b, e1, ref))
+      ref = std::abs(e1.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     e2 = (ref - ref.dot(e1) * e1).normalized();
   }
   Mat3 Q;
@@ -160,6 +197,13 @@ Mat3 joint_frame(const Mat6X& H) {
   Q.row(1) = e2;
   Q.row(2) = e1.cross(e2);
   return Q;
+}
+
+}  // namespace
+
+Mat3 joint_frame(const Model& m, int j) {
+  const Joint& jt = m.joints()[j];
+  return frame_of(m, jt, m.joint_matrix(j));
 }
 
 std::vector<ConstraintRow> build_constraint_rows(const Model& m, const DofMap& dofs) {
@@ -174,6 +218,10 @@ std::vector<ConstraintRow> build_constraint_rows(const Model& m, const DofMap& d
 }
 
 void refresh_row_values(const Model& m, std::vector<ConstraintRow>& rows) {
+  static const std::string no_context;
+  int joint = -1;  // the joint whose H and frame are current (its rows are consecutive)
+  Mat6X H;
+  Mat3 Q;
   for (auto& r : rows) {
     switch (r.kind) {
       case ConstraintRow::Kind::support:
@@ -185,7 +233,13 @@ void refresh_row_values(const Model& m, std::vector<ConstraintRow>& rows) {
         set_attachment_coefficients(m, r);
         break;
       case ConstraintRow::Kind::joint:
-        set_joint_coefficients(m, r);
+        if (r.owner != joint) {
+          const Joint& jt = m.joints()[r.owner];
+          H = pkmfe::joint_matrix(jt.type, jt.axes, jt.flexure_real, no_context);
+          Q = frame_of(m, jt, H);
+          joint = r.owner;
+        }
+        set_joint_coefficients(H, Q, r);
         break;
     }
   }

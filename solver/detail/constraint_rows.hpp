@@ -13,8 +13,24 @@ namespace pkmfe::detail {
 
 using ConstraintRow = pkmfe::ConstraintRow;
 
-/// Orthonormal frame of a joint (rows e1, e2, e3) in which its constraint rows are written.
-Mat3 joint_frame(const Mat6X& H);
+/// Orthonormal frame (rows e1, e2, e3, global axes) in which joint `j`'s constraint rows are
+/// written, at the model's pose. e1 is along the first column of H that has a direction (its
+/// rotation or translation part); e2 along the second one's component normal to e1 if there is
+/// one (universal, planar), else along the component normal to e1 of a direction fixed in one of
+/// the joint's links (see below); e3 = e1 x e2; identity for joints without a direction (fixed,
+/// spherical, real flexure).
+///
+/// The link-fixed reference of a one-direction joint (revolute, prismatic, cylindrical, axial
+/// flexure) is the first of, at node_a then at node_b: the axis of each beam element at the node,
+/// the direction to each other node and to the centre of mass of the node's rigid body, the `up`
+/// vector of each beam element at the node; the first whose angle to e1 has a sine >= 0.25.
+/// The joint's axis is fixed in both of its links, so when the links move rigidly between poses
+/// (a family's or a mechanism's poses) that angle is constant: the same candidate is taken at
+/// every pose, it never becomes parallel to e1 and the frame turns with the joint, so the rows
+/// keep their meaning and the recorded elimination replays (System::refill). Without such a
+/// direction (a joint between free nodes) the reference is the global x axis, or y when
+/// |e1.x| >= 0.9.
+Mat3 joint_frame(const Model& model, int j);
 
 /// All constraint rows of the model, in the order supports, fixed bodies, locked coordinates,
 /// attachments, joints, with their coefficients at the model's current pose.
