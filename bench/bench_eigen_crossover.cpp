@@ -77,7 +77,9 @@ int main(int argc, char** argv) {
   for (int n : smoke ? std::vector<int>{8} : std::vector<int>{4, 6, 8, 10, 12, 16, 20, 30})
     cases.push_back({"tube " + std::to_string(n), tube(n)});
 
-  std::printf("| model | n | modes | dense ms | sparse ms | sparse / dense | lambda_top dense/sparse - 1 |\n");
+  std::printf(
+      "| model | n | modes | dense ms | sparse ms | sparse / dense | lambda_top dense/sparse - 1 "
+      "|\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
   bool all_ok = true;
   for (const Case& c : cases) {

@@ -69,9 +69,15 @@ int main(int argc, char** argv) {
     if (std::strncmp(argv[i], "--reps=", 7) == 0) reps = std::max(1, std::atoi(argv[i] + 7));
     if (std::strcmp(argv[i], "--smoke") == 0) smoke = true;
   }
-  std::vector<std::string> examples = {
-      "schonflies_sweep.yaml", "delta.yaml", "rrr3_planar.yaml", "h4.yaml", "ups3.yaml",
-      "ups4.yaml",             "pus6.yaml",  "planar_2dof_redundant.yaml"};
+  std::vector<std::string> examples = {"stewart_6ups.yaml",
+                                       "schonflies_sweep.yaml",
+                                       "delta.yaml",
+                                       "rrr3_planar.yaml",
+                                       "h4.yaml",
+                                       "ups3.yaml",
+                                       "ups4.yaml",
+                                       "pus6.yaml",
+                                       "planar_2dof_redundant.yaml"};
   if (smoke) {
     reps = 1;
     examples = {"pus6.yaml"};

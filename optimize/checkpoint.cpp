@@ -25,7 +25,8 @@ json identity(const ModelFile& file, const OptimizeSpec& spec) {
                      {"generations", a.generations},
                      {"seed", a.seed},
                      {"penalty", a.penalty}};
-  for (const auto& v : spec.variables) id["variables"].push_back({v.name, v.min, v.max});
+  for (const auto& v : spec.variables)
+    id["variables"].push_back(v.discrete() ? json{v.name, v.values} : json{v.name, v.min, v.max});
   for (const auto& o : spec.objectives) id["objectives"].push_back({o.quantity, o.maximize});
   id["constraints"] = json::array();
   for (const auto& c : spec.constraints)

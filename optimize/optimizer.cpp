@@ -71,7 +71,8 @@ struct PagmoProblem {
     for (double& v : f) v = std::min(v + pf, kFailedFitness);
     return f;
   }
-  pagmo::vector_double fitness(const pagmo::vector_double& x) const {
+  pagmo::vector_double fitness(const pagmo::vector_double& u) const {
+    const std::vector<double> x = design_values(evaluator->spec(), u);
     const DesignEvaluation* c = recorder->cached(static_cast<std::size_t>(recorder->size()), x);
     // The algorithms that evaluate one design at a time (sga, de, cmaes, sa after the initial
     // population) give it every thread (and the processes of an MPI job).
@@ -82,7 +83,8 @@ struct PagmoProblem {
   }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     pagmo::vector_double lo, hi;
-    for (const auto& v : evaluator->spec().variables) lo.push_back(v.min), hi.push_back(v.max);
+    for (const auto& v : evaluator->spec().variables)
+      lo.push_back(v.search_min()), hi.push_back(v.search_max());
     return {lo, hi};
   }
   pagmo::vector_double::size_type get_nobj() const { return evaluator->spec().objectives.size(); }
@@ -101,16 +103,18 @@ struct ParallelBfe {
     std::vector<DesignEvaluation> batch(n);
     std::vector<bool> done(n, false);
     const auto base = static_cast<std::size_t>(udp->recorder->size());
+    const OptimizeSpec& spec = udp->evaluator->spec();
+    std::vector<std::vector<double>> designs(n);  // the values (discrete variables mapped)
     for (std::size_t i = 0; i < n; ++i) {
-      const std::vector<double> x(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx);
-      if (const DesignEvaluation* c = udp->recorder->cached(base + i, x))
+      designs[i] = design_values(
+          spec, std::vector<double>(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx));
+      if (const DesignEvaluation* c = udp->recorder->cached(base + i, designs[i]))
         batch[i] = *c, done[i] = true;
     }
     std::vector<std::size_t> todo;
     std::vector<std::vector<double>> xs;
     for (std::size_t i = 0; i < n; ++i)
-      if (!done[i])
-        todo.push_back(i), xs.emplace_back(dvs.begin() + i * nx, dvs.begin() + (i + 1) * nx);
+      if (!done[i]) todo.push_back(i), xs.push_back(designs[i]);
     auto computed = evaluate_batch(*udp->evaluator, xs, threads);
     for (std::size_t k = 0; k < todo.size(); ++k) batch[todo[k]] = std::move(computed[k]);
     pagmo::vector_double out;

@@ -241,8 +241,10 @@ json optimize_json(const OptimizeSpec& spec, const OptimizeResult& r) {
   const AlgorithmSpec& a = spec.algorithm;
   j["algorithm"] = {{"name", a.name}, {"population", a.population}, {"generations", a.generations},
                     {"seed", a.seed}, {"penalty", a.penalty},       {"library", "pagmo2"}};
-  for (const auto& v : spec.variables)
+  for (const auto& v : spec.variables) {
     j["variables"][v.name] = {{"min", v.min}, {"max", v.max}, {"nominal", v.nominal}};
+    if (v.discrete()) j["variables"][v.name]["values"] = v.values;
+  }
   j["objectives"] = json::array();
   for (std::size_t k = 0; k < spec.objectives.size(); ++k) {
     json o = {{"quantity", spec.objectives[k].quantity},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/io/input/model_reader.hpp>
@@ -88,6 +89,42 @@ bool used_as_integer(const std::string& yaml, const std::string& source, const M
   return false;
 }
 
+std::string format_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+/// [min, max], min < max.
+void read_range(const std::string& source, const YAML::Node& b, const std::string& k,
+                DesignVariable& v) {
+  if (!b.IsSequence() || b.size() != 2)
+    fail(source, b, k, "expected [min, max] or {values: [v1, v2, ...]}");
+  v.min = number(source, b[0], k);
+  v.max = number(source, b[1], k);
+  if (!(v.min < v.max))
+    fail(source, b, k,
+         "empty or inverted bounds: min must be below max (got [" + b[0].Scalar() + ", " +
+             b[1].Scalar() + "])");
+}
+
+/// {values: [v1, v2, ...]}: at least two distinct finite numbers, stored ascending.
+void read_discrete_set(const std::string& source, const YAML::Node& b, const std::string& k,
+                       DesignVariable& v) {
+  check_keys(source, b, k, {"values"});
+  const YAML::Node vs = b["values"];
+  if (!vs || !vs.IsSequence() || vs.size() < 2)
+    fail(source, vs ? vs : b, k + ".values", "expected a list of at least two numbers");
+  for (const auto& e : vs) v.values.push_back(number(source, e, k + ".values"));
+  std::sort(v.values.begin(), v.values.end());
+  for (std::size_t i = 1; i < v.values.size(); ++i)
+    if (v.values[i] == v.values[i - 1])
+      fail(source, vs, k + ".values",
+           "the value " + format_number(v.values[i]) + " appears twice (the values must differ)");
+  v.min = v.values.front();
+  v.max = v.values.back();
+}
+
 std::vector<DesignVariable> read_variables(const std::string& yaml, const std::string& source,
                                            const YAML::Node& n, const ModelFile& file) {
   const std::string key = "optimize.variables";
@@ -109,13 +146,10 @@ std::vector<DesignVariable> read_variables(const std::string& yaml, const std::s
                (names.empty() ? "; the file has no parameters" : ""));
     v.nominal = p->second;
     const YAML::Node b = it->second;
-    if (!b.IsSequence() || b.size() != 2) fail(source, b, k, "expected [min, max]");
-    v.min = number(source, b[0], k);
-    v.max = number(source, b[1], k);
-    if (!(v.min < v.max))
-      fail(source, b, k,
-           "empty or inverted bounds: min must be below max (got [" + b[0].Scalar() + ", " +
-               b[1].Scalar() + "])");
+    if (b.IsMap())
+      read_discrete_set(source, b, k, v);
+    else
+      read_range(source, b, k, v);
     if (used_as_integer(yaml, source, file, v))
       fail(source, it->first, k,
            "'" + v.name +
@@ -286,6 +320,20 @@ void check_quantity(const std::string& q, const std::string& at) {
 }
 
 }  // namespace
+
+double DesignVariable::value_at(double u) const {
+  if (!discrete()) return u;
+  const double n = static_cast<double>(values.size());
+  const double i = std::floor(std::min(std::max(u, 0.0), n - 1.0));
+  return values[static_cast<std::size_t>(i)];
+}
+
+std::vector<double> design_values(const OptimizeSpec& spec, const std::vector<double>& u) {
+  std::vector<double> x(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i)
+    x[i] = i < spec.variables.size() ? spec.variables[i].value_at(u[i]) : u[i];
+  return x;
+}
 
 const std::vector<std::string>& optimize_algorithm_names() {
   static const std::vector<std::string> names{"sga", "pso", "sa", "de", "cmaes", "nsga2"};

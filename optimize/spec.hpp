@@ -14,12 +14,26 @@ struct ModelFile;
 
 /// One design variable: a parameter of the file (a structure file's `parameters`, a family
 /// file's `variables` or `parameters`) and its closed range, SI units.
+///
+/// A discrete variable (`NAME: {values: [v1, v2, ...]}`: a catalogue of tube walls, standard
+/// diameters) takes one of `values` (at least two, distinct, ascending as stored; min and max
+/// are the smallest and largest). The optimiser searches it as a continuous index u in
+/// [0, n] (every algorithm handles that), and the design's value is values[min(floor(u), n-1)]:
+/// each value owns an interval of length 1 of the search space.
 struct DesignVariable {
   std::string name;
   double min = 0.0;
   double max = 0.0;
   double nominal = 0.0;  ///< the file's resolved value (recorded; not required inside the range)
   std::string where;     ///< "FILE:LINE: optimize.variables.NAME"
+  std::vector<double> values;  ///< the discrete set, ascending; empty: the range [min, max]
+
+  bool discrete() const { return !values.empty(); }
+  /// Bounds of the search space the optimiser sees: [min, max], or [0, n] when discrete.
+  double search_min() const { return discrete() ? 0.0 : min; }
+  double search_max() const { return discrete() ? static_cast<double>(values.size()) : max; }
+  /// The design's value at the search coordinate u (u itself for a range).
+  double value_at(double u) const;
 };
 
 /// A quantity computed for a design (docs/optimisation.md "Quantities"): "mass", "f1".."fK",
@@ -74,6 +88,9 @@ struct OptimizeSpec {
   AlgorithmSpec algorithm;
   std::string where;  ///< "FILE:LINE: optimize"
 };
+
+/// The design's values at the optimiser's search coordinates `u` (one per variable).
+std::vector<double> design_values(const OptimizeSpec& spec, const std::vector<double>& u);
 
 /// The algorithm names accepted by optimize.algorithm.name.
 const std::vector<std::string>& optimize_algorithm_names();

@@ -88,7 +88,8 @@ struct NameCollector {
 [[noreturn]] void rethrow(const mu::Parser::exception_type& e) {
   std::string msg = e.GetMsg();
   // muparser reports a trailing operator ("b*+", "+") as an internal error of its stack.
-  if (e.GetCode() == mu::ecINTERNAL_ERROR) msg = "Unexpected end of expression (an operator without its operand)";
+  if (e.GetCode() == mu::ecINTERNAL_ERROR)
+    msg = "Unexpected end of expression (an operator without its operand)";
   // muparser's positions are 0-based; say it for the user's sake.
   throw ExpressionError(ExpressionError::Kind::syntax, one_line(msg));
 }

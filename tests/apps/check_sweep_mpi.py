@@ -101,6 +101,14 @@ def interrupt(mpi, pkmfe, grid, out, sig, ref):
     _, err = proc.communicate(timeout=120)
     print(f"$ mpirun -np 2 pkmfe sweep ... <- {sig.name} -> {proc.returncode}")
     m = re.search(r"sweep stopped \(.*\): (\d+) of (\d+) poses done", err)
+    if not m and sig == signal.SIGINT and os.path.exists(partial):
+        # Killed before the report (mpirun sends SIGKILL about 1 s after its SIGTERM, which a
+        # loaded machine's ranks may not beat): what was written must resume to the same result.
+        print(f"  {sig.name}: no report (killed), {partial_rows(out)} rows kept")
+        run(mpi + ["-np", "2", pkmfe, "sweep", grid, "--out", out, "--threads", "1", "--resume",
+                   "-q"], 0)
+        same_files(out, ref, f"{sig.name} then resumed")
+        return
     if not m:
         fail(f"{sig.name}: no 'sweep stopped' report:\n{err}")
     # mpirun forwards SIGUSR1 and the ranks exit 130; on SIGINT OpenMPI's mpirun sends the
@@ -163,8 +171,16 @@ def main():
         f.write(text.replace("x: [-0.15, 0.15, 0.05]", "x: [-0.45, 0.45, 0.05]"))
     wide_ref = os.path.join(work, "wide_one")
     run([pkmfe, "sweep", wide, "--out", wide_ref, "--threads", "2", "-q"], 0)
-    for sig in (signal.SIGUSR1, signal.SIGINT):
-        interrupt(mpi, pkmfe, wide, os.path.join(work, f"stop_{sig.name}"), sig, wide_ref)
+    interrupt(mpi, pkmfe, wide, os.path.join(work, "stop_SIGUSR1"), signal.SIGUSR1, wide_ref)
+    # mpirun acts on SIGINT about 1 s after it (SIGTERM to the ranks): a sweep of several
+    # seconds (5915 poses), so that the ranks are still sweeping then.
+    long = os.path.join(work, "long.yaml")
+    with open(long, "w") as f:
+        f.write(text.replace("x: [-0.15, 0.15, 0.05], y: [-0.15, 0.15, 0.05]",
+                             "x: [-0.45, 0.45, 0.01], y: [-0.15, 0.15, 0.025]"))
+    long_ref = os.path.join(work, "long_one")
+    run([pkmfe, "sweep", long, "--out", long_ref, "--threads", "2", "-q"], 0)
+    interrupt(mpi, pkmfe, long, os.path.join(work, "stop_SIGINT"), signal.SIGINT, long_ref)
 
     # 4. errors reach every rank, reported once
     p = run(mpi + ["-np", "2", pkmfe, "sweep", os.path.join(work, "missing.yaml"), "--out",

@@ -2,6 +2,7 @@
 // on problems with closed-form optima, reproducibility and thread-count independence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -338,6 +339,71 @@ TEST(OptimizeEvaluate, SweepQuantitiesAreTheSweepsWorstAndGlobalValues) {
   EXPECT_EQ(e.quantities.at("f1"), f1);
   EXPECT_EQ(e.quantities.at("k_min"), kmin);
   EXPECT_LT(f1, global_index_f1(r));  // the worst pose is below the mean
+}
+
+/// A catalogue of diameters: minimum mass with f1 >= 50 Hz. The mass grows with d, so the
+/// optimum is the smallest catalogue diameter whose f1 (the same FE model, evaluated for every
+/// catalogue value here) is at least 50 Hz; every algorithm finds it, and the history holds
+/// catalogue values only. The closed-form d* (optimal_diameter) lies between two entries.
+TEST(OptimizeAlgorithms, DiscreteSetGivesTheLightestFeasibleCatalogueValue) {
+  const std::vector<double> catalogue = {0.020, 0.025, 0.032, 0.040, 0.050, 0.063, 0.080};
+  std::string values;
+  for (double d : catalogue) values += (values.empty() ? "" : ", ") + std::to_string(d);
+  for (const char* algorithm : {"{name: pso, population: 8, generations: 10, seed: 3}",
+                                "{name: sga, population: 8, generations: 10, seed: 3}",
+                                "{name: de, population: 8, generations: 10, seed: 3}"}) {
+    const Problem s = setup(cantilever("  variables: {d: {values: [" + values +
+                                       "]}}\n  objectives: [{minimize: mass}]\n"
+                                       "  constraints: [{f1: \">= 50\"}]\n  algorithm: " +
+                                       std::string(algorithm) + "\n"));
+    ASSERT_TRUE(s.spec.variables[0].discrete());
+    EXPECT_DOUBLE_EQ(s.spec.variables[0].min, 0.020);
+    EXPECT_DOUBLE_EQ(s.spec.variables[0].max, 0.080);
+    const DesignEvaluator ev(s.yaml, "t.yaml", s.file, s.spec);
+    double expected = 0.0;  // by enumeration of the catalogue
+    for (double d : catalogue) {
+      const DesignEvaluation e = ev.evaluate({d});
+      if (e.ok() && e.quantities.at("f1") >= 50.0) {
+        expected = d;
+        break;
+      }
+    }
+    const double dstar = optimal_diameter(50.0);
+    ASSERT_GT(expected, dstar);  // the catalogue has no entry at d*: the set matters
+    OptimizeOptions opt;
+    opt.threads = 2;
+    const OptimizeResult r = run_optimization(ev, opt);
+    ASSERT_TRUE(r.best_feasible()) << algorithm;
+    EXPECT_EQ(r.history[r.best].x[0], expected) << algorithm;
+    for (const DesignEvaluation& e : r.history)
+      EXPECT_NE(std::find(catalogue.begin(), catalogue.end(), e.x[0]), catalogue.end())
+          << algorithm << ": " << e.x[0] << " is not in the catalogue";
+  }
+}
+
+TEST(OptimizeSpec, DiscreteSetsAreValidated) {
+  const std::string obj = "  objectives: [{minimize: mass}]\n";
+  EXPECT_NE(block_error(cantilever("  variables: {d: {values: [0.02]}}\n" + obj))
+                .find("optimize.variables.d.values: expected a list of at least two numbers"),
+            std::string::npos);
+  EXPECT_NE(block_error(cantilever("  variables: {d: {values: [0.02, 0.03, 0.02]}}\n" + obj))
+                .find("the value 0.02 appears twice"),
+            std::string::npos);
+  EXPECT_NE(block_error(cantilever("  variables: {d: {value: [0.02, 0.03]}}\n" + obj))
+                .find("optimize.variables.d.value: unknown key"),
+            std::string::npos);
+  EXPECT_NE(block_error(cantilever("  variables: {d: {values: [0.02, x]}}\n" + obj))
+                .find("t.yaml:18: optimize.variables.d.values"),
+            std::string::npos);
+  // The search coordinate: each value owns [i, i + 1), the top end belongs to the last value.
+  DesignVariable v;
+  v.values = {1.0, 2.0, 5.0};
+  EXPECT_EQ(v.value_at(0.0), 1.0);
+  EXPECT_EQ(v.value_at(0.999), 1.0);
+  EXPECT_EQ(v.value_at(1.0), 2.0);
+  EXPECT_EQ(v.value_at(2.5), 5.0);
+  EXPECT_EQ(v.value_at(3.0), 5.0);
+  EXPECT_EQ(v.search_max(), 3.0);
 }
 
 }  // namespace
