@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
@@ -17,15 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "thread_cpu_time.hpp"
+
 namespace {
 
 using namespace pkmfe;
 
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using bench::thread_cpu_seconds;
 
 /// A steel tube (d 20 mm, t 2 mm, 1 m) clamped at x = 0, cut into n elements.
 Model tube(int n) {
@@ -47,9 +44,9 @@ double time_solve(const SparseMat& K, const SparseMat& M, const EigenOptions& eo
   CholmodFactor factor(CholmodFactor::Kind::llt);
   double best = 1e300;
   for (int r = 0; r < reps + 1; ++r) {  // the first call also does the symbolic analysis
-    const double t0 = cpu_seconds();
+    const double t0 = thread_cpu_seconds();
     const EigenResult er = solve_generalized_eigs(K, M, eo, factor);
-    const double t = 1e3 * (cpu_seconds() - t0);
+    const double t = 1e3 * (thread_cpu_seconds() - t0);
     ok = ok && er.ok();
     if (er.ok()) f_last = er.eigenvalues(er.eigenvalues.size() - 1);
     if (r > 0) best = std::min(best, t);

@@ -10,13 +10,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <pkmfe/io/input/model_reader.hpp>
 #include <pkmfe/solver/eigen_solver.hpp>
 #include <pkmfe/solver/system.hpp>
 #include <pkmfe/studies/sweep.hpp>
 #include <string>
 #include <vector>
+
+#include "thread_cpu_time.hpp"
 
 #ifndef PKMFE_SOURCE_DIR
 #error "PKMFE_SOURCE_DIR must point at the source tree (examples/)"
@@ -26,11 +27,7 @@ namespace {
 
 using namespace pkmfe;
 
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using bench::thread_cpu_seconds;
 
 void row(const std::string& example, int reps) {
   const ModelFile file = read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/" + example);
@@ -43,9 +40,9 @@ void row(const std::string& example, int reps) {
   double best = 1e300, f1 = 0.0;
   int reachable = 0;
   for (int r = 0; r < reps; ++r) {
-    const double t0 = cpu_seconds();
+    const double t0 = thread_cpu_seconds();
     const SweepResult res = run_sweep(*spec.family, spec.sweep, so);
-    best = std::min(best, cpu_seconds() - t0);
+    best = std::min(best, thread_cpu_seconds() - t0);
     reachable = res.reachable;
     f1 = 0.0;
     for (const SweepPoint& p : res.points)

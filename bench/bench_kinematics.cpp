@@ -8,23 +8,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <pkmfe/kinematics/detail/mechanism_data.hpp>
 #include <pkmfe/kinematics/mechanism_family.hpp>
 #include <pkmfe/studies/sweep.hpp>
 #include <random>
 #include <string>
 
+#include "thread_cpu_time.hpp"
+
 namespace {
 
 using namespace pkmfe;
 
-/// CPU time of this thread (s): the machine is shared, wall clock would count the others.
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using bench::thread_cpu_seconds;
 
 std::unique_ptr<MechanismFamily> as_mechanism(const Family& f, std::vector<std::string> task) {
   MechanismSpec spec;
@@ -49,13 +45,13 @@ std::vector<Pose> poses(const Pose& home, double dx, double da, bool full, int n
 /// Mean time per call (microseconds) of f over the poses.
 template <class F>
 double per_pose_us(const std::vector<Pose>& ps, F&& f) {
-  const double t0 = cpu_seconds();
+  const double t0 = thread_cpu_seconds();
   int reps = 0;
   do {  // at least 0.2 s of CPU
     for (const Pose& p : ps) f(p);
     ++reps;
-  } while (cpu_seconds() - t0 < 0.2);
-  return 1e6 * (cpu_seconds() - t0) / static_cast<double>(ps.size() * reps);
+  } while (thread_cpu_seconds() - t0 < 0.2);
+  return 1e6 * (thread_cpu_seconds() - t0) / static_cast<double>(ps.size() * reps);
 }
 
 PositionResult dense_inverse(const Mechanism& m, const Pose& p) {
@@ -99,9 +95,9 @@ void sweep_row(const char* name, const Family& closed, const MechanismFamily& ge
   int reachable[2];
   const Family* fams[2] = {&closed, &generic};
   for (int k = 0; k < 2; ++k) {
-    const double t0 = cpu_seconds();
+    const double t0 = thread_cpu_seconds();
     const SweepResult r = run_sweep(*fams[k], grid, o);
-    t[k] = 1e3 * (cpu_seconds() - t0) / grid.size();
+    t[k] = 1e3 * (thread_cpu_seconds() - t0) / grid.size();
     f1[k] = 0.0;
     reachable[k] = r.reachable;
     for (const SweepPoint& p : r.points)

@@ -16,6 +16,8 @@
 #include <pkmfe/studies/sweep.hpp>
 #include <string>
 
+#include "optimize_test_util.hpp"
+
 namespace pkmfe {
 namespace {
 
@@ -34,28 +36,9 @@ std::string cantilever(const std::string& optimize,
          analysis + "optimize:\n" + optimize;
 }
 
-struct Problem {
-  std::string yaml;
-  ModelFile file;
-  OptimizeSpec spec;
-};
-
-Problem setup(const std::string& yaml) {
-  Problem s{yaml, read_model_string(yaml, "t.yaml"), {}};
-  s.spec = read_optimize_spec(yaml, "t.yaml", s.file);
-  return s;
-}
-
-/// The InputError message of reading the block (and building its evaluator), "" if none.
-std::string block_error(const std::string& yaml) {
-  try {
-    Problem s = setup(yaml);
-    DesignEvaluator ev(yaml, "t.yaml", s.file, s.spec);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using optimize_test::block_error;
+using optimize_test::Problem;
+using optimize_test::setup;
 
 /// Closed-form minimum-mass outer diameter of a tube cantilever with f1 >= f_min (Euler-
 /// Bernoulli: f1 = beta1^2 / (2 pi L^2) sqrt(E I / (rho A)), I / A = (d^2 + (d - 2t)^2) / 16;

@@ -13,6 +13,8 @@
 #include <pkmfe/optimize/spec.hpp>
 #include <string>
 
+#include "optimize_test_util.hpp"
+
 namespace pkmfe {
 namespace {
 
@@ -25,27 +27,9 @@ std::string h4(const std::string& sweep, const std::string& optimize,
          optimize;
 }
 
-struct Problem {
-  std::string yaml;
-  ModelFile file;
-  OptimizeSpec spec;
-};
-
-Problem setup(const std::string& yaml) {
-  Problem s{yaml, read_model_string(yaml, "t.yaml"), {}};
-  s.spec = read_optimize_spec(yaml, "t.yaml", s.file);
-  return s;
-}
-
-std::string block_error(const std::string& yaml) {
-  try {
-    Problem s = setup(yaml);
-    DesignEvaluator ev(yaml, "t.yaml", s.file, s.spec);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using optimize_test::block_error;
+using optimize_test::Problem;
+using optimize_test::setup;
 
 const std::string kLine = "{x: [0, 0, 0.1], y: [0, 0, 0.1], z: [-1.0, 0.0, 0.01], rotation_z: 0}";
 
