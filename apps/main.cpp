@@ -287,6 +287,11 @@ CLI::App* add_optimize(CLI::App& app, pkmfe::OptimizeCommand& oa) {
                   "--resume)")
       ->check(kPositive)
       ->type_name("N");
+  opt->add_option("--refine", oa.refine,
+                  "evaluate the final designs again on the sweep grid with its steps divided by "
+                  "K (default 1: not again)")
+      ->check(CLI::Range(1, 64))
+      ->type_name("K");
   return opt;
 }
 

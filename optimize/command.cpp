@@ -61,6 +61,17 @@ std::string progress_tail(const OptimizeSpec& spec, const OptimizeProgress& p) {
   return o.str();
 }
 
+/// --refine: the best design and the Pareto front again on the grid with steps / k.
+void refine_final_designs(const DesignEvaluator& ev, const ModelFile& file, int k, int threads,
+                          OptimizeResult& r) {
+  if (k <= 1 || r.best < 0) return;
+  r.refine = k;
+  r.refined_poses = refined_grid(file.family->sweep, k).size();
+  const int t = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  r.refined.push_back(ev.evaluate(r.history[r.best].x, std::max(1, t), k));
+  for (const long i : r.pareto) r.refined.push_back(ev.evaluate(r.history[i].x, std::max(1, t), k));
+}
+
 }  // namespace
 
 CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console) {
@@ -69,6 +80,9 @@ CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console
   const std::string yaml = read_text(c.model);
   const OptimizeSpec spec = read_optimize_spec(yaml, start.file.source, start.file);
   const DesignEvaluator evaluator(yaml, start.file.source, start.file, spec);
+  if (c.refine > 1 && !evaluator.has_sweep())
+    throw InputError(start.file.source + ": --refine " + std::to_string(c.refine) +
+                     ": the file has no sweep grid to refine");
   const OutputLock lock(c.out);
   prepare_output_dir(c.out);
   OptimizeOptions opt;
@@ -93,8 +107,18 @@ CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console
       line.draw(p.generation, p.generations, p.generation >= p.generations,
                 [&] { return progress_tail(spec, p); });
     };
-  const OptimizeResult r = run_optimization(evaluator, opt);
+  OptimizeResult r = run_optimization(evaluator, opt);
   line.finish();
+  if (!r.stopped) {
+    if (c.refine > 1 && !console.quiet)
+      console.err << "pkmfe: evaluating the final designs on the grid with steps / " << c.refine
+                  << "\n";
+    refine_final_designs(evaluator, start.file, c.refine, c.threads, r);
+    if (!r.refined.empty() && r.best_feasible() && !r.refined[0].feasible)
+      console.err << "pkmfe: warning: the best design is infeasible on the refined grid ("
+                  << (r.refined[0].ok() ? "a constraint is violated" : r.refined[0].message)
+                  << "): search on a finer grid\n";
+  }
   if (r.stopped) {
     write_checkpoint(cp, start.file, spec, r.history);
     if (!console.quiet)
@@ -117,6 +141,10 @@ CommandOutcome optimize_command(const OptimizeCommand& c, const Console& console
     s << (r.best_feasible() ? "best feasible design:\n" : "no feasible design; least infeasible:\n")
       << describe_design(spec, r.history[r.best]);
   if (spec.objectives.size() > 1) s << "pareto front: " << r.pareto.size() << " designs\n";
+  if (!r.refined.empty())
+    s << "best design on the refined grid (steps / " << r.refine << ", " << r.refined_poses
+      << " poses)" << (r.refined[0].feasible ? "" : ", infeasible") << ":\n"
+      << describe_design(spec, r.refined[0]);
   console.print(s.str());
   if (r.stopped) return CommandOutcome::stopped;
   return r.best_feasible() ? CommandOutcome::done : CommandOutcome::failed;

@@ -18,7 +18,10 @@ struct OptimizeCommand {
   int threads = 0;                   ///< batch evaluation threads; 0: all cores
   bool resume = false;               ///< continue from OUT/optimize.checkpoint.json if there is one
   int max_generations = 0;           ///< > 0: run at most this many new generations, then stop
-  std::string program = "pkmfe";     ///< argv[0], for the resume command
+  /// > 1: the best design (and the Pareto front) evaluated again on the sweep grid with its
+  /// steps divided by `refine` (optimize.json "refined"); the search itself uses the file's grid.
+  int refine = 1;
+  std::string program = "pkmfe";  ///< argv[0], for the resume command
   /// Polled after each generation (thread-safe): true stops the run after it.
   std::function<bool()> cancel;
 };

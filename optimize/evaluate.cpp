@@ -149,6 +149,22 @@ void judge(const OptimizeSpec& spec, DesignEvaluation& e) {
 
 }  // namespace
 
+SweepGrid refined_grid(const SweepGrid& grid, int k) {
+  if (k <= 1) return grid;
+  SweepGrid g = grid;
+  for (SweepRange* r : {&g.x, &g.y, &g.z})
+    if (r->count() > 1) r->step /= k;
+  std::vector<double> rz;
+  for (std::size_t i = 0; i < grid.rotations_z.size(); ++i) {
+    rz.push_back(grid.rotations_z[i]);
+    if (i + 1 == grid.rotations_z.size()) break;
+    const double a = grid.rotations_z[i], b = grid.rotations_z[i + 1];
+    for (int j = 1; j < k; ++j) rz.push_back(a + (b - a) * j / k);
+  }
+  g.rotations_z = rz;
+  return g;
+}
+
 double sweep_cell_measure(const SweepGrid& grid) {
   double w = grid.cell_volume(0);
   if (grid.nr() > 1) w *= (grid.rotations_z.back() - grid.rotations_z.front()) / (grid.nr() - 1);
@@ -214,7 +230,8 @@ DesignEvaluator::DesignEvaluator(std::string yaml, std::string source, const Mod
       names_.push_back(o.quantity);
 }
 
-DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x, int sweep_threads) const {
+DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x, int sweep_threads,
+                                           int refine) const {
   DesignEvaluation e;
   e.x = x;
   ReadOptions read;
@@ -232,7 +249,8 @@ DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x, int swe
       so.threads = std::max(1, sweep_threads);
       so.modes = f.analysis.run_modal ? f.analysis.modal.modes : 3;
       so.system = f.analysis.system;
-      const SweepResult r = run_sweep(*f.family->family, f.family->sweep, so);
+      const SweepGrid grid = refined_grid(f.family->sweep, refine);
+      const SweepResult r = run_sweep(*f.family->family, grid, so);
       if (r.failed > 0 || r.reachable == 0)
         throw NumericalError(r.reachable == 0 ? "no pose of the sweep grid is reachable"
                                               : std::to_string(r.failed) +

@@ -32,6 +32,10 @@ struct DesignEvaluation {
   bool feasible = false;  ///< ok and every violation 0
 };
 
+/// The grid with its steps divided by `k` >= 1 (the same bounds; k - 1 rotations inserted evenly
+/// in each interval of rotations_z): how --refine checks the final designs on a finer grid.
+SweepGrid refined_grid(const SweepGrid& grid, int k);
+
 /// The measure of one cell of a sweep grid for `workspace_volume` (docs/optimisation.md
 /// "Quantities"): the product of the steps of the coordinates with more than one value, x, y, z
 /// in m and the platform rotation about z in rad (its values must then be evenly spaced; see
@@ -62,7 +66,12 @@ class DesignEvaluator {
   /// cannot be analysed: the status says so. `sweep_threads`: the threads of a sweep design's
   /// run_sweep() (the quantities do not depend on it: a pose's result is a function of the
   /// pose alone, whatever the schedule).
-  DesignEvaluation evaluate(const std::vector<double>& x, int sweep_threads = 1) const;
+  /// `refine` >= 1 divides the sweep grid's steps by it (the same bounds; each rotation_z
+  /// interval cut into `refine` equal ones): the final designs' check on a finer grid.
+  DesignEvaluation evaluate(const std::vector<double>& x, int sweep_threads = 1,
+                            int refine = 1) const;
+  /// Whether the file's quantities come from a sweep grid (what `refine` acts on).
+  bool has_sweep() const { return sweep_; }
 
   const OptimizeSpec& spec() const { return spec_; }
   /// The quantity names computed per design (objectives and constraints, no duplicates).

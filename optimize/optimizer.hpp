@@ -74,6 +74,12 @@ struct OptimizeResult {
   int threads = 1;
   double seconds = 0.0;
 
+  /// The final designs on the refined grid (--refine): the best design, then the Pareto
+  /// front's in the order of `pareto`; empty when not asked for. `refine`: the step divisor.
+  std::vector<DesignEvaluation> refined;
+  int refine = 1;
+  long refined_poses = 0;  ///< poses of the refined grid
+
   bool best_feasible() const { return best >= 0 && history[best].feasible; }
 };
 

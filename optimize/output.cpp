@@ -235,6 +235,15 @@ json optimize_json(const OptimizeSpec& spec, const OptimizeResult& r) {
     d["generation"] = generation_of(r, i);
     j["history"].push_back(std::move(d));
   }
+  if (!r.refined.empty()) {
+    json& f = j["refined"];
+    f["factor"] = r.refine;
+    f["grid_poses"] = r.refined_poses;
+    f["best"] = design_json(spec, r.refined[0]);
+    f["pareto"] = json::array();
+    for (std::size_t i = 1; i < r.refined.size(); ++i)
+      f["pareto"].push_back(design_json(spec, r.refined[i]));
+  }
   j["evaluations"] = r.history.size();
   j["generations"] = r.generations;
   j["stopped"] = r.stopped;

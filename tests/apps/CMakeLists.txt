@@ -122,6 +122,10 @@ pkmfe_cli_test(bad.set_not_finite 2
 pkmfe_cli_test(bad.set_cycle 2 ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|b=h"
                STDERR "param_cantilever.yaml: --set b=h: expression 'h': the parameters depend on each other in a cycle: b -> h -> b"
                ONE_LINE)
+pkmfe_cli_test(bad.optimize_refine_without_sweep 2
+               ARGS "optimize|${PKMFE_EXAMPLES}/optimize_cantilever.yaml|--refine|2|--out|${PKMFE_CLI_OUT}/refine_bad"
+               STDERR "optimize_cantilever.yaml: --refine 2: the file has no sweep grid to refine"
+               ONE_LINE)
 pkmfe_cli_test(bad.set_trailing_operator 2
                ARGS "solve|${PKMFE_EXAMPLES}/param_cantilever.yaml|--set|L=b*+"
                STDERR "param_cantilever.yaml: --set L=b*+: expression 'b*+': Unexpected end of expression"

@@ -222,5 +222,39 @@ TEST(OptimizeWorkspace, SpareThreadsGoToTheSweepWithoutChangingIt) {
   EXPECT_EQ(one.quantities.size(), 5u);  // with the mass
 }
 
+// --refine: the grid with its steps divided by k keeps its bounds, and the final design's
+// volume on it is again the closed-form count of the finer grid's values inside the stroke
+// (at steps of 10/3 mm no value lies on the stroke's ends: the 0.61 m stroke to one cell).
+TEST(OptimizeWorkspace, RefinedGridAndTheFinalDesignOnIt) {
+  SweepGrid g;
+  g.x = {0.0, 1.0, 0.5};
+  g.z = {-0.3, -0.3, 1.0};
+  g.rotations_z = {0.0, 0.3};
+  const SweepGrid r = refined_grid(g, 3);
+  EXPECT_EQ(r.nx(), 7);
+  EXPECT_DOUBLE_EQ(r.x.value(6), 1.0);
+  EXPECT_EQ(r.nz(), 1);
+  ASSERT_EQ(r.nr(), 4);
+  EXPECT_DOUBLE_EQ(r.rotations_z[1], 0.1);
+  EXPECT_DOUBLE_EQ(r.rotations_z[3], 0.3);
+  EXPECT_EQ(refined_grid(g, 1).size(), g.size());
+
+  const Problem s = setup(h4(kLine,
+                             "  variables: {Qz: [0.35, 0.55]}\n"
+                             "  objectives: [{maximize: workspace_volume}]\n"
+                             "  constraints: [{reachable_fraction: \">= 0.1\"}]\n"
+                             "  algorithm: {name: sga, population: 4, generations: 1}\n"));
+  const DesignEvaluator ev(s.yaml, "t.yaml", s.file, s.spec);
+  const SweepGrid fine = refined_grid(s.file.family->sweep, 3);
+  ASSERT_EQ(fine.size(), 301);
+  const int n = line_reach(fine, 0.42, -0.305, 0.305);
+  EXPECT_EQ(n, 183);
+  const DesignEvaluation e = ev.evaluate({0.42}, 2, 3);
+  ASSERT_TRUE(e.ok()) << e.message;
+  EXPECT_NEAR(e.quantities.at("workspace_volume"), n * 0.01 / 3, 1e-15);
+  EXPECT_NEAR(e.quantities.at("workspace_volume"), 0.61, 0.01 / 3);
+  EXPECT_EQ(e.quantities.at("reachable_fraction"), n / 301.0);
+}
+
 }  // namespace
 }  // namespace pkmfe
