@@ -14,6 +14,7 @@ option(PKMFE_BUILD_TESTS "Build the unit tests and validation cases" ON)
 option(PKMFE_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" ON)
 option(PKMFE_BUILD_APPS "Build the pkmfe command" ON)
 option(PKMFE_WERROR "Treat warnings in pkmfe's own code as errors" ON)
+option(PKMFE_BUILD_FUZZER "Build the model reader fuzzer (clang++ with -fsanitize=fuzzer-no-link; .ci/fuzz.sh)" OFF)
 # `mpirun -np N pkmfe optimize` (optimize/distributed.hpp): AUTO uses MPI when it is found, ON
 # requires it, OFF builds the threaded command only.
 set(PKMFE_WITH_MPI AUTO CACHE STRING "MPI processes for pkmfe optimize: AUTO, ON or OFF")

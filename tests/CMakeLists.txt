@@ -32,3 +32,11 @@ add_executable(pkmfe_alloc_tests alloc/refill_alloc_test.cpp)
 target_include_directories(pkmfe_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pkmfe_alloc_tests PRIVATE pkmfe::pkmfe GTest::gtest GTest::gtest_main pkmfe_warnings)
 gtest_discover_tests(pkmfe_alloc_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# The model reader's libFuzzer target (.ci/fuzz.sh builds it in the sanitized clang++ build of
+# .ci/clang-build.sh, which compiles everything with -fsanitize=fuzzer-no-link).
+if(PKMFE_BUILD_FUZZER)
+  add_executable(pkmfe_model_reader_fuzz fuzz/model_reader_fuzz.cpp)
+  target_link_libraries(pkmfe_model_reader_fuzz PRIVATE pkmfe::pkmfe pkmfe_warnings)
+  target_link_options(pkmfe_model_reader_fuzz PRIVATE -fsanitize=fuzzer)
+endif()

@@ -1,6 +1,7 @@
-// libFuzzer target of the model-file reader (io/input/model_reader.hpp). Built and run by
-// .ci/fuzz.sh with clang++ -fsanitize=fuzzer,address,undefined,float-cast-overflow
-// -fno-sanitize-recover=all.
+// libFuzzer target of the model-file reader (io/input/model_reader.hpp): CMake target
+// pkmfe_model_reader_fuzz, built by .ci/fuzz.sh in the sanitized clang++ build of
+// .ci/clang-build.sh (-fsanitize=fuzzer,address,undefined,float-cast-overflow
+// -fno-sanitize-recover=all) and run there.
 //
 // Properties checked beyond "no crash, hang, leak or undefined behaviour":
 // - the reader throws nothing but pkmfe::InputError (anything else escapes and is reported);
