@@ -144,7 +144,10 @@ class Family {
   /// Moves an existing model (built by this family with the same parameters) to a new pose
   /// with Model::set_node_position / set_joint_axes / set_body_inertial / set_beam_orientation
   /// only. Throws InputError if the pose is unreachable or the structure is not this family's.
-  void update(Model& model, const Pose& pose) const;
+  /// The default builds the model at the pose and copies those numbers; a family may override
+  /// it to compute them in place, giving the same model bit for bit (sweeps and trajectories
+  /// call it once per pose).
+  virtual void update(Model& model, const Pose& pose) const;
 
   /// Index of the platform body in a model built by this family.
   int platform_body(const Model& model) const;

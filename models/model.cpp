@@ -258,21 +258,35 @@ Mat6X Model::joint_matrix(int j) const {
   return pkmfe::joint_matrix(jt.type, jt.axes, jt.flexure_real, "joint " + quoted(jt.name));
 }
 
+// The set_* functions run once per item and pose in sweeps and trajectories: their checks build
+// the message (which names the item) only when they fail.
+
 void Model::set_node_position(int node, const Vec3& x) {
-  check_finite(x, "position of node " + quoted(nodes_.at(node).name));
-  nodes_.at(node).x = x;
+  Node& nd = nodes_.at(node);
+  if (!x.allFinite()) check_finite(x, "position of node " + quoted(nd.name));
+  nd.x = x;
 }
 
 void Model::set_joint_axes(int joint, const std::vector<Vec3>& axes) {
   Joint& jt = joints_.at(joint);
-  pkmfe::joint_matrix(jt.type, axes, jt.flexure_real, "joint " + quoted(jt.name));
+  try {
+    pkmfe::joint_matrix(jt.type, axes, jt.flexure_real, std::string());
+  } catch (const InputError&) {
+    pkmfe::joint_matrix(jt.type, axes, jt.flexure_real, "joint " + quoted(jt.name));
+    throw;
+  }
   jt.axes = axes;
 }
 
 void Model::set_body_inertial(int body, double mass, const Vec3& com, const Mat3& inertia) {
   RigidBody& b = bodies_.at(body);
-  check_finite(com, "rigid body " + quoted(b.name) + ": com");
-  check_inertia(mass, inertia, "rigid body " + quoted(b.name));
+  if (!com.allFinite()) check_finite(com, "rigid body " + quoted(b.name) + ": com");
+  try {
+    check_inertia(mass, inertia, std::string());
+  } catch (const InputError&) {
+    check_inertia(mass, inertia, "rigid body " + quoted(b.name));
+    throw;
+  }
   b.mass = mass;
   b.com = com;
   b.inertia = inertia;
@@ -280,10 +294,12 @@ void Model::set_body_inertial(int body, double mass, const Vec3& com, const Mat3
 
 void Model::set_beam_orientation(int element, const BeamOrientation& orientation) {
   BeamElement& e = beams_.at(element);
-  const std::string ctx = "beam " + quoted(e.member) + " element " +
-                          std::to_string(e.index_in_member + 1) + ": orientation";
-  check_finite(orientation.up, ctx + ": up");
-  if (!std::isfinite(orientation.roll)) throw InputError(ctx + ": roll is not finite");
+  if (!orientation.up.allFinite() || !std::isfinite(orientation.roll)) {
+    const std::string ctx = "beam " + quoted(e.member) + " element " +
+                            std::to_string(e.index_in_member + 1) + ": orientation";
+    check_finite(orientation.up, ctx + ": up");
+    throw InputError(ctx + ": roll is not finite");
+  }
   e.orientation = orientation;
 }
 

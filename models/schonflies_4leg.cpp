@@ -1,5 +1,7 @@
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/models/detail/family_parts.hpp>
@@ -302,26 +304,53 @@ struct LinkSpec {
   double density;  ///< kg/m^3, for the rigid links' masses
 };
 
+/// Nodes per leg (LegNodes), joints per leg (add_leg_joints) and links per leg (add_leg_links).
+constexpr int kLegNodes = 16;
+constexpr int kLegJoints = 8;
+constexpr int kLegLinks = 4;
+
+/// Positions of the sixteen nodes of leg i at its solved configuration s, in LegNodes order;
+/// w2 = pa_width / 2 (m).
+std::array<Vec3, kLegNodes> leg_node_positions(const LegState& s, double w2) {
+  return {s.A,
+          s.A,
+          s.B,
+          s.B,
+          s.B + w2 * s.e,
+          s.B - w2 * s.e,
+          s.B + w2 * s.e,
+          s.C + w2 * s.e,
+          s.B - w2 * s.e,
+          s.C - w2 * s.e,
+          s.C + w2 * s.e,
+          s.C - w2 * s.e,
+          s.C,
+          s.C,
+          s.D,
+          s.D};
+}
+
 /// The sixteen nodes of leg i at its solved configuration s; w2 = pa_width / 2 (m).
 LegNodes add_leg_nodes(Model& m, int i, const LegState& s, double w2) {
   const std::string n = leg(i) + ".";
+  const std::array<Vec3, kLegNodes> x = leg_node_positions(s, w2);
   LegNodes k;
-  k.base = m.add_node("base.A" + std::to_string(i + 1), s.A);
-  k.arm_a = m.add_node(n + "arm_a", s.A);
-  k.arm_b = m.add_node(n + "arm_b", s.B);
-  k.in_B = m.add_node(n + "in_B", s.B);
-  k.in_P1 = m.add_node(n + "in_P1", s.B + w2 * s.e);
-  k.in_P2 = m.add_node(n + "in_P2", s.B - w2 * s.e);
-  k.c1a = m.add_node(n + "cpl1_a", s.B + w2 * s.e);
-  k.c1b = m.add_node(n + "cpl1_b", s.C + w2 * s.e);
-  k.c2a = m.add_node(n + "cpl2_a", s.B - w2 * s.e);
-  k.c2b = m.add_node(n + "cpl2_b", s.C - w2 * s.e);
-  k.out_Q1 = m.add_node(n + "out_Q1", s.C + w2 * s.e);
-  k.out_Q2 = m.add_node(n + "out_Q2", s.C - w2 * s.e);
-  k.out_C = m.add_node(n + "out_C", s.C);
-  k.l2a = m.add_node(n + "link2_a", s.C);
-  k.l2b = m.add_node(n + "link2_b", s.D);
-  k.plat = m.add_node("platform.D" + std::to_string(i + 1), s.D);
+  k.base = m.add_node("base.A" + std::to_string(i + 1), x[0]);
+  k.arm_a = m.add_node(n + "arm_a", x[1]);
+  k.arm_b = m.add_node(n + "arm_b", x[2]);
+  k.in_B = m.add_node(n + "in_B", x[3]);
+  k.in_P1 = m.add_node(n + "in_P1", x[4]);
+  k.in_P2 = m.add_node(n + "in_P2", x[5]);
+  k.c1a = m.add_node(n + "cpl1_a", x[6]);
+  k.c1b = m.add_node(n + "cpl1_b", x[7]);
+  k.c2a = m.add_node(n + "cpl2_a", x[8]);
+  k.c2b = m.add_node(n + "cpl2_b", x[9]);
+  k.out_Q1 = m.add_node(n + "out_Q1", x[10]);
+  k.out_Q2 = m.add_node(n + "out_Q2", x[11]);
+  k.out_C = m.add_node(n + "out_C", x[12]);
+  k.l2a = m.add_node(n + "link2_a", x[13]);
+  k.l2b = m.add_node(n + "link2_b", x[14]);
+  k.plat = m.add_node("platform.D" + std::to_string(i + 1), x[15]);
   return k;
 }
 
@@ -352,14 +381,22 @@ void add_platform(Model& m, const Pose& pose, double mass, const Vec3& inertia_d
   m.add_rigid_body(plat);
 }
 
+/// The rigid stand-in of a link from xa to xb: a rod of the section's mass, nodes not set.
+RigidBody rigid_link(const LinkSpec& spec, const std::string& name, const Vec3& xa, const Vec3& xb,
+                     const Section& sec) {
+  const double L = (xb - xa).norm();
+  const double mass = sec.A * L * spec.density;
+  return {name, mass, 0.5 * (xa + xb), rod_inertia(mass, L, (xb - xa) / L), {}};
+}
+
 /// One link from node a to node b: a beam (up: its reference direction) or a rigid rod.
 void add_link(Model& m, const LinkSpec& spec, const std::string& name, int a, int b,
               const Section& sec, int elements, const Vec3& up) {
   const Vec3 xa = m.nodes()[a].x, xb = m.nodes()[b].x;
   if (spec.rigid) {
-    const double L = (xb - xa).norm();
-    const double mass = sec.A * L * spec.density;
-    m.add_rigid_body({name, mass, 0.5 * (xa + xb), rod_inertia(mass, L, (xb - xa) / L), {a, b}});
+    RigidBody rod = rigid_link(spec, name, xa, xb, sec);
+    rod.nodes = {a, b};
+    m.add_rigid_body(rod);
   } else {
     BeamOrientation o;
     o.up = up;
@@ -367,20 +404,32 @@ void add_link(Model& m, const LinkSpec& spec, const std::string& name, int a, in
   }
 }
 
+/// The reference directions (beam `up`) of leg i's four links, in add_leg_links order.
+std::array<Vec3, kLegLinks> leg_link_ups(const LegState& s) {
+  return {s.e, s.r, s.r, Vec3::UnitZ()};
+}
+
 /// Leg i's first link, two couplers and second link.
 void add_leg_links(Model& m, const LinkSpec& spec, int i, const LegState& s, const LegNodes& k) {
   const std::string n = leg(i) + ".";
-  add_link(m, spec, n + "arm", k.arm_a, k.arm_b, spec.arm, spec.arm_elements, s.e);
-  add_link(m, spec, n + "coupler1", k.c1a, k.c1b, spec.coupler, spec.coupler_elements, s.r);
-  add_link(m, spec, n + "coupler2", k.c2a, k.c2b, spec.coupler, spec.coupler_elements, s.r);
-  add_link(m, spec, n + "link2", k.l2a, k.l2b, spec.link2, spec.link2_elements, Vec3::UnitZ());
+  const std::array<Vec3, kLegLinks> up = leg_link_ups(s);
+  add_link(m, spec, n + "arm", k.arm_a, k.arm_b, spec.arm, spec.arm_elements, up[0]);
+  add_link(m, spec, n + "coupler1", k.c1a, k.c1b, spec.coupler, spec.coupler_elements, up[1]);
+  add_link(m, spec, n + "coupler2", k.c2a, k.c2b, spec.coupler, spec.coupler_elements, up[2]);
+  add_link(m, spec, n + "link2", k.l2a, k.l2b, spec.link2, spec.link2_elements, up[3]);
+}
+
+/// The axes of leg i's eight revolutes at s, in add_leg_joints order.
+std::array<Vec3, kLegJoints> leg_joint_axes(const LegState& s) {
+  const Vec3 f = -rot_r(s.phi, s.r);  // parallelogram revolutes, normal to its plane
+  return {s.e, s.e, f, f, f, f, s.e, Vec3::UnitZ()};
 }
 
 /// Leg i's eight revolutes; the first (R1) is actuated with act and stiffness k_act (N m/rad).
 void add_leg_joints(Model& m, int i, const LegState& s, const LegNodes& k, Actuation act,
                     double k_act) {
   const std::string n = leg(i) + ".";
-  const Vec3 f = -rot_r(s.phi, s.r);  // parallelogram revolutes, normal to its plane
+  const std::array<Vec3, kLegJoints> ax = leg_joint_axes(s);
   auto revolute = [&](const std::string& name, int a, int b, const Vec3& axis,
                       Actuation actuation) {
     Joint j;
@@ -393,29 +442,37 @@ void add_leg_joints(Model& m, int i, const LegState& s, const LegNodes& k, Actua
     j.actuator_stiffness = {k_act};
     m.add_joint(j);
   };
-  revolute(n + "R1", k.arm_a, k.base, s.e, act);
-  revolute(n + "R2", k.in_B, k.arm_b, s.e, Actuation::passive);
-  revolute(n + "Pa1", k.c1a, k.in_P1, f, Actuation::passive);
-  revolute(n + "Pa2", k.c2a, k.in_P2, f, Actuation::passive);
-  revolute(n + "Pa3", k.out_Q1, k.c1b, f, Actuation::passive);
-  revolute(n + "Pa4", k.out_Q2, k.c2b, f, Actuation::passive);
-  revolute(n + "R3", k.l2a, k.out_C, s.e, Actuation::passive);
-  revolute(n + "R4", k.plat, k.l2b, Vec3::UnitZ(), Actuation::passive);
+  revolute(n + "R1", k.arm_a, k.base, ax[0], act);
+  revolute(n + "R2", k.in_B, k.arm_b, ax[1], Actuation::passive);
+  revolute(n + "Pa1", k.c1a, k.in_P1, ax[2], Actuation::passive);
+  revolute(n + "Pa2", k.c2a, k.in_P2, ax[3], Actuation::passive);
+  revolute(n + "Pa3", k.out_Q1, k.c1b, ax[4], Actuation::passive);
+  revolute(n + "Pa4", k.out_Q2, k.c2b, ax[5], Actuation::passive);
+  revolute(n + "R3", k.l2a, k.out_C, ax[6], Actuation::passive);
+  revolute(n + "R4", k.plat, k.l2b, ax[7], Actuation::passive);
+}
+
+}  // namespace
+
+namespace {
+
+LinkSpec link_spec(const std::function<double(const char*)>& p) {
+  return {Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density")),
+          Section::tube(p("arm_diameter"), p("arm_wall")),
+          Section::tube(p("coupler_diameter"), p("coupler_wall")),
+          Section::tube(p("link2_diameter"), p("link2_wall")),
+          static_cast<int>(p("arm_elements")),
+          static_cast<int>(p("coupler_elements")),
+          static_cast<int>(p("link2_elements")),
+          p("rigid_links") != 0.0,
+          p("density")};
 }
 
 }  // namespace
 
 Model Schonflies4Leg::build(const Pose& pose) const {
   require_reachable(pose);
-  const LinkSpec links{Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density")),
-                       Section::tube(p("arm_diameter"), p("arm_wall")),
-                       Section::tube(p("coupler_diameter"), p("coupler_wall")),
-                       Section::tube(p("link2_diameter"), p("link2_wall")),
-                       static_cast<int>(p("arm_elements")),
-                       static_cast<int>(p("coupler_elements")),
-                       static_cast<int>(p("link2_elements")),
-                       p("rigid_links") != 0.0,
-                       p("density")};
+  const LinkSpec links = link_spec([this](const char* name) { return p(name); });
   const Actuation act = detail::actuation_from_mode(static_cast<int>(p("actuator_mode")));
 
   Model m;
@@ -435,6 +492,76 @@ Model Schonflies4Leg::build(const Pose& pose) const {
   for (int i = 0; i < 4; ++i) add_leg_joints(m, i, st[i], ln[i], act, p("actuator_stiffness"));
   detail::add_fx_1000N_load_case(m);
   return m;
+}
+
+void Schonflies4Leg::update(Model& m, const Pose& pose) const {
+  require_reachable(pose);
+  const LinkSpec spec = link_spec([this](const char* name) { return p(name); });
+  const std::array<int, kLegLinks> elements{spec.arm_elements, spec.coupler_elements,
+                                            spec.coupler_elements, spec.link2_elements};
+  const std::array<const Section*, kLegLinks> sections{&spec.arm, &spec.coupler, &spec.coupler,
+                                                       &spec.link2};
+  int per_leg_beams = 0;
+  for (int e : elements) per_leg_beams += e;
+  // The structure build() makes with these parameters: legs' nodes first (LegNodes order),
+  // then the beams' internal nodes; bodies base, (input, output) per leg, platform, then the
+  // rigid links; joints kLegJoints per leg.
+  const std::size_t nodes = 4 * kLegNodes + (spec.rigid ? 0 : 4 * (per_leg_beams - kLegLinks));
+  const std::size_t bodies = 1 + 2 * 4 + 1 + (spec.rigid ? 4 * kLegLinks : 0);
+  const std::size_t beams = spec.rigid ? 0 : 4 * per_leg_beams;
+  // (The model's name may be the file's: the structure is checked by counts and names.)
+  if (m.nodes().size() != nodes || m.bodies().size() != bodies || m.beams().size() != beams ||
+      m.joints().size() != 4 * kLegJoints || m.nodes()[0].name != "base.A1" ||
+      m.nodes()[4 * kLegNodes - 1].name != "platform.D4" || m.joints()[0].name != "leg1.R1" ||
+      m.bodies()[9].name != "platform")
+    throw InputError("family 'schonflies_4leg': update(): model structure differs");
+
+  const double w2 = 0.5 * p("pa_width");
+  const double pa_mass = p("pa_link_mass"), pa_width = p("pa_width");
+  std::array<LegState, 4> st;
+  std::vector<Vec3> axis(1);
+  for (int i = 0; i < 4; ++i) {
+    st[i] = solve_leg(i, pose);
+    const std::array<Vec3, kLegNodes> x = leg_node_positions(st[i], w2);
+    for (int k = 0; k < kLegNodes; ++k) m.set_node_position(kLegNodes * i + k, x[k]);
+    const Mat3 J = rod_inertia(pa_mass, pa_width, st[i].e);
+    m.set_body_inertial(1 + 2 * i, pa_mass, st[i].B, J);
+    m.set_body_inertial(2 + 2 * i, pa_mass, st[i].C, J);
+    const std::array<Vec3, kLegJoints> ax = leg_joint_axes(st[i]);
+    for (int j = 0; j < kLegJoints; ++j) {
+      axis[0] = ax[j];
+      m.set_joint_axes(kLegJoints * i + j, axis);
+    }
+  }
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
+  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
+  m.set_body_inertial(9, plat.mass, plat.com, plat.inertia);
+
+  // The links, in add_leg_links order: a rigid rod's inertial, or a beam's internal nodes
+  // (on the chord, as Model::add_beam places them) and its elements' reference direction.
+  const std::array<std::pair<int, int>, kLegLinks> ends{{{1, 2}, {6, 7}, {8, 9}, {13, 14}}};
+  int body = 10, element = 0;
+  for (int i = 0; i < 4; ++i) {
+    const std::array<Vec3, kLegLinks> up = leg_link_ups(st[i]);
+    for (int l = 0; l < kLegLinks; ++l) {
+      const Vec3 xa = m.nodes()[kLegNodes * i + ends[l].first].x;
+      const Vec3 xb = m.nodes()[kLegNodes * i + ends[l].second].x;
+      if (spec.rigid) {
+        const RigidBody rod = rigid_link(spec, "", xa, xb, *sections[l]);
+        m.set_body_inertial(body++, rod.mass, rod.com, rod.inertia);
+        continue;
+      }
+      BeamOrientation o;
+      o.up = up[l];
+      for (int k = 1; k <= elements[l]; ++k, ++element) {
+        if (k < elements[l]) {
+          const double t = static_cast<double>(k) / elements[l];
+          m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
+        }
+        m.set_beam_orientation(element, o);
+      }
+    }
+  }
 }
 
 std::optional<MatX> Schonflies4Leg::constraint_wrenches(const Pose& pose) const {

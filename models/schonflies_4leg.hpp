@@ -67,6 +67,10 @@ class Schonflies4Leg : public Family {
   std::optional<MatX> constraint_wrenches(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: the numbers build() computes at the pose, written into `model` (built by this
+  /// family with the same parameters), bit for bit equal to build(pose); no allocation of
+  /// names or items.
+  void update(Model& model, const Pose& pose) const override;
 
   /// The solved configuration of one leg (angles in rad, points global).
   struct LegState {

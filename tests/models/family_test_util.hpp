@@ -9,6 +9,7 @@
 #include <cmath>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/solver/analysis.hpp>
+#include <string>
 #include <vector>
 
 namespace pkmfe::testing {
@@ -85,6 +86,33 @@ inline void expect_refill_matches_fresh_builds(const Family& f, const std::vecto
   sys.refill(moved);
   EXPECT_LT(rel_diff(sys.K(), System(target).K()), 1e-12);
   EXPECT_EQ(sys.rebuilds(), 0);
+}
+
+/// Family::update(model, pose) gives build(pose) bit for bit: every node position, body
+/// inertial, joint axis and beam orientation compared with ==, the update applied to `model`.
+inline void expect_update_equals_build(const Family& f, Model& model, const Pose& pose,
+                                       const std::string& what) {
+  f.update(model, pose);
+  const Model target = f.build(pose);
+  ASSERT_EQ(model.nodes().size(), target.nodes().size()) << what;
+  ASSERT_EQ(model.bodies().size(), target.bodies().size()) << what;
+  ASSERT_EQ(model.joints().size(), target.joints().size()) << what;
+  ASSERT_EQ(model.beams().size(), target.beams().size()) << what;
+  for (std::size_t i = 0; i < target.nodes().size(); ++i)
+    EXPECT_TRUE(model.nodes()[i].x == target.nodes()[i].x)
+        << what << ": node " << target.nodes()[i].name;
+  for (std::size_t b = 0; b < target.bodies().size(); ++b) {
+    const RigidBody &got = model.bodies()[b], &want = target.bodies()[b];
+    EXPECT_TRUE(got.mass == want.mass && got.com == want.com && got.inertia == want.inertia)
+        << what << ": body " << want.name;
+  }
+  for (std::size_t j = 0; j < target.joints().size(); ++j)
+    EXPECT_TRUE(model.joints()[j].axes == target.joints()[j].axes)
+        << what << ": joint " << target.joints()[j].name;
+  for (std::size_t e = 0; e < target.beams().size(); ++e)
+    EXPECT_TRUE(model.beams()[e].orientation.up == target.beams()[e].orientation.up &&
+                model.beams()[e].orientation.roll == target.beams()[e].orientation.roll)
+        << what << ": beam element " << e;
 }
 
 }  // namespace pkmfe::testing

@@ -179,6 +179,42 @@ TEST(Schonflies, RefillAcrossPosesEqualsAFreshBuild) {
   testing::expect_refill_matches_fresh_builds(f, interior_poses(), 3);
 }
 
+TEST(Schonflies, UpdateInPlaceEqualsBuildBitForBit) {
+  // Flexible links at the default mesh and a finer one, and rigid links; from the home model
+  // through a chain of poses (each update starts from the previous pose's numbers).
+  for (int variant = 0; variant < 3; ++variant) {
+    Schonflies4Leg f;
+    if (variant == 1) {
+      f.set_parameter("arm_elements", 5);
+      f.set_parameter("link2_elements", 2);
+    }
+    if (variant == 2) f.set_parameter("rigid_links", 1);
+    Model m = f.build(f.home_pose());
+    std::vector<Pose> poses = interior_poses();
+    for (int k = 0; k < 12; ++k)
+      poses.push_back(Pose::from_rotation_z(
+          Vec3(0.012 * k - 0.07, 0.09 - 0.015 * k, -0.66 - 0.008 * k), 0.02 * k - 0.12));
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+  }
+}
+
+TEST(Schonflies, UpdateRefusesAModelOfAnotherStructure) {
+  Schonflies4Leg f, finer;
+  finer.set_parameter("arm_elements", 4);
+  Model m = finer.build(finer.home_pose());
+  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
+  Model renamed = f.build(f.home_pose());  // a file's model carries the file's name
+  renamed.name = "my_machine";
+  EXPECT_NO_THROW(f.update(renamed, interior_poses()[1]));
+  Model other = f.build(f.home_pose());
+  other.add_node("extra", Vec3::Zero());
+  EXPECT_THROW(f.update(other, f.home_pose()), InputError);
+  Model home = f.build(f.home_pose());
+  EXPECT_THROW(f.update(home, Pose::from_rotation_z(Vec3(0, 0, 5.0), 0.0)), InputError);
+}
+
 TEST(Schonflies, HomePoseStaticsModesAndCartesianStiffness) {
   Schonflies4Leg f;
   const Model m = f.build(f.home_pose());
