@@ -38,6 +38,7 @@
 ///   --refine=1,2,4,8   element multipliers (default 1,2,4,8)
 ///   --threads=1,2      sweep threads (default 1,2)
 ///   --smoke            one iteration per benchmark and a one-slice sweep (the bench-smoke test)
+///   --ncv=N            Lanczos basis size of sweep_stages (default: EigenOptions' own)
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -79,6 +80,7 @@ struct Settings {
   std::vector<int> refine{1, 2, 4, 8};
   std::vector<int> threads{1, 2};
   bool smoke = false;
+  int ncv = 0;  ///< Lanczos basis of sweep_stages (0: EigenOptions' default)
 };
 
 /// The family with its element counts multiplied by r (defaults 3, 2, 1 per first link,
@@ -275,7 +277,7 @@ void time_floor_kernels(System& sys, double sigma, CholmodFactor& shift_f, Stage
   t.solve += (cpu_us() - t0) / reps;
 }
 
-void bm_sweep_stages(benchmark::State& state, int modes, bool smoke) {
+void bm_sweep_stages(benchmark::State& state, int modes, bool smoke, int ncv) {
   const pkmfe::ModelFile file =
       pkmfe::read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/schonflies_sweep.yaml");
   const pkmfe::Family& fam = *file.family->family;
@@ -286,6 +288,7 @@ void bm_sweep_stages(benchmark::State& state, int modes, bool smoke) {
   const pkmfe::KinematicIndexOptions kio;
   pkmfe::EigenOptions eo;
   eo.modes = modes;
+  eo.ncv = ncv;
   StageTimes t;
   double f1_sum = 0.0;
   for (auto _ : state) {
@@ -374,6 +377,8 @@ Settings parse_settings(int& argc, char** argv) {
       s.threads = split_ints(a.substr(10));
     } else if (a == "--smoke") {
       s.smoke = true;
+    } else if (a.rfind("--ncv=", 0) == 0) {
+      s.ncv = std::stoi(a.substr(6));
     } else {
       argv[out++] = argv[i];
     }
@@ -405,7 +410,7 @@ void register_all(const Settings& s) {
       auto* b = benchmark::RegisterBenchmark(name.c_str(), bm_sweep, t, modes, s.smoke);
       b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
     }
-  auto* b = benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke);
+  auto* b = benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke, s.ncv);
   b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 

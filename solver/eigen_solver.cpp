@@ -365,11 +365,14 @@ bool sturm_count_confirms(const SparseMat& K, const SparseMat& M, const EigenOpt
   return r.sturm_count == k;
 }
 
+/// The shift-invert solve with `factor` holding K - sigma M, ok(), and solve_error its probe.
+EigenResult solve_factored(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
+                           CholmodFactor& factor, double solve_error);
+
 EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
                          CholmodFactor& factor) {
   EigenResult r;
   r.dense = false;
-  const Eigen::Index n = K.rows();
   const double sigma = o.shift;
   if (factor.kind() != CholmodFactor::Kind::llt) {
     r.status = Status::invalid_input;
@@ -386,7 +389,22 @@ EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOpti
   }
   // A-posteriori accuracy of the shift-invert solves (one extra solve): the eigenpairs are no
   // better than them.
-  const double solve_error = probe_solve_error(factor, A, true);
+  return solve_factored(K, M, o, factor, probe_solve_error(factor, A, true));
+}
+
+EigenResult solve_factored(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
+                           CholmodFactor& factor, double solve_error) {
+  EigenResult r;
+  r.dense = false;
+  const Eigen::Index n = K.rows();
+  const double sigma = o.shift;
+  if (factor.kind() != CholmodFactor::Kind::llt || !factor.ok() || factor.rows() != n) {
+    r.status = Status::invalid_input;
+    r.message =
+        "the shift-invert eigensolver needs a factorised CholmodFactor of Kind::llt of "
+        "the problem's size";
+    return r;
+  }
   if (!(solve_error <= kSolveErrorLimit)) {
     std::ostringstream s;
     s << "the modes are not reliable: K - sigma M (sigma " << sigma
@@ -437,17 +455,41 @@ EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
   return solve_generalized_eigs(K, M, options, factor);
 }
 
+namespace {
+
+/// The dense path's choice: Spectra's Lanczos finds at most n - 1 eigenpairs, so all n are the
+/// dense path's whatever force_sparse says.
+bool use_dense(Eigen::Index n, const EigenOptions& o) {
+  const bool all_modes = o.modes >= n;
+  return all_modes || (!o.force_sparse && (o.force_dense || n <= o.dense_threshold ||
+                                           2 * static_cast<Eigen::Index>(o.modes) > n));
+}
+
+}  // namespace
+
+EigenResult solve_generalized_eigs_prefactored(const SparseMat& K, const SparseMat& M,
+                                               const EigenOptions& options, CholmodFactor& factor,
+                                               double solve_error) {
+  EigenResult r;
+  if (!detail::validate(K, M, options, r)) return r;
+  const bool dense = use_dense(K.rows(), options);
+  try {
+    return dense ? detail::solve_dense(K, M, options)
+                 : detail::solve_factored(K, M, options, factor, solve_error);
+  } catch (const std::exception& e) {  // CHOLMOD or Spectra failures: a status, not a throw
+    r = EigenResult();
+    r.dense = dense;
+    r.status = Status::failed;
+    r.message = std::string("eigensolver failed: ") + e.what();
+    return r;
+  }
+}
+
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
                                    const EigenOptions& options, CholmodFactor& factor) {
   EigenResult r;
   if (!detail::validate(K, M, options, r)) return r;
-  const Eigen::Index n = K.rows();
-  // Spectra's Lanczos finds at most n - 1 eigenpairs: all n are the dense path's, whatever
-  // force_sparse says.
-  const bool all_modes = options.modes >= n;
-  const bool dense =
-      all_modes || (!options.force_sparse && (options.force_dense || n <= options.dense_threshold ||
-                                              2 * static_cast<Eigen::Index>(options.modes) > n));
+  const bool dense = use_dense(K.rows(), options);
   try {
     return dense ? detail::solve_dense(K, M, options) : detail::solve_sparse(K, M, options, factor);
   } catch (const std::exception& e) {  // CHOLMOD or Spectra failures: a status, not a throw

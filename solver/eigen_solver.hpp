@@ -36,6 +36,13 @@ struct EigenOptions {
   /// count), Lanczos on the operator deflated by the modes found, adding any eigenvalue it
   /// finds among the wanted ones (about one short extra Lanczos run per missed copy).
   bool check_missing_modes = true;
+  /// solve_modal(System&, ...) only: when K is positive definite and its factorisation reliable
+  /// (System::stiffness_factor() ok, stiffness_solve_error() within the solves' limit), solve at
+  /// shift 0 with that factor instead of factorising K - shift M: one numeric factorisation and
+  /// one factor's memory fewer (the sweeps, which factorise K for the Cartesian stiffness
+  /// anyway). The same eigenproblem: the eigenpairs differ from the given shift's at the
+  /// Lanczos tolerance. When K is not positive definite, the given shift is used.
+  bool reuse_stiffness_factor = false;
 
   /// Throws InputError("<key>: <what is wrong> (got <value>)") for settings no problem can take:
   /// modes < 1, ncv neither 0 nor > modes, a shift that is not finite, a tolerance that is not
@@ -95,5 +102,14 @@ class CholmodFactor;
 /// factorisation plus the Lanczos solves. The dense path does not touch `factor`.
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
                                    const EigenOptions& options, CholmodFactor& factor);
+
+/// Same, with `factor` (Kind::llt) already holding the factorisation of K - options.shift M
+/// (the System's factor of K for shift 0): no factorisation is made and `factor`'s analysis is
+/// not touched. `solve_error` is the caller's a-posteriori estimate of the relative error of
+/// solves with it (above the limit the result is ill_conditioned, as when this solver makes
+/// the estimate). The dense path ignores `factor`.
+EigenResult solve_generalized_eigs_prefactored(const SparseMat& K, const SparseMat& M,
+                                               const EigenOptions& options, CholmodFactor& factor,
+                                               double solve_error);
 
 }  // namespace pkmfe

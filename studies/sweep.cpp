@@ -119,6 +119,7 @@ struct Worker {
     EigenOptions eo;
     eo.modes = options.modes;
     eo.shift = options.shift;
+    eo.reuse_stiffness_factor = options.reuse_stiffness_factor;
     const ModalResult mr = solve_modal(*system, eo);
     if (mr.ok()) {
       pt.frequencies_hz = mr.frequencies_hz;

@@ -77,6 +77,11 @@ struct SweepOptions {
   /// finite, below the lowest eigenvalue at every pose (a pose where K - sigma M is not
   /// positive definite fails with that message).
   double shift = EigenOptions().shift;
+  /// At a pose where K is positive definite (its factor, made for the Cartesian stiffness,
+  /// reliable), the modes at shift 0 on that factor instead of `shift`: one numeric
+  /// factorisation per pose fewer (EigenOptions::reuse_stiffness_factor). false: `shift` at
+  /// every pose (`pkmfe sweep` when the file sets analysis.modal.shift).
+  bool reuse_stiffness_factor = true;
   SystemOptions system;
   /// Called after each computed pose with the number done, the number to compute (grid size
   /// minus skipped) and the rate so far (poses per second). Called from the worker threads,

@@ -92,8 +92,9 @@ struct AnalysisSettings {
   std::vector<std::string> static_loads;
 
   /// analysis.modal: the `modes` lowest modes, shift-and-invert around `shift` (rad^2/s^2);
-  /// the eigensolver's other settings at their defaults. `shift` is the file's (or the
-  /// default -1) and is used as is.
+  /// the eigensolver's other settings at their defaults. A `shift` of the file is used as is;
+  /// without one, the default -1 with reuse_stiffness_factor on (shift 0 on K's factor where K
+  /// is positive definite).
   bool run_modal = false;
   EigenOptions modal;
   /// "FILE:LINE: analysis.modal.modes" (or "FILE:LINE: analysis.modal"), the prefix of errors

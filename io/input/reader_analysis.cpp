@@ -95,7 +95,13 @@ void Reader::read_modal(const YAML::Node& mo, const std::string& mp) {
     e.modes = static_cast<int>(integer(k, mp + ".modes"));  // >= 1: EigenOptions::validate
     s.modes_where = where(k, mp + ".modes");
   }
-  if (const YAML::Node sh = mo["shift"]; sh.IsDefined()) e.shift = number(sh, mp + ".shift");
+  // Without a shift of the file's own, a positive definite K's factor serves the modes at
+  // shift 0 (EigenOptions::reuse_stiffness_factor); a given shift is used as is.
+  e.reuse_stiffness_factor = true;
+  if (const YAML::Node sh = mo["shift"]; sh.IsDefined()) {
+    e.shift = number(sh, mp + ".shift");
+    e.reuse_stiffness_factor = false;
+  }
   validated(mo, mp, [&] { e.validate(); });
 }
 

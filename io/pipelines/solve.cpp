@@ -182,6 +182,8 @@ void modal_analysis(const ModelFile& file, System& sys, int modes, const RunOpti
   const AnalysisSettings& a = file.analysis;
   EigenOptions eo = a.modal;
   eo.modes = modes;
+  // A mechanism's K has no factor to share (the shift as given, without the failed attempt).
+  eo.reuse_stiffness_factor = a.modal.reuse_stiffness_factor && rep.model.mobility == 0;
   const ModalResult mr = solve_modal(sys, eo);
   if (!mr.ok())
     return record_failure(rep, "modal", "", mr.status,

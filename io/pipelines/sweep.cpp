@@ -48,6 +48,7 @@ SweepOptions sweep_options(const SweepCommand& a, const ModelFile& file) {
   so.threads = a.threads;
   so.modes = a.modes > 0 ? a.modes : (file.analysis.run_modal ? file.analysis.modal.modes : 3);
   so.shift = file.analysis.modal.shift;  // analysis.modal.shift, as `pkmfe solve`
+  so.reuse_stiffness_factor = file.analysis.modal.reuse_stiffness_factor;
   so.max_poses = a.max_poses;
   so.system = file.analysis.system;
   return so;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <pkmfe/solver/analysis.hpp>
+#include <pkmfe/solver/cholmod_factor.hpp>
 
 #include "test_models.hpp"
 
@@ -268,6 +269,69 @@ TEST(Modal, EigensolverStatusIsPassedOn) {
     const ModalResult r = solve_modal(sys, eo);
     EXPECT_EQ(r.status, Status::not_positive_definite) << r.message;
   }
+}
+
+}  // namespace
+}  // namespace pkmfe
+
+namespace pkmfe {
+namespace {
+
+// reuse_stiffness_factor: with K positive definite the modes come from K's own factor at shift
+// 0 (the K - sigma M factor is never made), and they are the same modes; with K singular (a
+// mechanism) the given shift is used.
+TEST(Modal, SharedStiffnessFactorGivesTheSameModesWithoutASecondFactor) {
+  Section s = square_section();
+  s.Iz = 2.0 * s.Iy;  // distinct bending frequencies in the two planes
+  const Model m = cantilever(1.0, 40, s);
+  System own(m), shared(m);
+  EigenOptions eo;
+  eo.modes = 8;
+  const ModalResult a = solve_modal(own, eo);
+  eo.reuse_stiffness_factor = true;
+  const ModalResult b = solve_modal(shared, eo);
+  ASSERT_TRUE(a.ok()) << a.message;
+  ASSERT_TRUE(b.ok()) << b.message;
+  EXPECT_FALSE(a.dense);
+  EXPECT_TRUE(own.shifted_factor().analyzed());
+  EXPECT_FALSE(shared.shifted_factor().analyzed());  // only K's factor was made
+  EXPECT_TRUE(shared.stiffness_factor().ok());
+  for (int k = 0; k < eo.modes; ++k) {
+    EXPECT_LT(rel(b.frequencies_hz(k), a.frequencies_hz(k)), 1e-9) << "mode " << k;
+    EXPECT_LT(b.residuals(k), 1e-8) << "mode " << k;
+    // Same shape up to sign (mass-normalised, distinct frequencies).
+    const VecX pa = a.modes.col(k), pb = b.modes.col(k);
+    const double d = std::min((pa - pb).norm(), (pa + pb).norm()) / pa.norm();
+    EXPECT_LT(d, 1e-7) << "mode " << k;
+  }
+}
+
+TEST(Modal, SharedStiffnessFactorFallsBackToTheShiftForAMechanism) {
+  Model m;
+  const int a = m.add_node("a", Vec3::Zero());
+  const int b = m.add_node("b", Vec3(1.5, 0, 0));
+  m.add_beam("beam", a, b, square_section(), steel(), 40);
+  System sys(m);
+  EigenOptions eo;
+  eo.modes = 8;
+  eo.reuse_stiffness_factor = true;
+  const ModalResult r = solve_modal(sys, eo);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(sys.shifted_factor().analyzed());  // K - sigma M, sigma = -1
+  for (int k = 0; k < 6; ++k) EXPECT_LT(r.frequencies_hz(k), 1e-3);
+  EXPECT_GT(r.frequencies_hz(6), 1.0);
+}
+
+TEST(Modal, PrefactoredSolveRefusesAFactorThatHoldsNothing) {
+  const Model m = cantilever(1.0, 40, square_section());
+  System sys(m);
+  CholmodFactor empty(CholmodFactor::Kind::llt);
+  EigenOptions eo;
+  eo.modes = 4;
+  eo.shift = 0.0;
+  const EigenResult r = solve_generalized_eigs_prefactored(sys.K(), sys.M(), eo, empty, 0.0);
+  EXPECT_EQ(r.status, Status::invalid_input);
+  EXPECT_NE(r.message.find("factorised"), std::string::npos) << r.message;
 }
 
 }  // namespace
