@@ -39,6 +39,8 @@
 ///   --threads=1,2      sweep threads (default 1,2)
 ///   --smoke            one iteration per benchmark and a one-slice sweep (the bench-smoke test)
 ///   --ncv=N            Lanczos basis size of sweep_stages (default: EigenOptions' own)
+///   --no-reuse         sweep_stages: the modes on their own factor of K - sigma M (sigma -1), not
+///                      on K's factor at shift 0 (EigenOptions::reuse_stiffness_factor)
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -80,7 +82,8 @@ struct Settings {
   std::vector<int> refine{1, 2, 4, 8};
   std::vector<int> threads{1, 2};
   bool smoke = false;
-  int ncv = 0;  ///< Lanczos basis of sweep_stages (0: EigenOptions' default)
+  int ncv = 0;        ///< Lanczos basis of sweep_stages (0: EigenOptions' default)
+  bool reuse = true;  ///< sweep_stages: the modes on K's factor (as the sweep does)
 };
 
 /// The family with its element counts multiplied by r (defaults 3, 2, 1 per first link,
@@ -277,7 +280,7 @@ void time_floor_kernels(System& sys, double sigma, CholmodFactor& shift_f, Stage
   t.solve += (cpu_us() - t0) / reps;
 }
 
-void bm_sweep_stages(benchmark::State& state, int modes, bool smoke, int ncv) {
+void bm_sweep_stages(benchmark::State& state, int modes, bool smoke, int ncv, bool reuse) {
   const pkmfe::ModelFile file =
       pkmfe::read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/schonflies_sweep.yaml");
   const pkmfe::Family& fam = *file.family->family;
@@ -289,6 +292,7 @@ void bm_sweep_stages(benchmark::State& state, int modes, bool smoke, int ncv) {
   pkmfe::EigenOptions eo;
   eo.modes = modes;
   eo.ncv = ncv;
+  eo.reuse_stiffness_factor = reuse;  // SweepOptions' default
   StageTimes t;
   double f1_sum = 0.0;
   for (auto _ : state) {
@@ -379,6 +383,8 @@ Settings parse_settings(int& argc, char** argv) {
       s.smoke = true;
     } else if (a.rfind("--ncv=", 0) == 0) {
       s.ncv = std::stoi(a.substr(6));
+    } else if (a == "--no-reuse") {
+      s.reuse = false;
     } else {
       argv[out++] = argv[i];
     }
@@ -410,7 +416,8 @@ void register_all(const Settings& s) {
       auto* b = benchmark::RegisterBenchmark(name.c_str(), bm_sweep, t, modes, s.smoke);
       b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
     }
-  auto* b = benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke, s.ncv);
+  auto* b =
+      benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke, s.ncv, s.reuse);
   b->Unit(benchmark::kMillisecond)->Iterations(1);
 }
 

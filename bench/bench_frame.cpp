@@ -21,6 +21,8 @@
 ///                          stage and the operator-solve share of the modal time, one Markdown
 ///                          row per case on stdout
 ///   --ncv=30 --nocheck     EigenOptions of the pipeline (ncv, check_missing_modes = false)
+///   --reuse                the pipeline's modes on K's factor at shift 0, as `pkmfe solve` does
+///                          without a shift in the file (no factor of K - sigma M)
 #include <benchmark/benchmark.h>
 #include <cholmod.h>
 #include <sys/resource.h>
@@ -404,6 +406,7 @@ struct Settings {
   bool pipeline = false;
   int ncv = 0;
   bool check_missing_modes = true;
+  bool reuse = false;  ///< --reuse: the modes on K's factor at shift 0 (no K - sigma M factor)
 };
 
 // ---- pipeline (--pipeline) -------------------------------------------------------------------
@@ -468,10 +471,19 @@ void run_pipeline(const Case& c, const Settings& settings) {
   o.check_missing_modes = settings.check_missing_modes;
   pkmfe::EigenResult er;
   run_stage(st, "modal", [&] {
-    er = pkmfe::solve_generalized_eigs(sys->K(), sys->M(), o, sys->shifted_factor());
+    if (settings.reuse) {  // what solve_modal does with reuse_stiffness_factor, K being definite
+      o.shift = 0.0;
+      er = pkmfe::solve_generalized_eigs_prefactored(sys->K(), sys->M(), o, sys->stiffness_factor(),
+                                                     sys->stiffness_solve_error());
+    } else {
+      er = pkmfe::solve_generalized_eigs(sys->K(), sys->M(), o, sys->shifted_factor());
+    }
   });
   if (!er.ok()) std::fprintf(stderr, "  modal failed: %s\n", er.message.c_str());
-  const Timing op = er.ok() ? opsolve_time(sys->shifted_factor(), sys->M(), 3) : Timing{};
+  std::fprintf(stderr, "  flops / nnz(L) %.0f; Sturm count %d, deflation passes %d\n",
+               fs.lnz > 0 ? fs.flops / fs.lnz : 0.0, er.sturm_count, er.deflation_passes);
+  CholmodFactor& used = settings.reuse ? sys->stiffness_factor() : sys->shifted_factor();
+  const Timing op = er.ok() ? opsolve_time(used, sys->M(), 3) : Timing{};
   double total_wall = 0.0, total_cpu = 0.0;
   for (const Stage& s : st) total_wall += s.t.wall, total_cpu += s.t.cpu;
   std::printf("| %s | %lld | %d | %.3gM | %s |", pkmfe::bench::shape_name(c.shape),
@@ -547,6 +559,8 @@ Settings parse_settings(int& argc, char** argv) {
       s.pipeline = true;
     } else if (a == "--nocheck") {
       s.check_missing_modes = false;
+    } else if (a == "--reuse") {
+      s.reuse = true;
     } else if (a.rfind("--ncv=", 0) == 0) {
       s.ncv = std::stoi(a.substr(6));
     } else if (a.rfind("--ordering=", 0) == 0) {

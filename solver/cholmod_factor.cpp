@@ -199,6 +199,8 @@ struct CholmodFactor::Impl {
   int failed_column = -1;
   int failed_dof = -1;
   int analyses = 0;
+  double flops = 0.0;  ///< common.fl of the current analysis
+  double lnz = 0.0;    ///< common.lnz of the current analysis
 };
 
 CholmodFactor::CholmodFactor(Kind kind)
@@ -274,6 +276,8 @@ void CholmodFactor::analyze(const SparseMat& A) {
       !cholmod_change_factor(CHOLMOD_PATTERN, /*to_ll=*/1, /*to_super=*/0, /*to_packed=*/1,
                              /*to_monotonic=*/1, d.L, &d.common))
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
+  d.flops = d.common.fl;
+  d.lnz = d.common.lnz;
   ++d.analyses;
 }
 
@@ -306,6 +310,8 @@ int CholmodFactor::rows() const { return impl_ ? impl_->n : 0; }
 int CholmodFactor::failed_column() const { return impl_ ? impl_->failed_column : -1; }
 int CholmodFactor::failed_dof() const { return impl_ ? impl_->failed_dof : -1; }
 int CholmodFactor::analysis_count() const { return impl_ ? impl_->analyses : 0; }
+double CholmodFactor::analysis_flops() const { return analyzed() ? impl_->flops : 0.0; }
+double CholmodFactor::analysis_lnz() const { return analyzed() ? impl_->lnz : 0.0; }
 CholmodFactor::Kind CholmodFactor::kind() const { return kind_; }
 
 double CholmodFactor::rcond() const {

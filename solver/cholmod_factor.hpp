@@ -80,6 +80,10 @@ class CholmodFactor {
   Kind kind() const;
   /// Number of symbolic analyses done so far (to check that the analysis is reused).
   int analysis_count() const;
+  /// CHOLMOD's estimates from the current analysis (0 when nothing is analysed): the
+  /// factorisation's floating-point operations and the nonzeros of L.
+  double analysis_flops() const;
+  double analysis_lnz() const;
   /// Kind::ldlt only, after a successful factorize(A): the number of negative entries of D in
   /// P A P' = L D L'. By Sylvester's law of inertia this is the number of negative eigenvalues
   /// of A (a Sturm count when A = K - s M), as far as the factorisation without pivoting is

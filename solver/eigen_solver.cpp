@@ -38,6 +38,10 @@ namespace pkmfe {
 
 namespace detail {
 
+/// See sturm_count_pays(): about 21 solves x 4 flops per entry of L, with a margin for the
+/// simplicial factorisation's lower speed against the solves'.
+constexpr double kSturmFlopsPerLnz = 100.0;
+
 /// Spectra operator y = S x with S = L^{-1} P M P' L^{-T} (n x n, symmetric PSD), using the
 /// LL' factorisation of K - sigma M held by `factor`. Only the upper triangle of M is read.
 class ShiftInvertOp {
@@ -369,6 +373,18 @@ bool sturm_count_confirms(const SparseMat& K, const SparseMat& M, const EigenOpt
 EigenResult solve_factored(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
                            CholmodFactor& factor, double solve_error);
 
+/// Whether the missing-mode check starts with the Sturm count. Its L D L' is simplicial (CHOLMOD
+/// has no supernodal one), so it costs about the factorisation's flops at simplicial speed;
+/// the deflated Lanczos pass it saves costs about 21 solves, 4 lnz flops each. Where the flops
+/// exceed kSturmFlopsPerLnz lnz (large 3D models: fill-heavy factors) the count costs more than
+/// the pass it saves, many times so. Measured (bench_frame --pipeline): flops / lnz is 30 on
+/// the bar frames and 530 / 2,300 on the block frames of 41k / 405k unknowns; on the latter the
+/// count took about 100 s of CPU where the factor of K took 11 s and the deflation pass 4 s.
+/// There the deflation pass alone is the check.
+bool sturm_count_pays(const CholmodFactor& factor) {
+  return factor.analysis_flops() <= kSturmFlopsPerLnz * factor.analysis_lnz();
+}
+
 EigenResult solve_sparse(const SparseMat& K, const SparseMat& M, const EigenOptions& o,
                          CholmodFactor& factor) {
   EigenResult r;
@@ -424,7 +440,8 @@ EigenResult solve_factored(const SparseMat& K, const SparseMat& M, const EigenOp
   std::vector<VecX> Y;
   bool converged = lanczos_pass(op, k, ncv, o, random_start(n, 1), nu, Y, r.iterations);
 
-  if (converged && o.check_missing_modes && !sturm_count_confirms(K, M, o, nu, factor, r))
+  if (converged && o.check_missing_modes &&
+      (!sturm_count_pays(factor) || !sturm_count_confirms(K, M, o, nu, factor, r)))
     recover_missing_modes(op, o, nu, Y, r);
   r.operator_solves = op.applications();
 

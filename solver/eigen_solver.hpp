@@ -34,14 +34,18 @@ struct EigenOptions {
   /// K - s M, s just above the highest eigenvalue found: see kSturmGap); only when it does not
   /// equal `modes` (a missed mode, a cluster at the top of the wanted range, or an unreliable
   /// count), Lanczos on the operator deflated by the modes found, adding any eigenvalue it
-  /// finds among the wanted ones (about one short extra Lanczos run per missed copy).
+  /// finds among the wanted ones (about one short extra Lanczos run per missed copy). When the
+  /// factorisation's flops exceed 100 nnz(L) (fill-heavy factors of large 3D models) the count
+  /// is not made (its L D L' is simplicial: it would cost more than the pass it saves) and the
+  /// deflated Lanczos runs directly.
   bool check_missing_modes = true;
-  /// solve_modal(System&, ...) only: when K is positive definite and its factorisation reliable
-  /// (System::stiffness_factor() ok, stiffness_solve_error() within the solves' limit), solve at
+  /// solve_modal(System&, ...) only: when K is positive definite and its factorisation accurate
+  /// (System::stiffness_factor() ok, stiffness_solve_error() at most 1e-10), solve at
   /// shift 0 with that factor instead of factorising K - shift M: one numeric factorisation and
   /// one factor's memory fewer (the sweeps, which factorise K for the Cartesian stiffness
   /// anyway). The same eigenproblem: the eigenpairs differ from the given shift's at the
-  /// Lanczos tolerance. When K is not positive definite, the given shift is used.
+  /// Lanczos tolerance. Otherwise (a mechanism, or K so ill-conditioned that its solves lose
+  /// more than about six digits: a very soft mode) the given shift is used.
   bool reuse_stiffness_factor = false;
 
   /// Throws InputError("<key>: <what is wrong> (got <value>)") for settings no problem can take:
@@ -78,7 +82,9 @@ struct EigenResult {
   int recovered_modes = 0;   ///< modes found by those passes that the first pass had missed
   /// The missing-mode check's Sturm count (sparse path): the number of eigenvalues below
   /// sturm_shift (negative pivots of the L D L' factorisation of K - sturm_shift M); -1 when
-  /// not made (check off, Lanczos not converged, or the factorisation met a zero pivot).
+  /// not made (check off, Lanczos not converged, the factorisation met a zero pivot, or the
+  /// factor's flops exceed 100 nnz(L): a large 3D model, where the simplicial L D L' of the
+  /// count would cost more than the deflation pass it saves, and that pass checks alone).
   /// Equal to the number of modes: no mode below the highest one returned was missed, and no
   /// deflation pass ran (deflation_passes = 0); otherwise the deflation passes ran.
   int sturm_count = -1;

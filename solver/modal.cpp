@@ -1,13 +1,19 @@
 #include <algorithm>
 #include <cmath>
 #include <pkmfe/solver/cholmod_factor.hpp>
-#include <pkmfe/solver/detail/solve_accuracy.hpp>
 #include <pkmfe/solver/modal.hpp>
 
 namespace pkmfe {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+/// K's factor serves the modes only while its solves keep about ten digits (the probe of
+/// System::stiffness_solve_error). Above that, K is nearly singular (a very soft mode) and
+/// K - sigma M with the given sigma < 0 is the better conditioned matrix: measured on
+/// examples/optimize_h4.yaml (probe 5.9e-9, f1 = 0.287 Hz against 128 Hz), f1 from K's factor
+/// was 1.2e-8 off the shift -1 result and 9e-9 off the dense solve's, where the normal examples
+/// (probe 1e-12 to 3e-14) agree to 1e-11.
+constexpr double kReuseSolveErrorLimit = 1e-10;
 }  // namespace
 
 ModalResult solve_modal(System& system, const EigenOptions& options) {
@@ -27,7 +33,7 @@ ModalResult solve_modal(System& system, const EigenOptions& options) {
     CholmodFactor& kf = system.stiffness_factor();
     if (kf.ok() && kf.kind() == CholmodFactor::Kind::llt) {
       const double error = system.stiffness_solve_error();
-      if (error <= detail::kSolveErrorLimit) {
+      if (error <= kReuseSolveErrorLimit) {
         EigenOptions at_zero = options;
         at_zero.shift = 0.0;
         er = solve_generalized_eigs_prefactored(system.K(), system.M(), at_zero, kf, error);

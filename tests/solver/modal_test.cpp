@@ -4,8 +4,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <pkmfe/io/input/model_reader.hpp>
+#include <pkmfe/models/family.hpp>
 #include <pkmfe/solver/analysis.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
+#include <string>
 
 #include "test_models.hpp"
 
@@ -320,6 +323,26 @@ TEST(Modal, SharedStiffnessFactorFallsBackToTheShiftForAMechanism) {
   EXPECT_TRUE(sys.shifted_factor().analyzed());  // K - sigma M, sigma = -1
   for (int k = 0; k < 6; ++k) EXPECT_LT(r.frequencies_hz(k), 1e-3);
   EXPECT_GT(r.frequencies_hz(6), 1.0);
+}
+
+// A very soft mode makes K ill-conditioned: its factor's solves lose about eight digits there
+// (examples/optimize_h4.yaml at grid pose 45: f1 = 0.287 Hz against 128 Hz), so the modes keep
+// the given shift's better conditioned K - sigma M.
+TEST(Modal, SharedStiffnessFactorIsNotUsedWhenKIsIllConditioned) {
+  const ModelFile file =
+      read_model_file(std::string(PKMFE_SOURCE_DIR) + "/examples/optimize_h4.yaml");
+  const Family& fam = *file.family->family;
+  const Model m = fam.build(file.family->sweep.pose(45));
+  System sys(m, file.analysis.system);
+  EXPECT_GT(sys.stiffness_solve_error(), 1e-10);
+  EXPECT_LT(sys.stiffness_solve_error(), 1e-6);  // usable, for statics
+  EigenOptions eo;
+  eo.modes = 4;
+  eo.reuse_stiffness_factor = true;
+  const ModalResult r = solve_modal(sys, eo);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_TRUE(sys.shifted_factor().analyzed());
+  EXPECT_LT(r.frequencies_hz(0), 1.0);
 }
 
 TEST(Modal, PrefactoredSolveRefusesAFactorThatHoldsNothing) {
