@@ -484,15 +484,18 @@ bool use_dense(Eigen::Index n, const EigenOptions& o) {
 
 }  // namespace
 
-EigenResult solve_generalized_eigs_prefactored(const SparseMat& K, const SparseMat& M,
-                                               const EigenOptions& options, CholmodFactor& factor,
-                                               double solve_error) {
+namespace {
+
+/// Validation, the dense/sparse choice and the no-throw contract shared by the entry points;
+/// `sparse()` is the sparse path.
+template <class Sparse>
+EigenResult solve_checked(const SparseMat& K, const SparseMat& M, const EigenOptions& options,
+                          Sparse sparse) {
   EigenResult r;
   if (!detail::validate(K, M, options, r)) return r;
   const bool dense = use_dense(K.rows(), options);
   try {
-    return dense ? detail::solve_dense(K, M, options)
-                 : detail::solve_factored(K, M, options, factor, solve_error);
+    return dense ? detail::solve_dense(K, M, options) : sparse();
   } catch (const std::exception& e) {  // CHOLMOD or Spectra failures: a status, not a throw
     r = EigenResult();
     r.dense = dense;
@@ -502,20 +505,18 @@ EigenResult solve_generalized_eigs_prefactored(const SparseMat& K, const SparseM
   }
 }
 
+}  // namespace
+
+EigenResult solve_generalized_eigs_prefactored(const SparseMat& K, const SparseMat& M,
+                                               const EigenOptions& options, CholmodFactor& factor,
+                                               double solve_error) {
+  return solve_checked(K, M, options,
+                       [&] { return detail::solve_factored(K, M, options, factor, solve_error); });
+}
+
 EigenResult solve_generalized_eigs(const SparseMat& K, const SparseMat& M,
                                    const EigenOptions& options, CholmodFactor& factor) {
-  EigenResult r;
-  if (!detail::validate(K, M, options, r)) return r;
-  const bool dense = use_dense(K.rows(), options);
-  try {
-    return dense ? detail::solve_dense(K, M, options) : detail::solve_sparse(K, M, options, factor);
-  } catch (const std::exception& e) {  // CHOLMOD or Spectra failures: a status, not a throw
-    r = EigenResult();
-    r.dense = dense;
-    r.status = Status::failed;
-    r.message = std::string("eigensolver failed: ") + e.what();
-    return r;
-  }
+  return solve_checked(K, M, options, [&] { return detail::solve_sparse(K, M, options, factor); });
 }
 
 void EigenOptions::validate() const {
