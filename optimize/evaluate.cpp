@@ -248,6 +248,8 @@ DesignEvaluation DesignEvaluator::evaluate(const std::vector<double>& x, int swe
       SweepOptions so;
       so.threads = std::max(1, sweep_threads);
       so.modes = f.analysis.run_modal ? f.analysis.modal.modes : 3;
+      so.shift = f.analysis.modal.shift;  // analysis.modal.shift, as `pkmfe sweep`
+      so.reuse_stiffness_factor = f.analysis.modal.reuse_stiffness_factor;
       so.system = f.analysis.system;
       const SweepGrid grid = refined_grid(f.family->sweep, refine);
       const SweepResult r = run_sweep(*f.family->family, grid, so);

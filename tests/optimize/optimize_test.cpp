@@ -324,6 +324,29 @@ TEST(OptimizeEvaluate, SweepQuantitiesAreTheSweepsWorstAndGlobalValues) {
   EXPECT_LT(f1, global_index_f1(r));  // the worst pose is below the mean
 }
 
+/// The design's sweep uses the file's analysis.modal.shift, as `pkmfe sweep`: a shift above the
+/// lowest eigenvalue makes every pose fail, so the design cannot be evaluated.
+TEST(OptimizeEvaluate, TheSweepUsesTheFilesModalShift) {
+  auto file = [](const std::string& modal) {
+    return "pkmfe: 1\nfamily: schonflies_4leg\nparameters: {arm_diameter: 0.06}\n"
+           "analysis:\n  modal: " +
+           modal +
+           "\n"
+           "sweep: {x: [-0.1, 0.1, 0.1], y: [0, 0, 0.1], z: [-0.7, -0.7, 0.1], rotation_z: 0}\n"
+           "optimize:\n  variables: {arm_diameter: [0.03, 0.08]}\n"
+           "  objectives: [{maximize: omega_1}]\n";
+  };
+  for (const char* modal : {"{modes: 2}", "{modes: 2, shift: -10}", "{modes: 2, shift: 1.0e6}"}) {
+    const std::string yaml = file(modal);
+    const Problem s = setup(yaml);
+    const DesignEvaluator ev(yaml, "t.yaml", s.file, s.spec);
+    const DesignEvaluation e = ev.evaluate({0.05});
+    // f1 is about 20 Hz (lambda about 1.6e4 rad^2/s^2): a shift of 1e6 lies above it.
+    EXPECT_EQ(e.ok(), std::string(modal).find("1.0e6") == std::string::npos)
+        << modal << ": " << e.message;
+  }
+}
+
 /// A catalogue of diameters: minimum mass with f1 >= 50 Hz. The mass grows with d, so the
 /// optimum is the smallest catalogue diameter whose f1 (the same FE model, evaluated for every
 /// catalogue value here) is at least 50 Hz; every algorithm finds it, and the history holds
