@@ -68,9 +68,10 @@ struct SweepGrid {
 struct SweepPoint;
 
 struct SweepOptions {
-  /// Worker threads; 0 = std::thread::hardware_concurrency(). CHOLMOD's supernodal
-  /// factorisation may itself run multithreaded BLAS (OpenBLAS): for a sweep on all cores, set
-  /// OPENBLAS_NUM_THREADS=1 (measured: 2 threads gave 1.05x with BLAS threads, 2.05x without).
+  /// Worker threads; 0 = std::thread::hardware_concurrency(). With more than one worker,
+  /// OpenBLAS runs one thread per worker during the sweep (solver/blas_threads.hpp), unless
+  /// OPENBLAS_NUM_THREADS is set (measured before that rule: 2 workers gave 1.05x with the
+  /// default BLAS threads, 2.05x with one).
   int threads = 0;
   int modes = 3;  ///< natural frequencies per pose (>= 1)
   /// The eigensolver's shift sigma, rad^2/s^2 (analysis.modal.shift; EigenOptions::shift):
