@@ -23,6 +23,18 @@ void check_inertia(double m, const Mat3& J, const std::string& context) {
     throw InputError(context + ": inertia tensor is not positive semi-definite");
 }
 
+/// Runs check(context) with an empty context; when it throws, runs it again with name(), the
+/// context that names the item, so that this is the message thrown.
+template <class Check, class Name>
+void check_named(const Check& check, const Name& name) {
+  try {
+    check(std::string());
+  } catch (const InputError&) {
+    check(name());
+    throw;
+  }
+}
+
 bool coincident(const Vec3& a, const Vec3& b) { return (a - b).norm() <= 1e-9 * (1.0 + a.norm()); }
 
 }  // namespace
@@ -259,7 +271,7 @@ Mat6X Model::joint_matrix(int j) const {
 }
 
 // The set_* functions run once per item and pose in sweeps and trajectories: their checks build
-// the message (which names the item) only when they fail.
+// the message (which names the item) only when they fail (check_named).
 
 void Model::set_node_position(int node, const Vec3& x) {
   Node& nd = nodes_.at(node);
@@ -269,24 +281,17 @@ void Model::set_node_position(int node, const Vec3& x) {
 
 void Model::set_joint_axes(int joint, const std::vector<Vec3>& axes) {
   Joint& jt = joints_.at(joint);
-  try {
-    pkmfe::joint_matrix(jt.type, axes, jt.flexure_real, std::string());
-  } catch (const InputError&) {
-    pkmfe::joint_matrix(jt.type, axes, jt.flexure_real, "joint " + quoted(jt.name));
-    throw;
-  }
+  check_named(
+      [&](const std::string& ctx) { pkmfe::joint_matrix(jt.type, axes, jt.flexure_real, ctx); },
+      [&] { return "joint " + quoted(jt.name); });
   jt.axes = axes;
 }
 
 void Model::set_body_inertial(int body, double mass, const Vec3& com, const Mat3& inertia) {
   RigidBody& b = bodies_.at(body);
   if (!com.allFinite()) check_finite(com, "rigid body " + quoted(b.name) + ": com");
-  try {
-    check_inertia(mass, inertia, std::string());
-  } catch (const InputError&) {
-    check_inertia(mass, inertia, "rigid body " + quoted(b.name));
-    throw;
-  }
+  check_named([&](const std::string& ctx) { check_inertia(mass, inertia, ctx); },
+              [&] { return "rigid body " + quoted(b.name); });
   b.mass = mass;
   b.com = com;
   b.inertia = inertia;

@@ -409,14 +409,42 @@ std::array<Vec3, kLegLinks> leg_link_ups(const LegState& s) {
   return {s.e, s.r, s.r, Vec3::UnitZ()};
 }
 
+/// One of a leg's four links (add_leg_links order): its name in the leg, end nodes, section
+/// and mesh.
+struct LegLink {
+  const char* name;
+  int a, b;
+  const Section* section;
+  int elements;
+};
+
+/// Leg's four links on nodes k: the first link, two couplers, the second link.
+std::array<LegLink, kLegLinks> leg_links(const LinkSpec& spec, const LegNodes& k) {
+  return {LegLink{"arm", k.arm_a, k.arm_b, &spec.arm, spec.arm_elements},
+          LegLink{"coupler1", k.c1a, k.c1b, &spec.coupler, spec.coupler_elements},
+          LegLink{"coupler2", k.c2a, k.c2b, &spec.coupler, spec.coupler_elements},
+          LegLink{"link2", k.l2a, k.l2b, &spec.link2, spec.link2_elements}};
+}
+
+/// The node indices of a leg whose sixteen nodes were added consecutively from `first`
+/// (add_leg_nodes' order).
+LegNodes consecutive_leg_nodes(int first) {
+  LegNodes k;
+  int* f[kLegNodes] = {&k.base,  &k.arm_a, &k.arm_b, &k.in_B, &k.in_P1,  &k.in_P2,
+                       &k.c1a,   &k.c1b,   &k.c2a,   &k.c2b,  &k.out_Q1, &k.out_Q2,
+                       &k.out_C, &k.l2a,   &k.l2b,   &k.plat};
+  for (int j = 0; j < kLegNodes; ++j) *f[j] = first + j;
+  return k;
+}
+
 /// Leg i's first link, two couplers and second link.
 void add_leg_links(Model& m, const LinkSpec& spec, int i, const LegState& s, const LegNodes& k) {
   const std::string n = leg(i) + ".";
   const std::array<Vec3, kLegLinks> up = leg_link_ups(s);
-  add_link(m, spec, n + "arm", k.arm_a, k.arm_b, spec.arm, spec.arm_elements, up[0]);
-  add_link(m, spec, n + "coupler1", k.c1a, k.c1b, spec.coupler, spec.coupler_elements, up[1]);
-  add_link(m, spec, n + "coupler2", k.c2a, k.c2b, spec.coupler, spec.coupler_elements, up[2]);
-  add_link(m, spec, n + "link2", k.l2a, k.l2b, spec.link2, spec.link2_elements, up[3]);
+  const std::array<LegLink, kLegLinks> links = leg_links(spec, k);
+  for (int l = 0; l < kLegLinks; ++l)
+    add_link(m, spec, n + links[l].name, links[l].a, links[l].b, *links[l].section,
+             links[l].elements, up[l]);
 }
 
 /// The axes of leg i's eight revolutes at s, in add_leg_joints order.
@@ -451,10 +479,6 @@ void add_leg_joints(Model& m, int i, const LegState& s, const LegNodes& k, Actua
   revolute(n + "R3", k.l2a, k.out_C, ax[6], Actuation::passive);
   revolute(n + "R4", k.plat, k.l2b, ax[7], Actuation::passive);
 }
-
-}  // namespace
-
-namespace {
 
 LinkSpec link_spec(const std::function<double(const char*)>& p) {
   return {Material::from_nu(p("youngs_modulus"), p("poisson_ratio"), p("density")),
@@ -497,12 +521,7 @@ Model Schonflies4Leg::build(const Pose& pose) const {
 void Schonflies4Leg::update(Model& m, const Pose& pose) const {
   require_reachable(pose);
   const LinkSpec spec = link_spec([this](const char* name) { return p(name); });
-  const std::array<int, kLegLinks> elements{spec.arm_elements, spec.coupler_elements,
-                                            spec.coupler_elements, spec.link2_elements};
-  const std::array<const Section*, kLegLinks> sections{&spec.arm, &spec.coupler, &spec.coupler,
-                                                       &spec.link2};
-  int per_leg_beams = 0;
-  for (int e : elements) per_leg_beams += e;
+  const int per_leg_beams = spec.arm_elements + 2 * spec.coupler_elements + spec.link2_elements;
   // The structure build() makes with these parameters: legs' nodes first (LegNodes order),
   // then the beams' internal nodes; bodies base, (input, output) per leg, platform, then the
   // rigid links; joints kLegJoints per leg.
@@ -516,8 +535,7 @@ void Schonflies4Leg::update(Model& m, const Pose& pose) const {
       m.bodies()[9].name != "platform")
     throw InputError("family 'schonflies_4leg': update(): model structure differs");
 
-  const double w2 = 0.5 * p("pa_width");
-  const double pa_mass = p("pa_link_mass"), pa_width = p("pa_width");
+  const double pa_mass = p("pa_link_mass"), pa_width = p("pa_width"), w2 = 0.5 * pa_width;
   std::array<LegState, 4> st;
   std::vector<Vec3> axis(1);
   for (int i = 0; i < 4; ++i) {
@@ -539,23 +557,24 @@ void Schonflies4Leg::update(Model& m, const Pose& pose) const {
 
   // The links, in add_leg_links order: a rigid rod's inertial, or a beam's internal nodes
   // (on the chord, as Model::add_beam places them) and its elements' reference direction.
-  const std::array<std::pair<int, int>, kLegLinks> ends{{{1, 2}, {6, 7}, {8, 9}, {13, 14}}};
   int body = 10, element = 0;
   for (int i = 0; i < 4; ++i) {
     const std::array<Vec3, kLegLinks> up = leg_link_ups(st[i]);
+    const std::array<LegLink, kLegLinks> links =
+        leg_links(spec, consecutive_leg_nodes(kLegNodes * i));
     for (int l = 0; l < kLegLinks; ++l) {
-      const Vec3 xa = m.nodes()[kLegNodes * i + ends[l].first].x;
-      const Vec3 xb = m.nodes()[kLegNodes * i + ends[l].second].x;
+      const Vec3 xa = m.nodes()[links[l].a].x, xb = m.nodes()[links[l].b].x;
       if (spec.rigid) {
-        const RigidBody rod = rigid_link(spec, "", xa, xb, *sections[l]);
+        const RigidBody rod = rigid_link(spec, "", xa, xb, *links[l].section);
         m.set_body_inertial(body++, rod.mass, rod.com, rod.inertia);
         continue;
       }
       BeamOrientation o;
       o.up = up[l];
-      for (int k = 1; k <= elements[l]; ++k, ++element) {
-        if (k < elements[l]) {
-          const double t = static_cast<double>(k) / elements[l];
+      const int elements = links[l].elements;
+      for (int k = 1; k <= elements; ++k, ++element) {
+        if (k < elements) {
+          const double t = static_cast<double>(k) / elements;
           m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
         }
         m.set_beam_orientation(element, o);

@@ -482,10 +482,6 @@ bool use_dense(Eigen::Index n, const EigenOptions& o) {
                                            2 * static_cast<Eigen::Index>(o.modes) > n));
 }
 
-}  // namespace
-
-namespace {
-
 /// Validation, the dense/sparse choice and the no-throw contract shared by the entry points;
 /// `sparse()` is the sparse path.
 template <class Sparse>

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <cmath>
-#include <pkmfe/solver/cholmod_factor.hpp>
 #include <pkmfe/solver/modal.hpp>
 
 namespace pkmfe {
@@ -25,24 +24,18 @@ ModalResult solve_modal(System& system, const EigenOptions& options) {
                   " (the number of independent unknowns), got " + std::to_string(options.modes);
     return res;
   }
+  // K positive definite with accurate solves: shift 0 on K's own factor (made once per refill;
+  // a sweep's Cartesian stiffness or the statics made it already). stiffness_solve_error() is
+  // +inf when K cannot be factorised.
   EigenResult er;
-  bool reused = false;
-  if (options.reuse_stiffness_factor) {
-    // K positive definite with reliable solves: shift 0 on K's own factor (computed once per
-    // pose, and by the Cartesian stiffness or the statics already in a sweep).
-    CholmodFactor& kf = system.stiffness_factor();
-    if (kf.ok() && kf.kind() == CholmodFactor::Kind::llt) {
-      const double error = system.stiffness_solve_error();
-      if (error <= kReuseSolveErrorLimit) {
-        EigenOptions at_zero = options;
-        at_zero.shift = 0.0;
-        er = solve_generalized_eigs_prefactored(system.K(), system.M(), at_zero, kf, error);
-        reused = true;
-      }
-    }
-  }
-  if (!reused)
+  if (options.reuse_stiffness_factor && system.stiffness_solve_error() <= kReuseSolveErrorLimit) {
+    EigenOptions at_zero = options;
+    at_zero.shift = 0.0;
+    er = solve_generalized_eigs_prefactored(
+        system.K(), system.M(), at_zero, system.stiffness_factor(), system.stiffness_solve_error());
+  } else {
     er = solve_generalized_eigs(system.K(), system.M(), options, system.shifted_factor());
+  }
   res.dense = er.dense;
   res.operator_solves = er.operator_solves;
   if (!er.ok()) {

@@ -37,6 +37,41 @@ TEST(Model, SubdividedBeamCreatesNamedInternalNodes) {
   EXPECT_EQ(m.beams()[1].member, "arm");
 }
 
+// The set_* functions (a new pose of the same structure) name the item they refuse, although
+// they build that message only on failure.
+TEST(Model, NewPoseNumbersAreRefusedNamingTheItem) {
+  Model m;
+  const int a = m.add_node("a", Vec3::Zero());
+  const int b = m.add_node("b", Vec3(1, 0, 0));
+  const int c = m.add_node("c", Vec3(1, 0, 0));
+  m.add_beam("arm", a, b, test_section(), steel(), 2);
+  m.add_rigid_body({"plate", 2.0, Vec3(1, 0, 0), Mat3::Identity(), {c}});
+  Joint j;
+  j.name = "hinge";
+  j.type = JointType::revolute;
+  j.node_a = b;
+  j.node_b = c;
+  j.axes = {Vec3::UnitZ()};
+  m.add_joint(j);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  expect_error([&] { m.set_node_position(b, Vec3(nan, 0, 0)); }, "position of node 'b' is not");
+  expect_error([&] { m.set_joint_axes(0, {Vec3::Zero()}); }, "joint 'hinge': joint axis");
+  expect_error([&] { m.set_body_inertial(0, -1.0, Vec3::Zero(), Mat3::Identity()); },
+               "rigid body 'plate': mass must be");
+  expect_error([&] { m.set_body_inertial(0, 1.0, Vec3(0, nan, 0), Mat3::Identity()); },
+               "rigid body 'plate': com is not finite");
+  BeamOrientation o;
+  o.roll = nan;
+  expect_error([&] { m.set_beam_orientation(1, o); },
+               "beam 'arm' element 2: orientation: roll is not finite");
+  o.roll = 0.0;
+  o.up = Vec3(0, nan, 1);
+  expect_error([&] { m.set_beam_orientation(1, o); }, "beam 'arm' element 2: orientation: up");
+  // Valid numbers pass and are kept.
+  m.set_joint_axes(0, {Vec3::UnitY()});
+  EXPECT_TRUE(m.joints()[0].axes[0] == Vec3::UnitY());
+}
+
 TEST(Model, RejectsBadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Model m;
