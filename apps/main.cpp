@@ -59,9 +59,16 @@ const CLI::Validator kNonNegative = number_check(true);
 extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 
 /// SIGINT/SIGTERM outside a sweep's computation: remove the temporaries being written (no
-/// hidden .tmp file stays in --out), then die of the signal (SA_RESETHAND: default action).
+/// hidden .tmp file stays in --out), then die of the signal at once (SA_RESETHAND: default
+/// action; unblocked here so that the process ends inside the handler, not after it returns:
+/// when the signal came to another thread, e.g. a BLAS thread, the writing thread would
+/// otherwise go on and could create a temporary after the removal).
 extern "C" void on_fatal_signal(int sig) {
   pkmfe::remove_own_temporaries();
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, sig);
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
   ::raise(sig);
 }
 

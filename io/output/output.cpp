@@ -20,7 +20,13 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The names of the temporaries being written, for remove_own_temporaries() (a signal
-/// handler): a slot is claimed with `busy`, its name written, then published with `live`.
+/// handler). A slot is claimed with `busy`, the template written into it and published with
+/// `live`, and only then does mkstemp() create the file, filling in the name in the slot itself:
+/// a signal at any moment after the file exists finds its name. (Before, the file was created
+/// first and tracked after: a signal in between left it behind, seen once in CI.) A signal
+/// before mkstemp() filled the name unlinks the template's "XXXXXX" name, which does not exist;
+/// a name mkstemp() tried and found taken is a temporary of this pattern in this run's locked
+/// output directory.
 constexpr int kTempSlots = 16;
 constexpr std::size_t kTempNameMax = 4096;
 struct TempSlot {
@@ -30,20 +36,28 @@ struct TempSlot {
 };
 TempSlot g_temp_slots[kTempSlots];
 
-/// Tracks one temporary (if a slot is free and the name fits) for its lifetime.
+/// Creates a temporary file from the mkstemp() template `name` (filled in on return) and tracks
+/// it for its lifetime, in a slot when one is free and the name fits, untracked otherwise.
 class TrackedTemp {
  public:
-  explicit TrackedTemp(const char* name) {
-    const std::size_t n = std::strlen(name);
-    if (n >= kTempNameMax) return;
-    for (int i = 0; i < kTempSlots; ++i) {
-      bool expected = false;
-      if (!g_temp_slots[i].busy.compare_exchange_strong(expected, true)) continue;
-      std::memcpy(g_temp_slots[i].name, name, n + 1);
-      g_temp_slots[i].live.store(true);
-      slot_ = i;
+  explicit TrackedTemp(std::vector<char>& name) {
+    const std::size_t n = std::strlen(name.data());
+    if (n < kTempNameMax) {
+      for (int i = 0; i < kTempSlots; ++i) {
+        bool expected = false;
+        if (!g_temp_slots[i].busy.compare_exchange_strong(expected, true)) continue;
+        std::memcpy(g_temp_slots[i].name, name.data(), n + 1);
+        g_temp_slots[i].live.store(true);
+        slot_ = i;
+        break;
+      }
+    }
+    if (slot_ < 0) {
+      fd_ = ::mkstemp(name.data());
       return;
     }
+    fd_ = ::mkstemp(g_temp_slots[slot_].name);
+    std::memcpy(name.data(), g_temp_slots[slot_].name, n + 1);
   }
   ~TrackedTemp() {
     if (slot_ < 0) return;
@@ -52,9 +66,11 @@ class TrackedTemp {
   }
   TrackedTemp(const TrackedTemp&) = delete;
   TrackedTemp& operator=(const TrackedTemp&) = delete;
+  int fd() const { return fd_; }
 
  private:
   int slot_ = -1;
+  int fd_ = -1;
 };
 
 }  // namespace
@@ -108,9 +124,9 @@ void write_file_atomic(const std::string& path, const std::string& contents) {
   const std::string tmpl = (dir / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
   std::vector<char> name(tmpl.begin(), tmpl.end());
   name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
+  const TrackedTemp tracked(name);
+  const int fd = tracked.fd();
   if (fd < 0) throw InputError(path + ": cannot write: " + std::strerror(errno));
-  const TrackedTemp tracked(name.data());
   const char* data = contents.data();
   std::size_t left = contents.size();
   while (left > 0) {
