@@ -11,6 +11,10 @@
 ///   simplicial LL' factor (the shift-invert operator) use Eigen's sparse triangular solves on a
 ///   view of CHOLMOD's L instead (no CHOLMOD call, no copy), a supernodal one does the
 ///   permutation here and calls cholmod_solve2 once per half.
+/// - A simplicial factor in a fill-reducing order is analysed a second time on the pre-permuted
+///   matrix triu(P A P') in its natural order (see Impl::prepermute): CHOLMOD's numeric
+///   simplicial factorisation would otherwise transpose A twice per call to form it. The
+///   permutation is then applied here, in the solves; the arithmetic is unchanged.
 /// - Method::automatic is CHOLMOD_AUTO with supernodal_switch = kSupernodalSwitch.
 /// - CHOLMOD never prints (Common->print = 0); its messages are recorded by an error handler
 ///   into thread-local storage and attached to the exceptions we throw.
@@ -25,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace pkmfe {
 
@@ -72,17 +77,20 @@ struct CholmodFactor::Impl {
     if (E != nullptr) cholmod_free_dense(&E, &common);
     if (L != nullptr) cholmod_free_factor(&L, &common);
     if (A != nullptr) cholmod_free_sparse(&A, &common);
+    if (B != nullptr) cholmod_free_sparse(&B, &common);
     cholmod_finish(&common);
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  /// Copies the upper triangle of `M` into A->x; false if M's upper pattern differs from A's.
+  /// Copies the upper triangle of `M` into the matrix CHOLMOD factorises (A->x, or B->x through
+  /// to_b when the factor is of the pre-permuted B); false if M's upper pattern differs from A's.
   bool refresh_values(const SparseMat& M) {
     if (A == nullptr || M.rows() != n || M.cols() != n) return false;
     const int* Ap = static_cast<const int*>(A->p);
     const int* Ai = static_cast<const int*>(A->i);
-    double* Ax = static_cast<double*>(A->x);
+    double* Ax = static_cast<double*>(B != nullptr ? B->x : A->x);
+    const int* map = B != nullptr ? to_b.data() : nullptr;
     for (int j = 0; j < n; ++j) {
       int k = Ap[j];
       const int end = Ap[j + 1];
@@ -90,10 +98,100 @@ struct CholmodFactor::Impl {
         const int r = it.row();
         if (r > j) continue;
         if (k >= end || Ai[k] != r) return false;
-        Ax[k++] = it.value();
+        Ax[map != nullptr ? map[k] : k] = it.value();
+        ++k;
       }
       if (k != end) return false;
     }
+    return true;
+  }
+
+  /// The fill-reducing permutation P (P x = x(perm)): ours when the factor is of the
+  /// pre-permuted B, else CHOLMOD's (nullptr: identity).
+  const int* permutation() const {
+    return B != nullptr ? perm.data() : static_cast<const int*>(L->Perm);
+  }
+
+  /// The matrix cholmod_factorize is given: B when pre-permuted, else A.
+  cholmod_sparse* factor_input() const { return B != nullptr ? B : A; }
+
+  void drop_prepermuted() {
+    if (B != nullptr) cholmod_free_sparse(&B, &common);
+    perm.clear();
+    to_b.clear();
+  }
+
+  /// For a simplicial analysis in a fill-reducing order: CHOLMOD's numeric factorisation would
+  /// form A(p,p) by two transposes on every call (its simplicial kernel needs the permuted upper
+  /// triangle in column form). Build that matrix's pattern once here instead, B = triu(P A P'),
+  /// with the map from A's stored entries to B's, and analyse B in its natural order (no
+  /// postordering: P already is CHOLMOD's postordered permutation, so B's elimination tree,
+  /// the pattern of L and every operation of the factorisation and the solves are the same as
+  /// before, and so are the results, bit for bit). Returns false (nothing changed) when the
+  /// analysis of B does not come out simplicial and natural.
+  bool prepermute() {
+    const int* Pp = static_cast<const int*>(L->Perm);
+    if (Pp == nullptr || L->is_super || L->ordering == CHOLMOD_NATURAL) return false;
+    std::vector<int> p(Pp, Pp + n), ip(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) ip[static_cast<std::size_t>(p[k])] = k;
+    const int* Ap = static_cast<const int*>(A->p);
+    const int* Ai = static_cast<const int*>(A->i);
+    const int nnz = Ap[n];
+    // Column of B and row within it of each stored entry of A; then B's columns, sorted.
+    std::vector<int> col(static_cast<std::size_t>(nnz)), row(static_cast<std::size_t>(nnz));
+    std::vector<int> Bp(static_cast<std::size_t>(n) + 1, 0);
+    for (int j = 0; j < n; ++j)
+      for (int k = Ap[j]; k < Ap[j + 1]; ++k) {
+        const int a = ip[static_cast<std::size_t>(Ai[k])], b = ip[static_cast<std::size_t>(j)];
+        row[static_cast<std::size_t>(k)] = std::min(a, b);
+        col[static_cast<std::size_t>(k)] = std::max(a, b);
+        ++Bp[static_cast<std::size_t>(col[static_cast<std::size_t>(k)]) + 1];
+      }
+    for (int j = 0; j < n; ++j) Bp[j + 1] += Bp[j];
+    std::vector<int> order(static_cast<std::size_t>(nnz)), next(Bp.begin(), Bp.end() - 1);
+    for (int k = 0; k < nnz; ++k) order[static_cast<std::size_t>(next[col[k]]++)] = k;
+    cholmod_sparse* Bm =
+        cholmod_allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n),
+                                static_cast<std::size_t>(nnz), /*sorted=*/1, /*packed=*/1,
+                                /*stype=*/1, CHOLMOD_REAL, &common);
+    if (Bm == nullptr) throw NumericalError("CholmodFactor: " + take_cholmod_message());
+    int* Bpp = static_cast<int*>(Bm->p);
+    int* Bi = static_cast<int*>(Bm->i);
+    std::vector<int> map(static_cast<std::size_t>(nnz));
+    for (int j = 0; j < n; ++j) {
+      const auto first = order.begin() + Bp[j], last = order.begin() + Bp[j + 1];
+      std::sort(first, last, [&row](int x, int y) { return row[x] < row[y]; });
+      Bpp[j] = Bp[j];
+      for (int q = Bp[j]; q < Bp[j + 1]; ++q) {
+        const int k = order[static_cast<std::size_t>(q)];
+        Bi[q] = row[static_cast<std::size_t>(k)];
+        map[static_cast<std::size_t>(k)] = q;
+      }
+    }
+    Bpp[n] = nnz;
+    const double* Ax = static_cast<const double*>(A->x);
+    double* Bx = static_cast<double*>(Bm->x);
+    for (int k = 0; k < nnz; ++k) Bx[map[static_cast<std::size_t>(k)]] = Ax[k];
+    // Analyse B in its natural order, then restore the options for later analyses.
+    const int nmethods = common.nmethods, ordering0 = common.method[0].ordering,
+              postorder = common.postorder;
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_NATURAL;
+    common.postorder = 0;
+    cholmod_factor* LB = cholmod_analyze(Bm, &common);
+    common.nmethods = nmethods;
+    common.method[0].ordering = ordering0;
+    common.postorder = postorder;
+    if (LB == nullptr || LB->is_super || LB->ordering != CHOLMOD_NATURAL) {
+      if (LB != nullptr) cholmod_free_factor(&LB, &common);
+      cholmod_free_sparse(&Bm, &common);
+      return false;
+    }
+    cholmod_free_factor(&L, &common);
+    L = LB;
+    B = Bm;
+    perm = std::move(p);
+    to_b = std::move(map);
     return true;
   }
 
@@ -128,13 +226,23 @@ struct CholmodFactor::Impl {
     A->sorted = sorted ? 1 : 0;
   }
 
-  /// y = op(b) for one CHOLMOD system, b and y of length n (may alias).
+  /// y = op(b) for one CHOLMOD system, b and y of length n (may alias). For a pre-permuted
+  /// factor only CHOLMOD_A (y = A^{-1} b): the permutation is applied here.
   void solve_system(int sys, const double* b, double* y) {
-    cholmod_dense B;
-    make_dense_view(b, 1, &B);
-    if (!cholmod_solve2(sys, L, &B, nullptr, &X, nullptr, &Y, &E, &common))
+    cholmod_dense Bv;
+    if (B != nullptr) {
+      if (sys != CHOLMOD_A) throw std::logic_error("CholmodFactor: partial solve of B");
+      for (int k = 0; k < n; ++k) work[k] = b[perm[static_cast<std::size_t>(k)]];
+      b = work.data();
+    }
+    make_dense_view(b, 1, &Bv);
+    if (!cholmod_solve2(sys, L, &Bv, nullptr, &X, nullptr, &Y, &E, &common))
       throw NumericalError("CholmodFactor: solve failed: " + take_cholmod_message());
     const double* xs = static_cast<const double*>(X->x);
+    if (B != nullptr) {
+      for (int k = 0; k < n; ++k) y[perm[static_cast<std::size_t>(k)]] = xs[k];
+      return;
+    }
     std::copy(xs, xs + n, y);
   }
 
@@ -151,8 +259,8 @@ struct CholmodFactor::Impl {
 
   /// y = L^{-1} P x (x, y may alias).
   void linv_p(const double* x, double* y) {
-    const int* perm = static_cast<const int*>(L->Perm);
-    for (int k = 0; k < n; ++k) work[k] = x[perm != nullptr ? perm[k] : k];
+    const int* P = permutation();
+    for (int k = 0; k < n; ++k) work[k] = x[P != nullptr ? P[k] : k];
     if (L->is_super) {
       solve_system(CHOLMOD_L, work.data(), y);
       return;
@@ -169,8 +277,8 @@ struct CholmodFactor::Impl {
       std::copy(y, y + n, work.data());
       simplicial_L().transpose().triangularView<Eigen::Upper>().solveInPlace(work);
     }
-    const int* perm = static_cast<const int*>(L->Perm);
-    for (int k = 0; k < n; ++k) x[perm != nullptr ? perm[k] : k] = work[k];
+    const int* P = permutation();
+    for (int k = 0; k < n; ++k) x[P != nullptr ? P[k] : k] = work[k];
   }
 
   /// A cholmod_dense header over caller memory (column-major n x ncol); CHOLMOD only reads B.
@@ -188,6 +296,12 @@ struct CholmodFactor::Impl {
   Kind kind;
   cholmod_common common;
   cholmod_sparse* A = nullptr;  ///< persistent upper triangle, stype = 1
+  /// Simplicial factors in a fill-reducing order: triu(P A P') (stype = 1), which L factorises
+  /// in its natural order, with perm (P x = x(perm)) and to_b (A's k-th stored entry is B's
+  /// to_b[k]-th); see prepermute(). nullptr and empty otherwise.
+  cholmod_sparse* B = nullptr;
+  std::vector<int> perm;
+  std::vector<int> to_b;
   cholmod_factor* L = nullptr;
   cholmod_dense* X = nullptr;  ///< solve2 workspace (solution)
   cholmod_dense* Y = nullptr;  ///< solve2 workspace
@@ -235,6 +349,8 @@ bool CholmodFactor::supernodal() const {
   return impl_ && impl_->L != nullptr && impl_->L->is_super != 0;
 }
 
+bool CholmodFactor::prepermuted() const { return impl_ && impl_->B != nullptr; }
+
 int CholmodFactor::negative_pivots() const {
   if (kind_ != Kind::ldlt || !ok()) return -1;
   const cholmod_factor* L = impl_->L;
@@ -264,6 +380,7 @@ void CholmodFactor::analyze(const SparseMat& A) {
   d.failed_column = -1;
   d.failed_dof = -1;
   if (d.L != nullptr) cholmod_free_factor(&d.L, &d.common);
+  d.drop_prepermuted();
   d.build_upper(A);
   d.work.resize(d.n);
   if (kind_ == Kind::llt && method_ == Method::automatic)
@@ -271,13 +388,15 @@ void CholmodFactor::analyze(const SparseMat& A) {
   d.L = cholmod_analyze(d.A, &d.common);
   if (d.L == nullptr || d.common.status < CHOLMOD_OK)
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
+  const double flops = d.common.fl, lnz = d.common.lnz;
+  d.prepermute();
   // A simplicial llt factor is computed as L L' directly (not L D L' converted afterwards).
   if (kind_ == Kind::llt && !d.L->is_super &&
       !cholmod_change_factor(CHOLMOD_PATTERN, /*to_ll=*/1, /*to_super=*/0, /*to_packed=*/1,
                              /*to_monotonic=*/1, d.L, &d.common))
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
-  d.flops = d.common.fl;
-  d.lnz = d.common.lnz;
+  d.flops = flops;
+  d.lnz = lnz;
   ++d.analyses;
 }
 
@@ -287,13 +406,13 @@ bool CholmodFactor::factorize(const SparseMat& A) {
   d.ok = false;
   d.failed_column = -1;
   d.failed_dof = -1;
-  const int status_ok = cholmod_factorize(d.A, d.L, &d.common);
+  const int status_ok = cholmod_factorize(d.factor_input(), d.L, &d.common);
   if (!status_ok || d.common.status < CHOLMOD_OK)
     throw NumericalError("CholmodFactor::factorize: " + take_cholmod_message());
   if (d.common.status == CHOLMOD_NOT_POSDEF || d.L->minor < d.L->n) {
     t_cholmod_message.clear();
     d.failed_column = static_cast<int>(d.L->minor);
-    const int* perm = static_cast<const int*>(d.L->Perm);
+    const int* perm = d.permutation();
     d.failed_dof =
         (perm != nullptr && d.failed_column < d.n) ? perm[d.failed_column] : d.failed_column;
     return false;
@@ -344,15 +463,27 @@ MatX CholmodFactor::solve(const MatX& B) const {
                      " rows, matrix has " + std::to_string(d.n));
   MatX X(d.n, B.cols());
   if (B.cols() == 0) return X;
+  // A pre-permuted factor solves B = triu(P A P'): permute the rows here.
+  const bool permuted = d.B != nullptr;
+  MatX PB;
+  if (permuted) {
+    PB.resize(d.n, B.cols());
+    for (int k = 0; k < d.n; ++k) PB.row(k) = B.row(d.perm[static_cast<std::size_t>(k)]);
+  }
   cholmod_dense Bv;
-  d.make_dense_view(B.data(), static_cast<int>(B.cols()), &Bv);
+  d.make_dense_view(permuted ? PB.data() : B.data(), static_cast<int>(B.cols()), &Bv);
   if (!cholmod_solve2(CHOLMOD_A, d.L, &Bv, nullptr, &d.X, nullptr, &d.Y, &d.E, &d.common))
     throw NumericalError("CholmodFactor::solve: " + take_cholmod_message());
   // X is n x ncol with leading dimension d.X->d (== n for CHOLMOD-allocated results).
   const double* xs = static_cast<const double*>(d.X->x);
-  for (Eigen::Index c = 0; c < B.cols(); ++c)
-    std::copy(xs + c * static_cast<Eigen::Index>(d.X->d),
-              xs + c * static_cast<Eigen::Index>(d.X->d) + d.n, X.col(c).data());
+  const Eigen::Index ld = static_cast<Eigen::Index>(d.X->d);
+  for (Eigen::Index c = 0; c < B.cols(); ++c) {
+    const double* xc = xs + c * ld;
+    if (permuted)
+      for (int k = 0; k < d.n; ++k) X(d.perm[static_cast<std::size_t>(k)], c) = xc[k];
+    else
+      std::copy(xc, xc + d.n, X.col(c).data());
+  }
   return X;
 }
 

@@ -55,6 +55,11 @@ class CholmodFactor {
   Method method() const;
   /// Whether the current analysis is supernodal (false: simplicial or nothing analysed).
   bool supernodal() const;
+  /// Whether the current (simplicial) analysis factorises the pre-permuted triu(P A P') in its
+  /// natural order, the permutation applied in the solves: CHOLMOD's simplicial factorisation
+  /// of A in a fill-reducing order would transpose A twice per numeric factorisation. The same
+  /// operations either way: factors and solves are equal bit for bit.
+  bool prepermuted() const;
 
   /// Symbolic analysis of A's pattern. Throws InputError if A is not square, NumericalError if
   /// CHOLMOD fails (e.g. out of memory).
@@ -63,8 +68,8 @@ class CholmodFactor {
   /// definite (llt) or a pivot is exactly zero (ldlt); then failed_column() says where.
   /// Refreshes the values of the stored upper triangle in place (no reallocation of the stored
   /// matrix, factor or solve workspace; CHOLMOD itself still makes a few small temporary
-  /// allocations per numeric factorisation, e.g. its permuted copy of A); if A's size
-  /// or upper pattern differs from the analysed one (or nothing was analysed), it calls
+  /// allocations per numeric factorisation, e.g. a supernodal factor's permuted copy of A); if A's
+  /// size or upper pattern differs from the analysed one (or nothing was analysed), it calls
   /// analyze(A) first. Throws NumericalError for CHOLMOD failures other than "not positive
   /// definite".
   bool factorize(const SparseMat& A);

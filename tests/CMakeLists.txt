@@ -12,10 +12,11 @@ file(GLOB_RECURSE PKMFE_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/optimize/*_test.cpp)
 add_executable(pkmfe_tests ${PKMFE_TEST_SOURCES})
 target_include_directories(pkmfe_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# libpng: the PNG test reads the images back with libpng itself, not with pkmfe's code.
+# libpng: the PNG test reads the images back with libpng itself, not with pkmfe's code; CHOLMOD:
+# the factor test compares CholmodFactor with CHOLMOD called directly.
 find_package(PNG REQUIRED)
-target_link_libraries(pkmfe_tests PRIVATE pkmfe::pkmfe pkmfe_optimize PNG::PNG GTest::gtest GTest::gtest_main
-                      pkmfe_warnings)
+target_link_libraries(pkmfe_tests PRIVATE pkmfe::pkmfe pkmfe_optimize PNG::PNG CHOLMOD::CHOLMOD
+                      GTest::gtest GTest::gtest_main pkmfe_warnings)
 target_compile_definitions(pkmfe_tests PRIVATE
   PKMFE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(pkmfe_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,6 +1,7 @@
 /// \file cholmod_factor_test.cpp
 /// CholmodFactor: solves, failure detection, refactorisation with the same pattern, the split
 /// triangular operators used by the eigensolver, moves and one object per thread.
+#include <cholmod.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -290,6 +291,109 @@ TEST(CholmodFactor, SimplicialAndSupernodalAgreeOnBothSidesOfTheCrossover) {
     EXPECT_LT((zs - xp).norm(), 1e-12 * xp.norm());
     EXPECT_LT((zp - xp).norm(), 1e-12 * xp.norm());
   }
+}
+
+/// x = A^{-1} b and the number of negative pivots by CHOLMOD called directly on the upper
+/// triangle of A: its default (AMD) ordering, a simplicial factor, computed as L L' (pattern
+/// converted before the numeric factorisation) for llt and as L D L' for ldlt, as CholmodFactor
+/// documents. Nothing pre-permuted: CHOLMOD forms A(p,p) itself.
+struct DirectCholmod {
+  VecX x;
+  int negative = 0;
+};
+DirectCholmod cholmod_directly(const SparseMat& A, const VecX& b, bool llt) {
+  const SparseMat U = A.triangularView<Eigen::Upper>();
+  cholmod_common c;
+  cholmod_start(&c);
+  c.print = 0;
+  c.supernodal = CHOLMOD_SIMPLICIAL;
+  c.final_ll = llt ? 1 : 0;
+  cholmod_sparse As;
+  As.nrow = As.ncol = static_cast<std::size_t>(U.rows());
+  As.nzmax = static_cast<std::size_t>(U.nonZeros());
+  As.p = const_cast<int*>(U.outerIndexPtr());
+  As.i = const_cast<int*>(U.innerIndexPtr());
+  As.nz = nullptr;
+  As.x = const_cast<double*>(U.valuePtr());
+  As.z = nullptr;
+  As.stype = 1;
+  As.itype = CHOLMOD_INT;
+  As.xtype = CHOLMOD_REAL;
+  As.dtype = CHOLMOD_DOUBLE;
+  As.sorted = 1;
+  As.packed = 1;
+  cholmod_factor* L = cholmod_analyze(&As, &c);
+  if (llt) cholmod_change_factor(CHOLMOD_PATTERN, 1, 0, 1, 1, L, &c);
+  cholmod_factorize(&As, L, &c);
+  DirectCholmod out;
+  const int* Lp = static_cast<const int*>(L->p);
+  const double* Lx = static_cast<const double*>(L->x);
+  for (std::size_t j = 0; j < L->n; ++j) out.negative += Lx[Lp[j]] < 0.0 ? 1 : 0;
+  cholmod_dense Bd;
+  Bd.nrow = static_cast<std::size_t>(b.size());
+  Bd.ncol = 1;
+  Bd.nzmax = Bd.d = Bd.nrow;
+  Bd.x = const_cast<double*>(b.data());
+  Bd.z = nullptr;
+  Bd.xtype = CHOLMOD_REAL;
+  Bd.dtype = CHOLMOD_DOUBLE;
+  cholmod_dense* X = cholmod_solve(CHOLMOD_A, L, &Bd, &c);
+  out.x = Eigen::Map<const VecX>(static_cast<const double*>(X->x), b.size());
+  cholmod_free_dense(&X, &c);
+  cholmod_free_factor(&L, &c);
+  cholmod_finish(&c);
+  return out;
+}
+
+TEST(CholmodFactor, PrepermutedSimplicialFactorsEqualCholmodsOwnBitForBit) {
+  // The simplicial factors are of triu(P A P') in its natural order (no transposes per
+  // factorisation); CHOLMOD on A itself does the same arithmetic, so every number is equal.
+  const SparseMat spd = random_spd(500, 4, 0.5, 41);
+  SparseMat shift(500, 500);
+  shift.setIdentity();
+  const SparseMat indefinite = random_spd(500, 4, 0.5, 43) - 3.0 * shift;
+  const VecX b = random_vec(500, 45);
+  for (const CholmodFactor::Kind kind : {CholmodFactor::Kind::llt, CholmodFactor::Kind::ldlt}) {
+    const bool llt = kind == CholmodFactor::Kind::llt;
+    const SparseMat& A = llt ? spd : indefinite;
+    CholmodFactor f(kind);
+    f.set_method(CholmodFactor::Method::simplicial);
+    ASSERT_TRUE(f.compute(A));
+    EXPECT_TRUE(f.prepermuted());
+    const DirectCholmod ref = cholmod_directly(A, b, llt);
+    const VecX x = f.solve(b);
+    int unequal = 0;
+    for (int i = 0; i < x.size(); ++i) unequal += x(i) != ref.x(i) ? 1 : 0;
+    EXPECT_EQ(unequal, 0) << (llt ? "llt" : "ldlt");
+    EXPECT_LT(rel_residual(A, x, b), llt ? 1e-13 : 1e-10);  // ldlt: indefinite, no pivoting
+    MatX B2(500, 2);
+    B2 << b, 2.0 * b;
+    const MatX X2 = f.solve(B2);
+    EXPECT_TRUE(X2.col(0) == ref.x);
+    if (!llt) {
+      EXPECT_GT(ref.negative, 0);
+      EXPECT_EQ(f.negative_pivots(), ref.negative);
+    } else {
+      // The half-solves compose to the same solve.
+      VecX y(500), z(500);
+      f.apply_Linv_P(b.data(), y.data());
+      f.apply_Pt_Ltinv(y.data(), z.data());
+      EXPECT_LT((z - ref.x).norm(), 1e-13 * ref.x.norm());
+    }
+    // A refactorisation with new values keeps the analysis and the equality.
+    const SparseMat A2 = 2.0 * A;
+    ASSERT_TRUE(f.factorize(A2));
+    EXPECT_EQ(f.analysis_count(), 1);
+    EXPECT_TRUE(f.solve(b) == cholmod_directly(A2, b, llt).x);
+  }
+  // A failed factorisation names the unknown in the original numbering.
+  SparseMat bad = spd;
+  bad.coeffRef(123, 123) = -1.0;
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  f.set_method(CholmodFactor::Method::simplicial);
+  EXPECT_FALSE(f.compute(bad));
+  EXPECT_TRUE(f.prepermuted());
+  EXPECT_GE(f.failed_dof(), 0);
 }
 
 TEST(CholmodFactor, NegativePivotsCountTheEigenvaluesBelowTheShift) {
