@@ -38,6 +38,7 @@
 ///   --refine=1,2,4,8   element multipliers (default 1,2,4,8)
 ///   --threads=1,2      sweep threads (default 1,2)
 ///   --smoke            one iteration per benchmark and a one-slice sweep (the bench-smoke test)
+///   --modes=3,6,10     sweep_stages: modes per pose, one benchmark each (default 10)
 ///   --ncv=N            Lanczos basis size of sweep_stages (default: EigenOptions' own)
 ///   --no-reuse         sweep_stages: the modes on their own factor of K - sigma M (sigma -1), not
 ///                      on K's factor at shift 0 (EigenOptions::reuse_stiffness_factor)
@@ -82,8 +83,9 @@ struct Settings {
   std::vector<int> refine{1, 2, 4, 8};
   std::vector<int> threads{1, 2};
   bool smoke = false;
-  int ncv = 0;        ///< Lanczos basis of sweep_stages (0: EigenOptions' default)
-  bool reuse = true;  ///< sweep_stages: the modes on K's factor (as the sweep does)
+  std::vector<int> modes{10};  ///< sweep_stages: modes per pose
+  int ncv = 0;                 ///< Lanczos basis of sweep_stages (0: EigenOptions' default)
+  bool reuse = true;           ///< sweep_stages: the modes on K's factor (as the sweep does)
 };
 
 /// The family with its element counts multiplied by r (defaults 3, 2, 1 per first link,
@@ -381,6 +383,8 @@ Settings parse_settings(int& argc, char** argv) {
       s.threads = split_ints(a.substr(10));
     } else if (a == "--smoke") {
       s.smoke = true;
+    } else if (a.rfind("--modes=", 0) == 0) {
+      s.modes = split_ints(a.substr(8));
     } else if (a.rfind("--ncv=", 0) == 0) {
       s.ncv = std::stoi(a.substr(6));
     } else if (a == "--no-reuse") {
@@ -390,6 +394,8 @@ Settings parse_settings(int& argc, char** argv) {
     }
   }
   argc = out;
+  for (int m : s.modes)
+    if (m < 1 || m > 100) throw std::invalid_argument("--modes values must be in 1..100");
   for (int r : s.refine)
     if (r < 1 || r > 100) throw std::invalid_argument("--refine values must be in 1..100");
   for (int t : s.threads)
@@ -416,9 +422,11 @@ void register_all(const Settings& s) {
       auto* b = benchmark::RegisterBenchmark(name.c_str(), bm_sweep, t, modes, s.smoke);
       b->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1);
     }
-  auto* b =
-      benchmark::RegisterBenchmark("sweep_stages:10", bm_sweep_stages, 10, s.smoke, s.ncv, s.reuse);
-  b->Unit(benchmark::kMillisecond)->Iterations(1);
+  for (const int modes : s.modes) {
+    auto* b = benchmark::RegisterBenchmark(("sweep_stages:" + std::to_string(modes)).c_str(),
+                                           bm_sweep_stages, modes, s.smoke, s.ncv, s.reuse);
+    b->Unit(benchmark::kMillisecond)->Iterations(1);
+  }
 }
 
 }  // namespace

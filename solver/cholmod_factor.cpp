@@ -106,6 +106,39 @@ struct CholmodFactor::Impl {
     return true;
   }
 
+  /// As refresh_values(triu(K - s M)) without forming it, when K and M are compressed with the
+  /// same stored pattern (the System's K and M); false otherwise or if that pattern's upper
+  /// triangle is not A's. Each entry is K_ij - s M_ij, as Eigen's K - s * M computes it.
+  bool refresh_shifted(const SparseMat& K, double s, const SparseMat& M) {
+    if (A == nullptr || K.rows() != n || K.cols() != n || M.rows() != n || M.cols() != n ||
+        !K.isCompressed() || !M.isCompressed() || K.nonZeros() != M.nonZeros())
+      return false;
+    const int* Kp = K.outerIndexPtr();
+    const int* Ki = K.innerIndexPtr();
+    if (!std::equal(Kp, Kp + n + 1, M.outerIndexPtr()) ||
+        !std::equal(Ki, Ki + K.nonZeros(), M.innerIndexPtr()))
+      return false;
+    const double* Kv = K.valuePtr();
+    const double* Mv = M.valuePtr();
+    const int* Ap = static_cast<const int*>(A->p);
+    const int* Ai = static_cast<const int*>(A->i);
+    double* Ax = static_cast<double*>(B != nullptr ? B->x : A->x);
+    const int* map = B != nullptr ? to_b.data() : nullptr;
+    for (int j = 0; j < n; ++j) {
+      int k = Ap[j];
+      const int end = Ap[j + 1];
+      for (int q = Kp[j]; q < Kp[j + 1]; ++q) {
+        const int r = Ki[q];
+        if (r > j) continue;
+        if (k >= end || Ai[k] != r) return false;
+        Ax[map != nullptr ? map[k] : k] = Kv[q] - s * Mv[q];
+        ++k;
+      }
+      if (k != end) return false;
+    }
+    return true;
+  }
+
   /// The fill-reducing permutation P (P x = x(perm)): ours when the factor is of the
   /// pre-permuted B, else CHOLMOD's (nullptr: identity).
   const int* permutation() const {
@@ -403,6 +436,18 @@ void CholmodFactor::analyze(const SparseMat& A) {
 bool CholmodFactor::factorize(const SparseMat& A) {
   Impl& d = impl();
   if (d.L == nullptr || !d.refresh_values(A)) analyze(A);  // new pattern: redo the analysis
+  return factorize_numeric();
+}
+
+bool CholmodFactor::factorize_shifted(const SparseMat& K, double s, const SparseMat& M) {
+  Impl& d = impl();
+  if (d.L != nullptr && d.refresh_shifted(K, s, M)) return factorize_numeric();
+  const SparseMat A = (K - s * M).triangularView<Eigen::Upper>();
+  return factorize(A);
+}
+
+bool CholmodFactor::factorize_numeric() {
+  Impl& d = *impl_;
   d.ok = false;
   d.failed_column = -1;
   d.failed_dof = -1;

@@ -73,6 +73,11 @@ class CholmodFactor {
   /// analyze(A) first. Throws NumericalError for CHOLMOD failures other than "not positive
   /// definite".
   bool factorize(const SparseMat& A);
+  /// factorize(triu(K - s M)) without forming the matrix when K and M are compressed with the
+  /// same stored pattern (as a System's are): the values are computed into the stored upper
+  /// triangle, entry by entry as Eigen's K - s * M does (the same numbers). Other K, M: the
+  /// matrix is formed and factorize() called.
+  bool factorize_shifted(const SparseMat& K, double s, const SparseMat& M);
   /// analyze() if needed (no analysis yet, size or pattern changed), then factorize().
   bool compute(const SparseMat& A);
 
@@ -117,6 +122,7 @@ class CholmodFactor {
   struct Impl;
   Impl& impl();  ///< creates a fresh Impl in a moved-from object
   void require_ok(const char* where) const;
+  bool factorize_numeric();  ///< the numeric step of factorize(), values already stored
   Kind kind_;
   Method method_ = Method::automatic;
   std::unique_ptr<Impl> impl_;

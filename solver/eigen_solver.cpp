@@ -360,11 +360,11 @@ bool sturm_count_confirms(const SparseMat& K, const SparseMat& M, const EigenOpt
   const double s = lambda_k + kSturmGap * (lambda_k - o.shift);
   if (!std::isfinite(s)) return false;
   // Same stored pattern as K - sigma M (the union of K's and M's), so the companion's
-  // analysis is made once per structure.
-  const SparseMat As = (K - s * M).triangularView<Eigen::Upper>();
+  // analysis is made once per structure; with K and M on one pattern (a System's) the values
+  // go straight into the factor's stored matrix.
   CholmodFactor& ldlt = factor.companion_ldlt();
   r.sturm_shift = s;
-  if (!ldlt.factorize(As)) return false;
+  if (!ldlt.factorize_shifted(K, s, M)) return false;
   r.sturm_count = ldlt.negative_pivots();
   return r.sturm_count == k;
 }

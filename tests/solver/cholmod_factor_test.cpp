@@ -396,6 +396,39 @@ TEST(CholmodFactor, PrepermutedSimplicialFactorsEqualCholmodsOwnBitForBit) {
   EXPECT_GE(f.failed_dof(), 0);
 }
 
+TEST(CholmodFactor, ShiftedFactorisationEqualsTheFormedMatrixBitForBit) {
+  // factorize_shifted(K, s, M) writes K - s M into the stored matrix without forming it when
+  // K and M share a pattern; the factor and its solves equal those of the formed matrix.
+  const SparseMat K = random_spd(300, 4, 0.5, 51);
+  SparseMat M = K;  // same compressed pattern, other values
+  for (int k = 0; k < M.nonZeros(); ++k) M.valuePtr()[k] = 0.01 * (k % 7) + 0.1;
+  const double s = 0.37;
+  const VecX b = random_vec(300, 53);
+  for (const CholmodFactor::Kind kind : {CholmodFactor::Kind::llt, CholmodFactor::Kind::ldlt}) {
+    CholmodFactor formed(kind), shifted(kind);
+    const SparseMat A = (K - s * M).triangularView<Eigen::Upper>();
+    const bool ok = formed.compute(A);
+    ASSERT_EQ(shifted.factorize_shifted(K, s, M), ok);
+    ASSERT_EQ(shifted.factorize_shifted(K, 2.0 * s, M),
+              formed.compute(SparseMat((K - 2.0 * s * M).triangularView<Eigen::Upper>())));
+    EXPECT_EQ(shifted.analysis_count(), 1);  // the second shift kept the analysis
+    ASSERT_TRUE(formed.ok());
+    EXPECT_TRUE(shifted.solve(b) == formed.solve(b));
+    if (kind == CholmodFactor::Kind::ldlt) {
+      EXPECT_EQ(shifted.negative_pivots(), formed.negative_pivots());
+    }
+  }
+  // M on another pattern (a diagonal): the matrix is formed, with the same result.
+  SparseMat D(300, 300);
+  D.setIdentity();
+  CholmodFactor formed(CholmodFactor::Kind::ldlt), shifted(CholmodFactor::Kind::ldlt);
+  ASSERT_TRUE(formed.compute(SparseMat((K - 3.0 * D).triangularView<Eigen::Upper>())));
+  ASSERT_TRUE(shifted.factorize_shifted(K, 3.0, D));
+  EXPECT_TRUE(shifted.solve(b) == formed.solve(b));
+  EXPECT_GT(shifted.negative_pivots(), 0);
+  EXPECT_EQ(shifted.negative_pivots(), formed.negative_pivots());
+}
+
 TEST(CholmodFactor, NegativePivotsCountTheEigenvaluesBelowTheShift) {
   // Sturm count on the fixed-free chain (k = m = 1): lambda_j = 4 sin^2((2j-1) pi / (4n+2)).
   const int n = 60;
