@@ -83,10 +83,12 @@ struct CholmodFactor::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  /// Copies the upper triangle of `M` into the matrix CHOLMOD factorises (A->x, or B->x through
-  /// to_b when the factor is of the pre-permuted B); false if M's upper pattern differs from A's.
-  bool refresh_values(const SparseMat& M) {
-    if (A == nullptr || M.rows() != n || M.cols() != n) return false;
+  /// Stores the upper triangle of a column-major pattern (Mp, Mi, and Mnz for an uncompressed
+  /// one, else nullptr), the value of stored entry q being value(q), into the matrix CHOLMOD
+  /// factorises (A->x, or B->x through to_b when the factor is of the pre-permuted B); false if
+  /// that upper pattern differs from A's.
+  template <class Value>
+  bool store_upper(const int* Mp, const int* Mi, const int* Mnz, Value value) {
     const int* Ap = static_cast<const int*>(A->p);
     const int* Ai = static_cast<const int*>(A->i);
     double* Ax = static_cast<double*>(B != nullptr ? B->x : A->x);
@@ -94,16 +96,25 @@ struct CholmodFactor::Impl {
     for (int j = 0; j < n; ++j) {
       int k = Ap[j];
       const int end = Ap[j + 1];
-      for (SparseMat::InnerIterator it(M, j); it; ++it) {
-        const int r = it.row();
+      const int q_end = Mnz != nullptr ? Mp[j] + Mnz[j] : Mp[j + 1];
+      for (int q = Mp[j]; q < q_end; ++q) {
+        const int r = Mi[q];
         if (r > j) continue;
         if (k >= end || Ai[k] != r) return false;
-        Ax[map != nullptr ? map[k] : k] = it.value();
+        Ax[map != nullptr ? map[k] : k] = value(q);
         ++k;
       }
       if (k != end) return false;
     }
     return true;
+  }
+
+  /// Copies the upper triangle of `M` into the stored matrix; false if its pattern is not A's.
+  bool refresh_values(const SparseMat& M) {
+    if (A == nullptr || M.rows() != n || M.cols() != n) return false;
+    const double* Mv = M.valuePtr();
+    return store_upper(M.outerIndexPtr(), M.innerIndexPtr(), M.innerNonZeroPtr(),
+                       [Mv](int q) { return Mv[q]; });
   }
 
   /// As refresh_values(triu(K - s M)) without forming it, when K and M are compressed with the
@@ -120,23 +131,7 @@ struct CholmodFactor::Impl {
       return false;
     const double* Kv = K.valuePtr();
     const double* Mv = M.valuePtr();
-    const int* Ap = static_cast<const int*>(A->p);
-    const int* Ai = static_cast<const int*>(A->i);
-    double* Ax = static_cast<double*>(B != nullptr ? B->x : A->x);
-    const int* map = B != nullptr ? to_b.data() : nullptr;
-    for (int j = 0; j < n; ++j) {
-      int k = Ap[j];
-      const int end = Ap[j + 1];
-      for (int q = Kp[j]; q < Kp[j + 1]; ++q) {
-        const int r = Ki[q];
-        if (r > j) continue;
-        if (k >= end || Ai[k] != r) return false;
-        Ax[map != nullptr ? map[k] : k] = Kv[q] - s * Mv[q];
-        ++k;
-      }
-      if (k != end) return false;
-    }
-    return true;
+    return store_upper(Kp, Ki, nullptr, [Kv, Mv, s](int q) { return Kv[q] - s * Mv[q]; });
   }
 
   /// The fill-reducing permutation P (P x = x(perm)): ours when the factor is of the
