@@ -150,6 +150,17 @@ Mat12 beam_transformation(const Mat3& R) {
   return T;
 }
 
+Mat12 beam_to_global(const Mat3& R, const Mat12& A) {
+  Mat12 G;
+  for (int J = 0; J < 4; ++J) {
+    for (int I = 0; I < 4; ++I) {
+      const Mat3 AR = A.block<3, 3>(3 * I, 3 * J) * R;
+      G.block<3, 3>(3 * I, 3 * J).noalias() = R.transpose() * AR;
+    }
+  }
+  return G;
+}
+
 /// Przemieniecki 1968, eq 5.116 (Euler-Bernoulli) and eq 5.139 (Timoshenko): axial EA/L,
 /// torsion GJ/L, bending in x-y (v, rz) with Iz and Phi_y = 12 E Iz / (G Asy L^2), bending in x-z
 /// (w, ry) with Iy and Phi_z = 12 E Iy / (G Asz L^2); the w-ry couplings carry the opposite sign

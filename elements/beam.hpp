@@ -54,6 +54,10 @@ Mat3 beam_frame(const Vec3& xa, const Vec3& xb, const BeamOrientation& orientati
 /// 12x12 blockdiag(R, R, R, R).
 Mat12 beam_transformation(const Mat3& R);
 
+/// T' A T with T = beam_transformation(R), by 3 x 3 blocks (R' A_IJ R): a local element matrix
+/// in global coordinates at a quarter of the full product's operations.
+Mat12 beam_to_global(const Mat3& R, const Mat12& A);
+
 /// Local 12x12 stiffness of a beam of length L (m).
 Mat12 beam_stiffness_local(double L, const Section& s, const Material& m, BeamTheory theory);
 

@@ -174,10 +174,9 @@ void beam_matrices(const Model& m, const SystemOptions& o, const BeamElement& e,
   const Vec3& xa = m.nodes()[e.node_a].x;
   const Vec3& xb = m.nodes()[e.node_b].x;
   const Mat3 R = beam_frame(xa, xb, e.orientation);
-  const Mat12 Tb = beam_transformation(R);
   const double L = (xb - xa).norm();
-  Ke.noalias() = Tb.transpose() * beam_stiffness_local(L, e.section, e.material, o.beam) * Tb;
-  Me.noalias() = Tb.transpose() * beam_mass_local(L, e.section, e.material, o.mass, o.beam) * Tb;
+  Ke = beam_to_global(R, beam_stiffness_local(L, e.section, e.material, o.beam));
+  Me = beam_to_global(R, beam_mass_local(L, e.section, e.material, o.mass, o.beam));
 }
 
 /// Mass dyad (6 x 6) of a body, point mass or joint side mass block.

@@ -190,6 +190,20 @@ TEST(BeamTransformation, IsOrthogonalBlockDiagonal) {
 
 // ---- stiffness ---------------------------------------------------------------------------------
 
+TEST(BeamTransformation, BlockwiseGlobalMatrixEqualsTheFullProduct) {
+  // beam_to_global(R, A) = T' A T (T = blockdiag(R, R, R, R)) for any A, not only symmetric
+  // element matrices: every 3 x 3 block and every coupling between blocks.
+  Rng rng(17);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Mat3 R = rng.rotation();
+    Mat12 A;
+    for (int i = 0; i < 12; ++i)
+      for (int j = 0; j < 12; ++j) A(i, j) = rng.uniform(-1.0, 1.0) * std::pow(10.0, i % 4);
+    const Mat12 full = global(A, R);
+    EXPECT_LT((beam_to_global(R, A) - full).norm(), 1e-14 * full.norm()) << "trial " << trial;
+  }
+}
+
 TEST(BeamStiffness, IsSymmetricPositiveSemidefinite) {
   for (BeamTheory th : {BeamTheory::euler_bernoulli, BeamTheory::timoshenko}) {
     const Mat12 K = beam_stiffness_local(0.7, asymmetric_section(), steel(), th);
