@@ -34,6 +34,34 @@ inline Vec6 platform_twist(const System& sys, const Model& m, int body, const Ve
   return t;
 }
 
+/// Mobility modes of a family's model at a pose: the mobility, the redundant constraints, and
+/// for each free mode the platform twist at the pose's reference point (6 x k) and the rates of
+/// the actuated joints' first coordinates (one row per actuated joint).
+struct Modes {
+  int mobility = 0;
+  int redundant = 0;
+  MatX twists, qdot;
+};
+
+inline Modes modes_of(const Family& f, const Pose& pose) {
+  const Model m = f.build(pose);
+  System sys(m);
+  const MobilityResult mob = analyse_mobility(sys);
+  Modes out;
+  out.mobility = mob.mobility;
+  out.redundant = sys.constraints().redundant;
+  const int k = static_cast<int>(mob.free.size());
+  const auto act = f.actuated_joints(m);
+  const int na = static_cast<int>(act.size());
+  out.twists.resize(6, k);
+  out.qdot.resize(na, k);
+  for (int c = 0; c < k; ++c) {
+    out.twists.col(c) = platform_twist(sys, m, f.platform_body(m), pose.position, mob.free[c].x);
+    for (int i = 0; i < na; ++i) out.qdot(i, c) = mob.free[c].x(sys.joint_dof(act[i], 0));
+  }
+  return out;
+}
+
 /// Numerical rank of a matrix (singular values above tol times the largest).
 inline int rank_of(const MatX& A, double tol) {
   Eigen::JacobiSVD<MatX> svd(A);

@@ -15,7 +15,8 @@ namespace pkmfe {
 namespace {
 
 using testing::forward_kinematics;
-using testing::platform_twist;
+using testing::Modes;
+using testing::modes_of;
 using testing::rank_of;
 using testing::rel_diff;
 
@@ -147,29 +148,6 @@ TEST(H4, AnalyticJacobianMatchesFiniteDifferencesAndEq34UpToColumn4Sign) {
     EXPECT_LT(rel_diff(J.col(3), -printed.col(3)), 1e-12);
     EXPECT_LT((f.jacobian(pose) * J - MatX::Identity(4, 4)).norm(), 1e-9);
   }
-}
-
-struct Modes {
-  int mobility = 0, redundant = 0;
-  MatX twists, qdot;
-};
-
-Modes modes_of(const H4& f, const Pose& pose) {
-  const Model m = f.build(pose);
-  System sys(m);
-  const MobilityResult mob = analyse_mobility(sys);
-  Modes out;
-  out.mobility = mob.mobility;
-  out.redundant = sys.constraints().redundant;
-  const int k = static_cast<int>(mob.free.size());
-  out.twists.resize(6, k);
-  out.qdot.resize(4, k);
-  const auto act = f.actuated_joints(m);
-  for (int c = 0; c < k; ++c) {
-    out.twists.col(c) = platform_twist(sys, m, f.platform_body(m), pose.position, mob.free[c].x);
-    for (int i = 0; i < 4; ++i) out.qdot(i, c) = mob.free[c].x(sys.joint_dof(act[i], 0));
-  }
-  return out;
 }
 
 // Links rigid (very stiff), actuators passive: mobility 4, the central bar's free twists have

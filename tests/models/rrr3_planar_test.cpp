@@ -16,7 +16,8 @@ namespace pkmfe {
 namespace {
 
 using testing::forward_kinematics;
-using testing::platform_twist;
+using testing::Modes;
+using testing::modes_of;
 using testing::rank_of;
 using testing::rel_diff;
 
@@ -188,30 +189,6 @@ TEST(Rrr3Planar, ButterflyPathIsReachableAndTheRatesFollowTheJacobian) {
       EXPECT_LT((qdot - fd).norm(), 1e-6 * (1.0 + qdot.norm())) << "t " << t;
     }
   }
-}
-
-/// Free modes of the model at a pose: platform twists (6 x k), actuated rates (3 x k).
-struct Modes {
-  int mobility = 0, redundant = 0;
-  MatX twists, qdot;
-};
-
-Modes modes_of(const Rrr3Planar& f, const Pose& pose) {
-  const Model m = f.build(pose);
-  System sys(m);
-  const MobilityResult mob = analyse_mobility(sys);
-  Modes out;
-  out.mobility = mob.mobility;
-  out.redundant = sys.constraints().redundant;
-  const int k = static_cast<int>(mob.free.size());
-  out.twists.resize(6, k);
-  out.qdot.resize(3, k);
-  const auto act = f.actuated_joints(m);
-  for (int c = 0; c < k; ++c) {
-    out.twists.col(c) = platform_twist(sys, m, f.platform_body(m), pose.position, mob.free[c].x);
-    for (int i = 0; i < 3; ++i) out.qdot(i, c) = mob.free[c].x(sys.joint_dof(act[i], 0));
-  }
-  return out;
 }
 
 // Links rigid (very stiff), actuators passive: exactly the planar motion (vz = wx = wy = 0),

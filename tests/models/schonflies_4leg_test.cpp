@@ -12,7 +12,8 @@ namespace pkmfe {
 namespace {
 
 using testing::forward_kinematics;
-using testing::platform_twist;
+using testing::Modes;
+using testing::modes_of;
 using testing::rank_of;
 using testing::rel_diff;
 
@@ -100,31 +101,6 @@ TEST(Schonflies, AnalyticJacobianMatchesFiniteDifferencesOfTheIk) {
     EXPECT_LT(rel_diff(J, f.inverse_jacobian_fd(pose, 1e-6)), 1e-8);
     EXPECT_LT((f.jacobian(pose) * J - MatX::Identity(4, 4)).norm(), 1e-9);
   }
-}
-
-/// Mobility modes of a model at a pose: their platform twists (6 x k) and actuated rates.
-struct Modes {
-  int mobility = 0;
-  int redundant = 0;
-  MatX twists, qdot;
-};
-
-Modes modes_of(const Schonflies4Leg& f, const Pose& pose) {
-  const Model m = f.build(pose);
-  System sys(m);
-  const MobilityResult mob = analyse_mobility(sys);
-  Modes out;
-  out.mobility = mob.mobility;
-  out.redundant = sys.constraints().redundant;
-  const int k = static_cast<int>(mob.free.size());
-  out.twists.resize(6, k);
-  out.qdot.resize(4, k);
-  const auto act = f.actuated_joints(m);
-  for (int c = 0; c < k; ++c) {
-    out.twists.col(c) = platform_twist(sys, m, f.platform_body(m), pose.position, mob.free[c].x);
-    for (int i = 0; i < 4; ++i) out.qdot(i, c) = mob.free[c].x(sys.joint_dof(act[i], 0));
-  }
-  return out;
 }
 
 void expect_schonflies_modes(const Schonflies4Leg& f, const Pose& pose, const Modes& md) {
