@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
@@ -245,24 +246,48 @@ struct LegNodes {
   int base, arm_a, arm_b, bar1, bar2, rod1a, rod1b, rod2a, rod2b, plat1, plat2;
 };
 
+constexpr int kLegNodes = 11;  ///< nodes of a leg (LegNodes), before the beams' own
+constexpr int kLegJoints = 5;  ///< R1, U1, S1, U2, S2
+constexpr int kLegLinks = 3;   ///< the arm and the two rods, as beams
+
+/// The positions of the eleven leg nodes (LegNodes order) at leg state s; w2 = forearm_width / 2.
+std::array<Vec3, kLegNodes> leg_node_positions(const LegState& s, double w2) {
+  return {s.A,
+          s.A,
+          s.B,
+          s.B + w2 * s.e,
+          s.B - w2 * s.e,
+          s.B + w2 * s.e,
+          s.C + w2 * s.e,
+          s.B - w2 * s.e,
+          s.C - w2 * s.e,
+          s.C + w2 * s.e,
+          s.C - w2 * s.e};
+}
+
 /// The eleven nodes of leg i at its solved configuration s; w2 = forearm_width / 2 (m).
 LegNodes add_leg_nodes(Model& m, int i, const LegState& s, double w2) {
   const std::string n = leg(i) + ".";
   const std::string k1 = std::to_string(i + 1);
+  const std::array<Vec3, kLegNodes> x = leg_node_positions(s, w2);
   LegNodes k;
-  k.base = m.add_node("base.A" + k1, s.A);
-  k.arm_a = m.add_node(n + "arm_a", s.A);
-  k.arm_b = m.add_node(n + "arm_b", s.B);
-  k.bar1 = m.add_node(n + "elbow1", s.B + w2 * s.e);
-  k.bar2 = m.add_node(n + "elbow2", s.B - w2 * s.e);
-  k.rod1a = m.add_node(n + "rod1_a", s.B + w2 * s.e);
-  k.rod1b = m.add_node(n + "rod1_b", s.C + w2 * s.e);
-  k.rod2a = m.add_node(n + "rod2_a", s.B - w2 * s.e);
-  k.rod2b = m.add_node(n + "rod2_b", s.C - w2 * s.e);
-  k.plat1 = m.add_node("platform.C" + k1 + "a", s.C + w2 * s.e);
-  k.plat2 = m.add_node("platform.C" + k1 + "b", s.C - w2 * s.e);
+  k.base = m.add_node("base.A" + k1, x[0]);
+  k.arm_a = m.add_node(n + "arm_a", x[1]);
+  k.arm_b = m.add_node(n + "arm_b", x[2]);
+  k.bar1 = m.add_node(n + "elbow1", x[3]);
+  k.bar2 = m.add_node(n + "elbow2", x[4]);
+  k.rod1a = m.add_node(n + "rod1_a", x[5]);
+  k.rod1b = m.add_node(n + "rod1_b", x[6]);
+  k.rod2a = m.add_node(n + "rod2_a", x[7]);
+  k.rod2b = m.add_node(n + "rod2_b", x[8]);
+  k.plat1 = m.add_node("platform.C" + k1 + "a", x[9]);
+  k.plat2 = m.add_node("platform.C" + k1 + "b", x[10]);
   return k;
 }
+
+/// The direction normal to a rod that a universal joint's second axis follows (fixed in the
+/// rod: it blocks the rod's idle spin).
+Vec3 rod_swing(const LegState& s) { return s.u.cross(s.e).normalized(); }
 
 /// Base (fixed), the three elbow bars (mass kg, length width m) and the platform.
 void add_bodies(Model& m, const Pose& pose, const std::vector<LegState>& st,
@@ -301,7 +326,7 @@ void add_leg_joints(Model& m, int i, const LegState& s, const LegNodes& k, Actua
   R.actuation = {act};
   R.actuator_stiffness = {k_act};
   m.add_joint(R);
-  const Vec3 swing = s.u.cross(s.e).normalized();  // normal to the rod, fixed in the rod
+  const Vec3 swing = rod_swing(s);
   const int top[2][2] = {{k.rod1a, k.bar1}, {k.rod2a, k.bar2}};
   const int bottom[2][2] = {{k.plat1, k.rod1b}, {k.plat2, k.rod2b}};
   add_rod_pair_joints(m, n, top, bottom, s.e, swing);
@@ -341,6 +366,62 @@ Model Delta::build(const Pose& pose) const {
   for (int i = 0; i < 3; ++i) add_leg_joints(m, i, st[i], ln[i], act, p("actuator_stiffness"));
   detail::add_fx_1000N_load_case(m);
   return m;
+}
+
+void Delta::update(Model& m, const Pose& pose) const {
+  require_reachable(pose);
+  const int arm_el = static_cast<int>(p("arm_elements"));
+  const int rod_el = static_cast<int>(p("rod_elements"));
+  const int per_leg_beams = arm_el + 2 * rod_el;
+  // The structure build() makes with these parameters: the legs' nodes (LegNodes order), then
+  // the beams' internal nodes; bodies base, the three elbows, platform; kLegJoints per leg.
+  const std::size_t nodes = 3 * kLegNodes + 3 * (per_leg_beams - kLegLinks);
+  if (m.nodes().size() != nodes || m.bodies().size() != 5 ||
+      m.beams().size() != static_cast<std::size_t>(3 * per_leg_beams) ||
+      m.joints().size() != 3 * kLegJoints || m.nodes()[0].name != "base.A1" ||
+      m.nodes()[3 * kLegNodes - 1].name != "platform.C3b" || m.joints()[0].name != "leg1.R1" ||
+      m.bodies()[4].name != "platform")
+    throw InputError("family 'delta': update(): model structure differs");
+
+  const double w2 = 0.5 * p("forearm_width"), elbow_mass = p("elbow_mass");
+  std::array<LegState, 3> st;
+  std::vector<Vec3> axes(1);
+  for (int i = 0; i < 3; ++i) {
+    st[i] = solve_leg(i, pose);
+    const std::array<Vec3, kLegNodes> x = leg_node_positions(st[i], w2);
+    for (int k = 0; k < kLegNodes; ++k) m.set_node_position(kLegNodes * i + k, x[k]);
+    m.set_body_inertial(1 + i, elbow_mass, st[i].B,
+                        rod_inertia(elbow_mass, p("forearm_width"), st[i].e));
+    axes.assign({st[i].e});
+    m.set_joint_axes(kLegJoints * i, axes);  // R1
+    axes.assign({st[i].e, rod_swing(st[i])});
+    m.set_joint_axes(kLegJoints * i + 1, axes);  // U1
+    m.set_joint_axes(kLegJoints * i + 3, axes);  // U2 (the spherical joints have no axes)
+  }
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
+  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
+  m.set_body_inertial(4, plat.mass, plat.com, plat.inertia);
+
+  // The beams in build()'s order (per leg: arm, rod1, rod2): internal nodes on the chord, as
+  // Model::add_beam places them, and the elements' reference direction.
+  int element = 0;
+  for (int i = 0; i < 3; ++i) {
+    const int b = kLegNodes * i;
+    const int ends[kLegLinks][2] = {{b + 1, b + 2}, {b + 5, b + 6}, {b + 7, b + 8}};
+    const int elements[kLegLinks] = {arm_el, rod_el, rod_el};
+    BeamOrientation o;
+    o.up = st[i].e;
+    for (int l = 0; l < kLegLinks; ++l) {
+      const Vec3 xa = m.nodes()[ends[l][0]].x, xb = m.nodes()[ends[l][1]].x;
+      for (int k = 1; k <= elements[l]; ++k, ++element) {
+        if (k < elements[l]) {
+          const double t = static_cast<double>(k) / elements[l];
+          m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
+        }
+        m.set_beam_orientation(element, o);
+      }
+    }
+  }
 }
 
 std::optional<MatX> Delta::constraint_wrenches(const Pose& pose) const {

@@ -66,6 +66,9 @@ class Delta : public Family {
   std::optional<Pose> forward_kinematics(const VecX& q) const;
 
   Model build(const Pose& pose) const override;
+  /// In place: node positions, inertials, joint axes and beam reference directions, the same
+  /// numbers build(pose) gives, without building a model (the structure is checked).
+  void update(Model& model, const Pose& pose) const override;
 
   /// The solved configuration of one leg (angles rad, points global).
   struct LegState {

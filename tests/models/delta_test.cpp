@@ -108,6 +108,39 @@ TEST(Delta, UnreachablePosesAreReported) {
   EXPECT_FALSE(f.forward_kinematics(VecX::Zero(2)).has_value());
 }
 
+TEST(Delta, UpdateInPlaceEqualsBuildBitForBit) {
+  // The default mesh and a finer one (internal nodes on every link), from the home model
+  // through a chain of poses: every number equal to a fresh build's.
+  for (int variant = 0; variant < 2; ++variant) {
+    Delta f;
+    if (variant == 1) {
+      f.set_parameter("arm_elements", 4);
+      f.set_parameter("rod_elements", 3);
+    }
+    Model m = f.build(f.home_pose());
+    std::vector<Pose> poses = interior_poses();
+    for (const Pose& p : random_poses(f, 12)) poses.push_back(p);
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+  }
+}
+
+TEST(Delta, UpdateRefusesAModelOfAnotherStructure) {
+  Delta f, finer;
+  finer.set_parameter("rod_elements", 3);
+  Model m = finer.build(finer.home_pose());
+  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
+  Model renamed = f.build(f.home_pose());  // a file's model carries the file's name
+  renamed.name = "my_delta";
+  EXPECT_NO_THROW(f.update(renamed, interior_poses()[1]));
+  Model other = f.build(f.home_pose());
+  other.add_node("extra", Vec3::Zero());
+  EXPECT_THROW(f.update(other, f.home_pose()), InputError);
+  Model home = f.build(f.home_pose());
+  EXPECT_THROW(f.update(home, at(0, 0, 5.0)), InputError);  // unreachable
+}
+
 TEST(Delta, AnalyticJacobianMatchesFiniteDifferencesOfTheIk) {
   Delta f;
   for (const Pose& pose : random_poses(f, 10)) {
