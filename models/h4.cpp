@@ -1,3 +1,4 @@
+#include <array>
 #include <cmath>
 #include <limits>
 #include <pkmfe/elements/error.hpp>
@@ -215,21 +216,57 @@ struct ChainNodes {
   int guide, carriage, top1, top2, rod1a, rod1b, rod2a, rod2b, bar1, bar2;
 };
 
+constexpr int kChainNodes = 10;  ///< nodes of a chain (ChainNodes), before the beams' own
+constexpr int kChainJoints = 5;  ///< P, U1, S1, U2, S2
+
+/// The positions of the ten chain nodes (ChainNodes order) at chain state s; w2 = rod_width / 2.
+std::array<Vec3, kChainNodes> chain_node_positions(const ChainState& s, double w2) {
+  return {s.A,
+          s.A,
+          s.A + w2 * s.w,
+          s.A - w2 * s.w,
+          s.A + w2 * s.w,
+          s.B + w2 * s.w,
+          s.A - w2 * s.w,
+          s.B - w2 * s.w,
+          s.B + w2 * s.w,
+          s.B - w2 * s.w};
+}
+
 /// The ten nodes of chain i; w2 = rod_width / 2 (m).
 ChainNodes add_chain_nodes(Model& m, int i, const ChainState& s, double w2) {
   const std::string n = chain(i) + ".";
+  const std::array<Vec3, kChainNodes> x = chain_node_positions(s, w2);
   ChainNodes k;
-  k.guide = m.add_node("base.P" + std::to_string(i + 1), s.A);
-  k.carriage = m.add_node(n + "carriage", s.A);
-  k.top1 = m.add_node(n + "carriage1", s.A + w2 * s.w);
-  k.top2 = m.add_node(n + "carriage2", s.A - w2 * s.w);
-  k.rod1a = m.add_node(n + "rod1_a", s.A + w2 * s.w);
-  k.rod1b = m.add_node(n + "rod1_b", s.B + w2 * s.w);
-  k.rod2a = m.add_node(n + "rod2_a", s.A - w2 * s.w);
-  k.rod2b = m.add_node(n + "rod2_b", s.B - w2 * s.w);
-  k.bar1 = m.add_node(n + "bar1", s.B + w2 * s.w);
-  k.bar2 = m.add_node(n + "bar2", s.B - w2 * s.w);
+  k.guide = m.add_node("base.P" + std::to_string(i + 1), x[0]);
+  k.carriage = m.add_node(n + "carriage", x[1]);
+  k.top1 = m.add_node(n + "carriage1", x[2]);
+  k.top2 = m.add_node(n + "carriage2", x[3]);
+  k.rod1a = m.add_node(n + "rod1_a", x[4]);
+  k.rod1b = m.add_node(n + "rod1_b", x[5]);
+  k.rod2a = m.add_node(n + "rod2_a", x[6]);
+  k.rod2b = m.add_node(n + "rod2_b", x[7]);
+  k.bar1 = m.add_node(n + "bar1", x[8]);
+  k.bar2 = m.add_node(n + "bar2", x[9]);
   return k;
+}
+
+/// The second axis of a carriage's universal joints: normal to the rods, fixed in them.
+Vec3 rod_swing(const ChainState& s) { return s.u.cross(s.w).normalized(); }
+
+/// Carriage inertia: a 0.1 m block, m (0.1)^2 / 10.
+Mat3 carriage_inertia(double carriage_mass) { return carriage_mass * 1e-3 * Mat3::Identity(); }
+
+/// Lateral bar j (0, 1): its mass centre and inertia (a rod between the bars' ends of chains
+/// 2j and 2j + 1, along y).
+RigidBody lateral_bar(const std::vector<ChainState>& st, int j, double bar_mass) {
+  RigidBody b;
+  b.name = "lateral" + std::to_string(j + 1);
+  b.mass = bar_mass;
+  b.com = st[2 * j].C;
+  const double len = (st[2 * j].B - st[2 * j + 1].B).norm();
+  b.inertia = rod_inertia(bar_mass, len, Vec3::UnitY());
+  return b;
 }
 
 /// Chain i's joints: the actuated prismatic (act, k_act N/m), a universal at the carriage and
@@ -246,7 +283,7 @@ void add_chain_joints(Model& m, int i, const ChainState& s, const ChainNodes& k,
   P.actuation = {act};
   P.actuator_stiffness = {k_act};
   m.add_joint(P);
-  const Vec3 swing = s.u.cross(s.w).normalized();
+  const Vec3 swing = rod_swing(s);
   const int top[2][2] = {{k.rod1a, k.top1}, {k.rod2a, k.top2}};
   const int bottom[2][2] = {{k.bar1, k.rod1b}, {k.bar2, k.rod2b}};
   add_rod_pair_joints(m, n, top, bottom, s.w, swing);
@@ -263,7 +300,7 @@ void add_bodies(Model& m, const Pose& pose, const std::vector<ChainState>& st,
   base.fixed = true;
   for (const auto& k : cn) base.nodes.push_back(k.guide);
   m.add_rigid_body(base);
-  const Mat3 Jc = carriage_mass * 1e-3 * Mat3::Identity();  // a 0.1 m block: m (0.1)^2 / 10
+  const Mat3 Jc = carriage_inertia(carriage_mass);
   for (int i = 0; i < 4; ++i)
     m.add_rigid_body({chain(i) + ".carriage",
                       carriage_mass,
@@ -271,14 +308,9 @@ void add_bodies(Model& m, const Pose& pose, const std::vector<ChainState>& st,
                       Jc,
                       {cn[i].carriage, cn[i].top1, cn[i].top2}});
   for (int j = 0; j < 2; ++j) {
-    const Vec3 c = st[2 * j].C;
-    const double len = (st[2 * j].B - st[2 * j + 1].B).norm();
-    m.add_rigid_body(
-        {"lateral" + std::to_string(j + 1),
-         bar_mass,
-         c,
-         rod_inertia(bar_mass, len, Vec3::UnitY()),
-         {lat[j], cn[2 * j].bar1, cn[2 * j].bar2, cn[2 * j + 1].bar1, cn[2 * j + 1].bar2}});
+    RigidBody bar = lateral_bar(st, j, bar_mass);
+    bar.nodes = {lat[j], cn[2 * j].bar1, cn[2 * j].bar2, cn[2 * j + 1].bar1, cn[2 * j + 1].bar2};
+    m.add_rigid_body(bar);
   }
   RigidBody plat = posed_platform("platform", pose, platform_mass, platform_inertia);
   plat.nodes = {cen[0], cen[1]};
@@ -329,6 +361,65 @@ Model H4::build(const Pose& pose) const {
   }
   detail::add_fx_1000N_load_case(m);
   return m;
+}
+
+void H4::update(Model& m, const Pose& pose) const {
+  require_reachable(pose);
+  const int el = static_cast<int>(p("rod_elements"));
+  // The structure build() makes with these parameters: the chains' nodes (ChainNodes order),
+  // then lateral j's and the platform's revolute nodes, then the rods' internal nodes; bodies
+  // base, four carriages, two lateral bars, platform; kChainJoints per chain, then the
+  // platform's two revolutes.
+  const std::size_t nodes = 4 * kChainNodes + 4 + 8 * static_cast<std::size_t>(el - 1);
+  if (m.nodes().size() != nodes || m.bodies().size() != 8 ||
+      m.beams().size() != 8 * static_cast<std::size_t>(el) ||
+      m.joints().size() != 4 * kChainJoints + 2 || m.nodes()[0].name != "base.P1" ||
+      m.nodes()[4 * kChainNodes].name != "lateral1.C" || m.joints()[0].name != chain(0) + ".P" ||
+      m.bodies()[7].name != "platform")
+    throw InputError("family 'h4': update(): model structure differs");
+
+  const double w2 = 0.5 * p("rod_width"), carriage_mass = p("carriage_mass");
+  const Mat3 Jc = carriage_inertia(carriage_mass);
+  std::vector<ChainState> st(4);
+  std::vector<Vec3> axes;
+  for (int i = 0; i < 4; ++i) {
+    st[i] = solve_chain(i, pose);
+    const std::array<Vec3, kChainNodes> x = chain_node_positions(st[i], w2);
+    for (int k = 0; k < kChainNodes; ++k) m.set_node_position(kChainNodes * i + k, x[k]);
+    m.set_body_inertial(1 + i, carriage_mass, st[i].A, Jc);
+    axes.assign({st[i].w, rod_swing(st[i])});
+    m.set_joint_axes(kChainJoints * i + 1, axes);  // U1 (P keeps z; the spherical ones: none)
+    m.set_joint_axes(kChainJoints * i + 3, axes);  // U2
+  }
+  for (int j = 0; j < 2; ++j) {
+    m.set_node_position(4 * kChainNodes + 2 * j, st[2 * j].C);      // lateral j's revolute
+    m.set_node_position(4 * kChainNodes + 2 * j + 1, st[2 * j].C);  // the platform's
+    const RigidBody bar = lateral_bar(st, j, p("lateral_bar_mass"));
+    m.set_body_inertial(5 + j, bar.mass, bar.com, bar.inertia);
+  }
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
+  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
+  m.set_body_inertial(7, plat.mass, plat.com, plat.inertia);
+
+  // The rods in build()'s order (per chain: rod1, rod2): internal nodes on the chord, as
+  // Model::add_beam places them, and the elements' reference direction.
+  int element = 0;
+  for (int i = 0; i < 4; ++i) {
+    const int b = kChainNodes * i;
+    const int ends[2][2] = {{b + 4, b + 5}, {b + 6, b + 7}};
+    BeamOrientation o;
+    o.up = st[i].w;
+    for (const auto& end : ends) {
+      const Vec3 xa = m.nodes()[end[0]].x, xb = m.nodes()[end[1]].x;
+      for (int k = 1; k <= el; ++k, ++element) {
+        if (k < el) {
+          const double t = static_cast<double>(k) / el;
+          m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
+        }
+        m.set_beam_orientation(element, o);
+      }
+    }
+  }
 }
 
 }  // namespace pkmfe

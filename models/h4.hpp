@@ -51,6 +51,9 @@ class H4 : public Family {
   MatX inverse_jacobian(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: node positions, inertials, joint axes and beam reference directions, the same
+  /// numbers build(pose) gives, without building a model (the structure is checked).
+  void update(Model& model, const Pose& pose) const override;
 
   /// Guide origins P_i (m, z = 0, chains 1..4). guide_mode 0 (default): the chapter's example
   /// A_i at q = 0 as printed (Ch.20 sec 3.2.1); 1: eq 25's A_i at q = 0 of the current h, d, Qz,

@@ -50,6 +50,37 @@ H4 configured(int mode, double stiffness_scale = 1.0) {
   return f;
 }
 
+TEST(H4, UpdateInPlaceEqualsBuildBitForBit) {
+  // One element per rod (no internal nodes), the default two, and four; both guide modes;
+  // from the home model through a chain of poses: every number equal to a fresh build's.
+  for (int variant = 0; variant < 4; ++variant) {
+    H4 f;
+    f.set_parameter("rod_elements", variant == 0 ? 1 : variant == 2 ? 4 : 2);
+    if (variant == 3) f.set_parameter("guide_mode", 1);
+    Model m = f.build(f.home_pose());
+    std::vector<Pose> poses = interior_poses();
+    for (const Pose& p : random_poses(f, 12)) poses.push_back(p);
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+  }
+}
+
+TEST(H4, UpdateRefusesAModelOfAnotherStructure) {
+  H4 f, finer;
+  finer.set_parameter("rod_elements", 3);
+  Model m = finer.build(finer.home_pose());
+  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
+  Model renamed = f.build(f.home_pose());  // a file's model carries the file's name
+  renamed.name = "my_h4";
+  EXPECT_NO_THROW(f.update(renamed, interior_poses()[1]));
+  Model other = f.build(f.home_pose());
+  other.add_node("extra", Vec3::Zero());
+  EXPECT_THROW(f.update(other, f.home_pose()), InputError);
+  Model home = f.build(f.home_pose());
+  EXPECT_THROW(f.update(home, at(0, 0, 5.0, 0.0)), InputError);  // unreachable
+}
+
 // Ch.20 sec 3.2.1 (l.8738-8748): with eq 25 (h = d = 6 cm, Qz = 42 cm, M1 = M2 = sqrt(3) Qz,
 // M3 = M4 = sqrt(2) Qz) the home ball-joint centres are B1 = (-6, -6, -42) ... B4 = (6, -6, -42)
 // cm and the rods reach A_i = P_i (q = 0); at x = [5, -5, -30 cm, pi/6] eq 26 prints
