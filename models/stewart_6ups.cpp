@@ -236,11 +236,43 @@ MatX Stewart6Ups::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
+namespace {
+
+/// The legs at a pose: U and S centres, unit axes and node names, and the U's first axes
+/// (fixed in the base: normal to z and to the home leg).
+struct LegGeometry {
+  std::vector<detail::UpsLegPoints> points;
+  std::vector<Vec3> a1;
+};
+
+LegGeometry leg_geometry(const Stewart6Ups& f, const Pose& pose, const IkResult& ik) {
+  const auto B = f.base_points();
+  const auto g = f.platform_points();
+  const Pose home = f.home_pose();
+  LegGeometry lg;
+  for (int i = 0; i < 6; ++i) {
+    const Vec3 T = pose.position + pose.rotation * g[i];
+    const Vec3 u0 = (home.position + home.rotation * g[i] - B[i]).normalized();
+    lg.a1.push_back(Vec3::UnitZ().cross(u0).normalized());
+    const std::string k1 = std::to_string(i + 1);
+    lg.points.push_back({B[i], T, (T - B[i]) / ik.q(i), f.parameter("lower_tube_length"),
+                         "base.B" + k1, "platform.T" + k1});
+  }
+  return lg;
+}
+
+}  // namespace
+
+void Stewart6Ups::update(Model& model, const Pose& pose) const {
+  const IkResult ik = require_reachable(pose);
+  const LegGeometry lg = leg_geometry(*this, pose, ik);
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
+  detail::update_ups_legs(model, name(), lg.points, lg.a1, lg.a1, detail::ups_leg_tubes(*this),
+                          pose, p("platform_mass"), inertia);
+}
+
 Model Stewart6Ups::build(const Pose& pose) const {
   const IkResult ik = require_reachable(pose);
-  const auto B = base_points();
-  const auto g = platform_points();
-  const Pose home = home_pose();
   const detail::UpsLegTubes tubes = detail::ups_leg_tubes(*this);
   const detail::UpsLegActuators act{
       {},
@@ -250,22 +282,15 @@ Model Stewart6Ups::build(const Pose& pose) const {
 
   Model m;
   m.name = "stewart_6ups";
+  const LegGeometry lg = leg_geometry(*this, pose, ik);
   std::vector<detail::UpsLegNodes> ln;
-  std::vector<Vec3> u(6), a1(6);
-  for (int i = 0; i < 6; ++i) {
-    const Vec3 T = pose.position + pose.rotation * g[i];
-    u[i] = (T - B[i]) / ik.q(i);
-    const Vec3 u0 = (home.position + home.rotation * g[i] - B[i]).normalized();
-    a1[i] = Vec3::UnitZ().cross(u0).normalized();  // the U's first axis, fixed in the base
-    const std::string k1 = std::to_string(i + 1);
-    ln.push_back(detail::add_ups_leg_nodes(
-        m, leg(i), {B[i], T, u[i], p("lower_tube_length"), "base.B" + k1, "platform.T" + k1}));
-  }
+  for (int i = 0; i < 6; ++i) ln.push_back(detail::add_ups_leg_nodes(m, leg(i), lg.points[i]));
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
   detail::add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
   // Up normal to the home leg; the leg stays within the U cone (< 90 deg).
-  for (int i = 0; i < 6; ++i) detail::add_ups_leg_tubes(m, leg(i), ln[i], tubes, a1[i]);
-  for (int i = 0; i < 6; ++i) detail::add_ups_leg_joints(m, leg(i), ln[i], a1[i], u[i], act);
+  for (int i = 0; i < 6; ++i) detail::add_ups_leg_tubes(m, leg(i), ln[i], tubes, lg.a1[i]);
+  for (int i = 0; i < 6; ++i)
+    detail::add_ups_leg_joints(m, leg(i), ln[i], lg.a1[i], lg.points[i].u, act);
   detail::add_ups_leg_masses(m, ln, tubes);
   detail::add_fx_1000N_load_case(m);
   return m;

@@ -43,6 +43,9 @@ class Stewart6Ups : public Family {
   MatX inverse_jacobian(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: node positions, the platform's inertial, joint axes and tube reference
+  /// directions, the same numbers build(pose) gives, without building a model.
+  void update(Model& model, const Pose& pose) const override;
 
   /// Base attachment points B_i (global) and platform points g_i (platform axes), i = 0..5.
   std::vector<Vec3> base_points() const;

@@ -17,6 +17,25 @@ using Params = std::vector<FamilyParameter>;
 
 std::string leg(int i) { return "leg" + std::to_string(i + 1); }
 
+/// A tube's reference direction: normal to the leg u, along the U's psi axis u x s.
+Vec3 tube_up(const Vec3& u, const Vec3& s) { return u.cross(s).normalized(); }
+
+/// Each leg's U and S centres, unit axis and node names at `pose` (ik: its solution).
+std::vector<detail::UpsLegPoints> leg_points(const UpsLegged& f, const Pose& pose,
+                                             const IkResult& ik) {
+  const auto a = f.base_points();
+  const auto b = f.platform_points();
+  const int n = f.legs();
+  std::vector<detail::UpsLegPoints> pts;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 t = pose.position + pose.rotation * b[i];
+    const std::string k1 = std::to_string(i + 1);
+    pts.push_back({a[i], t, (t - a[i]) / ik.q(n + i), f.parameter("lower_tube_length"),
+                   "base.A" + k1, "platform.B" + k1});
+  }
+  return pts;
+}
+
 double angle_between(const Vec3& a, const Vec3& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
@@ -228,10 +247,19 @@ MatX UpsLegged::inverse_jacobian(const Pose& pose) const {
   return J;
 }
 
+void UpsLegged::update(Model& model, const Pose& pose) const {
+  const IkResult ik = require_reachable(pose);
+  const auto s = shaft_axes();
+  const std::vector<detail::UpsLegPoints> pts = leg_points(*this, pose, ik);
+  std::vector<Vec3> a1(s.begin(), s.end()), up;
+  for (int i = 0; i < legs_; ++i) up.push_back(tube_up(pts[i].u, s[i]));
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
+  detail::update_ups_legs(model, name(), pts, a1, up, detail::ups_leg_tubes(*this), pose,
+                          p("platform_mass"), inertia);
+}
+
 Model UpsLegged::build(const Pose& pose) const {
   const IkResult ik = require_reachable(pose);
-  const auto a = base_points();
-  const auto b = platform_points();
   const auto s = shaft_axes();
   const detail::UpsLegTubes tubes = detail::ups_leg_tubes(*this);
   // The U's theta about the shaft s is actuated, psi about u x s passive; the P is actuated.
@@ -242,21 +270,15 @@ Model UpsLegged::build(const Pose& pose) const {
                                           p("linear_actuator_stiffness")};
   Model m;
   m.name = name();
+  const std::vector<detail::UpsLegPoints> pts = leg_points(*this, pose, ik);
   std::vector<detail::UpsLegNodes> ln;
-  std::vector<Vec3> u(legs_);
-  for (int i = 0; i < legs_; ++i) {
-    const Vec3 t = pose.position + pose.rotation * b[i];
-    u[i] = (t - a[i]) / ik.q(legs_ + i);
-    const std::string k1 = std::to_string(i + 1);
-    ln.push_back(detail::add_ups_leg_nodes(
-        m, leg(i), {a[i], t, u[i], p("lower_tube_length"), "base.A" + k1, "platform.B" + k1}));
-  }
+  for (int i = 0; i < legs_; ++i) ln.push_back(detail::add_ups_leg_nodes(m, leg(i), pts[i]));
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz"));
   detail::add_ground_and_platform(m, pose, p("platform_mass"), inertia, ln);
-  for (int i = 0; i < legs_; ++i)  // up normal to the leg (the U's psi axis)
-    detail::add_ups_leg_tubes(m, leg(i), ln[i], tubes, u[i].cross(s[i]).normalized());
   for (int i = 0; i < legs_; ++i)
-    detail::add_ups_leg_joints(m, leg(i), ln[i], s[i], u[i], actuators);
+    detail::add_ups_leg_tubes(m, leg(i), ln[i], tubes, tube_up(pts[i].u, s[i]));
+  for (int i = 0; i < legs_; ++i)
+    detail::add_ups_leg_joints(m, leg(i), ln[i], s[i], pts[i].u, actuators);
   detail::add_ups_leg_masses(m, ln, tubes);
   detail::add_fx_1000N_load_case(m);
   return m;

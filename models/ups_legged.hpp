@@ -47,6 +47,9 @@ class UpsLegged : public Family {
   MatX inverse_jacobian(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: node positions, the platform's inertial, joint axes and tube reference
+  /// directions, the same numbers build(pose) gives, without building a model.
+  void update(Model& model, const Pose& pose) const override;
 
   int legs() const { return legs_; }
   /// gamma_i (rad), i = 0..n-1.

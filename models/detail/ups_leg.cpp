@@ -1,17 +1,32 @@
+#include <array>
+#include <pkmfe/elements/error.hpp>
 #include <pkmfe/models/detail/family_parts.hpp>
 #include <pkmfe/models/detail/ups_leg.hpp>
+#include <pkmfe/models/family.hpp>
 
 namespace pkmfe::detail {
 
-UpsLegNodes add_ups_leg_nodes(Model& m, const std::string& name, const UpsLegPoints& pts) {
+namespace {
+
+constexpr int kLegNodes = 6;  ///< UpsLegNodes
+
+/// The positions of a leg's nodes in UpsLegNodes order.
+std::array<Vec3, kLegNodes> leg_node_positions(const UpsLegPoints& pts) {
   const Vec3 slide = pts.base + pts.lower_length * pts.u;
+  return {pts.base, pts.base, slide, slide, pts.tip, pts.tip};
+}
+
+}  // namespace
+
+UpsLegNodes add_ups_leg_nodes(Model& m, const std::string& name, const UpsLegPoints& pts) {
+  const std::array<Vec3, kLegNodes> x = leg_node_positions(pts);
   UpsLegNodes k;
-  k.base = m.add_node(pts.base_node, pts.base);
-  k.bottom = m.add_node(name + ".bottom", pts.base);
-  k.slide_lo = m.add_node(name + ".slide_lower", slide);
-  k.slide_hi = m.add_node(name + ".slide_upper", slide);
-  k.top = m.add_node(name + ".top", pts.tip);
-  k.plat = m.add_node(pts.platform_node, pts.tip);
+  k.base = m.add_node(pts.base_node, x[0]);
+  k.bottom = m.add_node(name + ".bottom", x[1]);
+  k.slide_lo = m.add_node(name + ".slide_lower", x[2]);
+  k.slide_hi = m.add_node(name + ".slide_upper", x[3]);
+  k.top = m.add_node(name + ".top", x[4]);
+  k.plat = m.add_node(pts.platform_node, x[5]);
   return k;
 }
 
@@ -55,6 +70,55 @@ void add_ups_leg_masses(Model& m, const std::vector<UpsLegNodes>& legs, const Up
   for (const auto& k : legs) {
     if (t.lower_extra_mass > 0.0) m.add_point_mass(k.bottom, t.lower_extra_mass);
     if (t.upper_extra_mass > 0.0) m.add_point_mass(k.top, t.upper_extra_mass);
+  }
+}
+
+void update_ups_legs(Model& m, const std::string& family, const std::vector<UpsLegPoints>& legs,
+                     const std::vector<Vec3>& a1, const std::vector<Vec3>& up, const UpsLegTubes& t,
+                     const Pose& pose, double platform_mass, const Vec3& platform_inertia) {
+  const std::size_t L = legs.size();
+  const std::size_t per_leg_beams = static_cast<std::size_t>(t.lower_elements + t.upper_elements);
+  if (L == 0 || m.nodes().size() != L * (kLegNodes + per_leg_beams - 2) || m.bodies().size() != 2 ||
+      m.beams().size() != L * per_leg_beams || m.joints().size() != 3 * L ||
+      m.nodes()[0].name != legs.front().base_node ||
+      m.nodes()[kLegNodes * L - 1].name != legs.back().platform_node ||
+      m.bodies()[1].name != "platform")
+    throw InputError("family '" + family + "': update(): model structure differs");
+  for (std::size_t i = 0; i < L; ++i) {
+    const std::array<Vec3, kLegNodes> x = leg_node_positions(legs[i]);
+    for (int k = 0; k < kLegNodes; ++k)
+      m.set_node_position(static_cast<int>(kLegNodes * i) + k, x[k]);
+  }
+  const RigidBody plat = posed_platform("platform", pose, platform_mass, platform_inertia);
+  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  // The tubes, leg by leg (lower: bottom to slide_lower, upper: slide_upper to top): internal
+  // nodes on the chord, as Model::add_beam places them, and the reference direction.
+  int element = 0;
+  for (std::size_t i = 0; i < L; ++i) {
+    const int b = static_cast<int>(kLegNodes * i);
+    const int ends[2][2] = {{b + 1, b + 2}, {b + 3, b + 4}};
+    const int elements[2] = {t.lower_elements, t.upper_elements};
+    BeamOrientation o;
+    o.up = up[i];
+    for (int l = 0; l < 2; ++l) {
+      const Vec3 xa = m.nodes()[ends[l][0]].x, xb = m.nodes()[ends[l][1]].x;
+      for (int k = 1; k <= elements[l]; ++k, ++element) {
+        if (k < elements[l]) {
+          const double s = static_cast<double>(k) / elements[l];
+          m.set_node_position(m.beams()[element].node_b, xa + s * (xb - xa));
+        }
+        m.set_beam_orientation(element, o);
+      }
+    }
+  }
+  // The joints U (axes a1 and u x a1), P (u), S (none), leg by leg.
+  std::vector<Vec3> axes;
+  for (std::size_t i = 0; i < L; ++i) {
+    const Vec3& u = legs[i].u;
+    axes.assign({a1[i], u.cross(a1[i]).normalized()});
+    m.set_joint_axes(static_cast<int>(3 * i), axes);
+    axes.assign({u});
+    m.set_joint_axes(static_cast<int>(3 * i + 1), axes);
   }
 }
 

@@ -68,4 +68,15 @@ void add_ups_leg_tubes(Model& m, const std::string& name, const UpsLegNodes& k,
 /// The extra point masses of every leg (lower at bottom, upper at top, where > 0).
 void add_ups_leg_masses(Model& m, const std::vector<UpsLegNodes>& legs, const UpsLegTubes& t);
 
+/// Moves a model of UPS legs built by the functions above (for each leg, in order:
+/// add_ups_leg_nodes; add_ground_and_platform; for each leg add_ups_leg_tubes; for each leg
+/// add_ups_leg_joints; add_ups_leg_masses) to new leg points, U first axes a1 and tube
+/// reference directions `up`, and the platform to `pose` (mass kg, principal inertia kg m^2):
+/// the same numbers those functions give, set in place. Throws InputError naming `family` when
+/// the model's structure (counts, the first and last leg node's names, the platform) is not
+/// that one.
+void update_ups_legs(Model& m, const std::string& family, const std::vector<UpsLegPoints>& legs,
+                     const std::vector<Vec3>& a1, const std::vector<Vec3>& up, const UpsLegTubes& t,
+                     const Pose& pose, double platform_mass, const Vec3& platform_inertia);
+
 }  // namespace pkmfe::detail

@@ -141,6 +141,28 @@ TEST(Stewart, RefillAcrossPosesEqualsAFreshBuild) {
   testing::expect_refill_matches_fresh_builds(f, interior_poses(), 2);
 }
 
+TEST(Stewart, UpdateInPlaceEqualsBuildBitForBit) {
+  for (int variant = 0; variant < 2; ++variant) {
+    Stewart6Ups f;
+    if (variant == 1) {
+      f.set_parameter("lower_elements", 1);
+      f.set_parameter("upper_elements", 3);
+    }
+    Model m = f.build(f.home_pose());
+    std::vector<Pose> poses = interior_poses();
+    for (int k = 0; k < 8; ++k)
+      poses.push_back(Pose::from_rpy(Vec3(0.002 * k - 0.008, 0.01 - 0.0025 * k, 0.245 + 0.002 * k),
+                                     0.01 * k - 0.04, 0.03 - 0.008 * k, 0.012 * k - 0.05));
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+  }
+  Stewart6Ups f, finer;
+  finer.set_parameter("lower_elements", 4);
+  Model m = finer.build(finer.home_pose());
+  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
+}
+
 TEST(Stewart, HomePoseStaticsModesAndCartesianStiffness) {
   Stewart6Ups f;
   const Model m = f.build(f.home_pose());

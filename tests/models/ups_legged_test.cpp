@@ -7,6 +7,7 @@
 
 #include <Eigen/QR>
 #include <cmath>
+#include <memory>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/models/kinematic_indices.hpp>
 #include <pkmfe/models/ups_legged.hpp>
@@ -240,6 +241,35 @@ TEST(Ups, RefillAcrossPosesEqualsAFreshBuild) {
   testing::expect_refill_matches_fresh_builds(f4, random_poses(f4, 4, 3u), 2);
   Ups3 f3;
   testing::expect_refill_matches_fresh_builds(f3, random_poses(f3, 4, 4u), 3);
+}
+
+TEST(Ups, UpdateInPlaceEqualsBuildBitForBit) {
+  // Both families, the default tubes and finer ones, from the home model through a chain of
+  // poses: every number equal to a fresh build's.
+  for (int variant = 0; variant < 4; ++variant) {
+    std::unique_ptr<UpsLegged> f;
+    if (variant % 2 == 0)
+      f = std::make_unique<Ups4>();
+    else
+      f = std::make_unique<Ups3>();
+    if (variant >= 2) {
+      f->set_parameter("lower_elements", 3);
+      f->set_parameter("upper_elements", 2);
+    }
+    Model m = f->build(f->home_pose());
+    const std::vector<Pose> poses = random_poses(*f, 10, 7u + static_cast<unsigned>(variant));
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          *f, m, poses[k],
+          f->name() + " variant " + std::to_string(variant) + " pose " + std::to_string(k));
+  }
+  Ups4 f4, finer;
+  finer.set_parameter("upper_elements", 3);
+  Model m = finer.build(finer.home_pose());
+  EXPECT_THROW(f4.update(m, f4.home_pose()), InputError);
+  Ups3 f3;
+  Model three = f3.build(f3.home_pose());
+  EXPECT_THROW(f4.update(three, f4.home_pose()), InputError);
 }
 
 /// Means of (isotropy of manipulability, dexterity, displacement sensitivity, rotation
