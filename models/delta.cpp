@@ -411,16 +411,8 @@ void Delta::update(Model& m, const Pose& pose) const {
     const int elements[kLegLinks] = {arm_el, rod_el, rod_el};
     BeamOrientation o;
     o.up = st[i].e;
-    for (int l = 0; l < kLegLinks; ++l) {
-      const Vec3 xa = m.nodes()[ends[l][0]].x, xb = m.nodes()[ends[l][1]].x;
-      for (int k = 1; k <= elements[l]; ++k, ++element) {
-        if (k < elements[l]) {
-          const double t = static_cast<double>(k) / elements[l];
-          m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
-        }
-        m.set_beam_orientation(element, o);
-      }
-    }
+    for (int l = 0; l < kLegLinks; ++l)
+      element = detail::update_beam_member(m, element, ends[l][0], ends[l][1], elements[l], o);
   }
 }
 

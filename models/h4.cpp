@@ -409,16 +409,8 @@ void H4::update(Model& m, const Pose& pose) const {
     const int ends[2][2] = {{b + 4, b + 5}, {b + 6, b + 7}};
     BeamOrientation o;
     o.up = st[i].w;
-    for (const auto& end : ends) {
-      const Vec3 xa = m.nodes()[end[0]].x, xb = m.nodes()[end[1]].x;
-      for (int k = 1; k <= el; ++k, ++element) {
-        if (k < el) {
-          const double t = static_cast<double>(k) / el;
-          m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
-        }
-        m.set_beam_orientation(element, o);
-      }
-    }
+    for (const auto& end : ends)
+      element = detail::update_beam_member(m, element, end[0], end[1], el, o);
   }
 }
 

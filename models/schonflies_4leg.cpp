@@ -563,22 +563,16 @@ void Schonflies4Leg::update(Model& m, const Pose& pose) const {
     const std::array<LegLink, kLegLinks> links =
         leg_links(spec, consecutive_leg_nodes(kLegNodes * i));
     for (int l = 0; l < kLegLinks; ++l) {
-      const Vec3 xa = m.nodes()[links[l].a].x, xb = m.nodes()[links[l].b].x;
       if (spec.rigid) {
-        const RigidBody rod = rigid_link(spec, "", xa, xb, *links[l].section);
+        const RigidBody rod = rigid_link(spec, "", m.nodes()[links[l].a].x, m.nodes()[links[l].b].x,
+                                         *links[l].section);
         m.set_body_inertial(body++, rod.mass, rod.com, rod.inertia);
         continue;
       }
       BeamOrientation o;
       o.up = up[l];
-      const int elements = links[l].elements;
-      for (int k = 1; k <= elements; ++k, ++element) {
-        if (k < elements) {
-          const double t = static_cast<double>(k) / elements;
-          m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
-        }
-        m.set_beam_orientation(element, o);
-      }
+      element =
+          detail::update_beam_member(m, element, links[l].a, links[l].b, links[l].elements, o);
     }
   }
 }

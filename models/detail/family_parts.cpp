@@ -62,4 +62,17 @@ void add_spherical_joint(Model& m, const std::string& name, int node_a, int node
   m.add_joint(S);
 }
 
+int update_beam_member(Model& m, int element, int node_a, int node_b, int elements,
+                       const BeamOrientation& o) {
+  const Vec3 xa = m.nodes()[node_a].x, xb = m.nodes()[node_b].x;
+  for (int k = 1; k <= elements; ++k, ++element) {
+    if (k < elements) {
+      const double t = static_cast<double>(k) / elements;
+      m.set_node_position(m.beams()[element].node_b, xa + t * (xb - xa));
+    }
+    m.set_beam_orientation(element, o);
+  }
+  return element;
+}
+
 }  // namespace pkmfe::detail

@@ -35,4 +35,11 @@ void add_prismatic_joint(Model& m, const std::string& name, int node_a, int node
 /// A spherical joint `name` from node_b to node_a.
 void add_spherical_joint(Model& m, const std::string& name, int node_a, int node_b);
 
+/// A family's in-place update of one beam member that Model::add_beam cut into `elements`
+/// elements from node_a to node_b, its first element `element`: the internal nodes on the
+/// chord between the end nodes' current positions (where add_beam places them) and every
+/// element's reference direction `o`. Returns the index of the element after the member.
+int update_beam_member(Model& m, int element, int node_a, int node_b, int elements,
+                       const BeamOrientation& o);
+
 }  // namespace pkmfe::detail

@@ -100,16 +100,8 @@ void update_ups_legs(Model& m, const std::string& family, const std::vector<UpsL
     const int elements[2] = {t.lower_elements, t.upper_elements};
     BeamOrientation o;
     o.up = up[i];
-    for (int l = 0; l < 2; ++l) {
-      const Vec3 xa = m.nodes()[ends[l][0]].x, xb = m.nodes()[ends[l][1]].x;
-      for (int k = 1; k <= elements[l]; ++k, ++element) {
-        if (k < elements[l]) {
-          const double s = static_cast<double>(k) / elements[l];
-          m.set_node_position(m.beams()[element].node_b, xa + s * (xb - xa));
-        }
-        m.set_beam_orientation(element, o);
-      }
-    }
+    for (int l = 0; l < 2; ++l)
+      element = update_beam_member(m, element, ends[l][0], ends[l][1], elements[l], o);
   }
   // The joints U (axes a1 and u x a1), P (u), S (none), leg by leg.
   std::vector<Vec3> axes;

@@ -129,16 +129,7 @@ TEST(Delta, UpdateInPlaceEqualsBuildBitForBit) {
 TEST(Delta, UpdateRefusesAModelOfAnotherStructure) {
   Delta f, finer;
   finer.set_parameter("rod_elements", 3);
-  Model m = finer.build(finer.home_pose());
-  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
-  Model renamed = f.build(f.home_pose());  // a file's model carries the file's name
-  renamed.name = "my_delta";
-  EXPECT_NO_THROW(f.update(renamed, interior_poses()[1]));
-  Model other = f.build(f.home_pose());
-  other.add_node("extra", Vec3::Zero());
-  EXPECT_THROW(f.update(other, f.home_pose()), InputError);
-  Model home = f.build(f.home_pose());
-  EXPECT_THROW(f.update(home, at(0, 0, 5.0)), InputError);  // unreachable
+  testing::expect_update_refuses_other_structures(f, finer, interior_poses()[1], at(0, 0, 5.0));
 }
 
 TEST(Delta, AnalyticJacobianMatchesFiniteDifferencesOfTheIk) {

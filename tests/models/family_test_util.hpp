@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <pkmfe/elements/error.hpp>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/solver/analysis.hpp>
 #include <string>
@@ -141,6 +142,23 @@ inline void expect_update_equals_build(const Family& f, Model& model, const Pose
     EXPECT_TRUE(model.beams()[e].orientation.up == target.beams()[e].orientation.up &&
                 model.beams()[e].orientation.roll == target.beams()[e].orientation.roll)
         << what << ": beam element " << e;
+}
+
+/// Family::update refuses a model of another structure (`other`, e.g. built with another mesh
+/// parameter), one with an extra node, and an unreachable pose, and accepts f's own model under
+/// another name (a file's model carries the file's name).
+inline void expect_update_refuses_other_structures(const Family& f, const Family& other,
+                                                   const Pose& reachable, const Pose& unreachable) {
+  Model m = other.build(other.home_pose());
+  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
+  Model renamed = f.build(f.home_pose());
+  renamed.name = "my_machine";
+  EXPECT_NO_THROW(f.update(renamed, reachable));
+  Model extra = f.build(f.home_pose());
+  extra.add_node("extra", Vec3::Zero());
+  EXPECT_THROW(f.update(extra, f.home_pose()), InputError);
+  Model home = f.build(f.home_pose());
+  EXPECT_THROW(f.update(home, unreachable), InputError);
 }
 
 }  // namespace pkmfe::testing

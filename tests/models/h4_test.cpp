@@ -69,16 +69,8 @@ TEST(H4, UpdateInPlaceEqualsBuildBitForBit) {
 TEST(H4, UpdateRefusesAModelOfAnotherStructure) {
   H4 f, finer;
   finer.set_parameter("rod_elements", 3);
-  Model m = finer.build(finer.home_pose());
-  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
-  Model renamed = f.build(f.home_pose());  // a file's model carries the file's name
-  renamed.name = "my_h4";
-  EXPECT_NO_THROW(f.update(renamed, interior_poses()[1]));
-  Model other = f.build(f.home_pose());
-  other.add_node("extra", Vec3::Zero());
-  EXPECT_THROW(f.update(other, f.home_pose()), InputError);
-  Model home = f.build(f.home_pose());
-  EXPECT_THROW(f.update(home, at(0, 0, 5.0, 0.0)), InputError);  // unreachable
+  testing::expect_update_refuses_other_structures(f, finer, interior_poses()[1],
+                                                  at(0, 0, 5.0, 0.0));
 }
 
 // Ch.20 sec 3.2.1 (l.8738-8748): with eq 25 (h = d = 6 cm, Qz = 42 cm, M1 = M2 = sqrt(3) Qz,

@@ -179,16 +179,8 @@ TEST(Schonflies, UpdateInPlaceEqualsBuildBitForBit) {
 TEST(Schonflies, UpdateRefusesAModelOfAnotherStructure) {
   Schonflies4Leg f, finer;
   finer.set_parameter("arm_elements", 4);
-  Model m = finer.build(finer.home_pose());
-  EXPECT_THROW(f.update(m, f.home_pose()), InputError);
-  Model renamed = f.build(f.home_pose());  // a file's model carries the file's name
-  renamed.name = "my_machine";
-  EXPECT_NO_THROW(f.update(renamed, interior_poses()[1]));
-  Model other = f.build(f.home_pose());
-  other.add_node("extra", Vec3::Zero());
-  EXPECT_THROW(f.update(other, f.home_pose()), InputError);
-  Model home = f.build(f.home_pose());
-  EXPECT_THROW(f.update(home, Pose::from_rotation_z(Vec3(0, 0, 5.0), 0.0)), InputError);
+  testing::expect_update_refuses_other_structures(f, finer, interior_poses()[1],
+                                                  Pose::from_rotation_z(Vec3(0, 0, 5.0), 0.0));
 }
 
 TEST(Schonflies, HomePoseStaticsModesAndCartesianStiffness) {
