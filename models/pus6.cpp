@@ -335,4 +335,38 @@ Model Pus6::build(const Pose& pose) const {
   return m;
 }
 
+void Pus6::update(Model& m, const Pose& pose) const {
+  require_reachable(pose);
+  const int el = static_cast<int>(p("link_elements"));
+  // The structure build() makes with these parameters: five nodes per leg (LegNodes order),
+  // then the links' internal nodes; bodies ground, platform; joints P, U, S per leg.
+  if (m.nodes().size() != static_cast<std::size_t>(6 * (5 + el - 1)) || m.bodies().size() != 2 ||
+      m.beams().size() != static_cast<std::size_t>(6 * el) || m.joints().size() != 18 ||
+      m.nodes()[0].name != "base.rail1" || m.nodes()[29].name != "platform.A6" ||
+      m.bodies()[1].name != "platform")
+    throw InputError("family 'pus6': update(): model structure differs");
+  const auto B = base_points();
+  const auto a = platform_points();
+  const auto l = link_lengths();
+  const Pose home = home_pose();
+  const RigidBody plat = posed_platform(
+      "platform", pose, p("platform_mass"),
+      Vec3(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz")));
+  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  std::vector<Vec3> axes;
+  int element = 0;
+  for (int i = 0; i < 6; ++i) {
+    const LegPoints s = leg_points(B[i], pose.position + pose.rotation * a[i], l[i]);
+    const Vec3 x[5] = {s.C, s.C, s.C, s.A, s.A};
+    for (int k = 0; k < 5; ++k) m.set_node_position(5 * i + k, x[k]);
+    const LegPoints s0 = leg_points(B[i], home.position + home.rotation * a[i], l[i]);
+    const Vec3 a1 = Vec3::UnitZ().cross(s0.e).normalized();
+    BeamOrientation o;
+    o.up = a1;
+    element = detail::update_beam_member(m, element, 5 * i + 2, 5 * i + 3, el, o);
+    axes.assign({a1, s.e.cross(a1).normalized()});
+    m.set_joint_axes(3 * i + 1, axes);  // U (P keeps z, S has none)
+  }
+}
+
 }  // namespace pkmfe

@@ -53,6 +53,9 @@ class Pus6 : public Family {
   MatX inverse_jacobian(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: node positions, the platform's inertial, joint axes and link reference
+  /// directions, the same numbers build(pose) gives, without building a model.
+  void update(Model& model, const Pose& pose) const override;
 
   /// Base points B_i (global, z = 0) and platform points a_i (platform axes), i = 0..5.
   std::vector<Vec3> base_points() const;

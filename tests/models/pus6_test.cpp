@@ -59,6 +59,22 @@ Pus6 chapter_example() {
 
 // Sec 2: A_1 A_3 A_5 and A_2 A_4 A_6 are equilateral triangles on their circles, A_1 and A_2
 // psi_p apart; eqs 1-4 by hand for leg 1 at home.
+TEST(Pus6, UpdateInPlaceEqualsBuildBitForBit) {
+  for (int variant = 0; variant < 2; ++variant) {
+    Pus6 f;
+    f.set_parameter("link_elements", variant == 0 ? 1 : 4);
+    Model m = f.build(f.home_pose());
+    std::vector<Pose> poses = interior_poses();
+    for (const Pose& p : random_poses(f, 10)) poses.push_back(p);
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+  }
+  Pus6 f, finer;
+  finer.set_parameter("link_elements", 3);
+  testing::expect_update_refuses_other_structures(f, finer, interior_poses()[1], at(0, 0, 5.0));
+}
+
 TEST(Pus6, HomeGeometryAndEqs1To4ByHand) {
   Pus6 f;
   const auto a = f.platform_points();
