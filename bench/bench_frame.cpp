@@ -418,22 +418,38 @@ double peak_rss_gib() {
   return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss is in KiB
 }
 
-/// One stage of the pipeline: wall and CPU time, s, and the peak RSS after it, GiB.
+/// System CPU time, s, and minor page faults of the process so far.
+std::pair<double, long> system_time_and_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return {static_cast<double>(u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_stime.tv_usec),
+          u.ru_minflt};
+}
+
+/// One stage of the pipeline: wall and CPU time, s, the peak RSS after it, GiB, and the
+/// system time (s) and minor page faults it took (the kernel's share of the CPU time).
 struct Stage {
   std::string name;
   Timing t;
   double rss = 0.0;
+  double sys = 0.0;
+  long faults = 0;
 };
 
 /// Runs `f` as a stage, prints it to stderr at once (the runs are long) and appends it.
 template <class F>
 void run_stage(std::vector<Stage>& stages, const std::string& name, F&& f) {
+  const auto [sys0, faults0] = system_time_and_faults();
   const Stopwatch watch;
   f();
-  stages.push_back({name, watch.per(1), peak_rss_gib()});
+  const Timing t = watch.per(1);
+  const auto [sys1, faults1] = system_time_and_faults();
+  stages.push_back({name, t, peak_rss_gib(), sys1 - sys0, faults1 - faults0});
   const Stage& s = stages.back();
-  std::fprintf(stderr, "  %-12s wall %8.2f s  cpu %8.2f s  peak RSS %.2f GiB\n", name.c_str(),
-               s.t.wall, s.t.cpu, s.rss);
+  std::fprintf(stderr,
+               "  %-12s wall %8.2f s  cpu %8.2f s (system %6.2f s, %8ld page faults)  peak RSS "
+               "%.2f GiB\n",
+               name.c_str(), s.t.wall, s.t.cpu, s.sys, s.faults, s.rss);
 }
 
 /// Mean time of one shift-invert operator application on `f` (the factor of K - sigma M), s.

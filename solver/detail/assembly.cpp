@@ -1,7 +1,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <pkmfe/elements/beam.hpp>
+#include <pkmfe/elements/error.hpp>
 #include <pkmfe/elements/rigid_body.hpp>
 #include <pkmfe/solver/detail/assembly.hpp>
 #include <string>
@@ -297,23 +299,49 @@ void Assembly::build_blocks(const Model& m, const DofMap& dofs) {
 }
 
 void Assembly::build_reduced_pattern(const EliminationTape& elim) {
-  std::vector<Eigen::Triplet<double>> kt, mt;
-  for (auto& b : blocks) {
-    reach_through_T(b, elim);
-    auto& trip = b.has_stiffness() ? kt : mt;
-    for (int zi : b.z)
-      for (int zj : b.z) trip.emplace_back(zi, zj, 1.0);
-  }
-  // A common pattern for K and M keeps K - sigma M's pattern equal to both (one symbolic
-  // analysis serves statics and the shifted eigenproblem).
-  std::vector<Eigen::Triplet<double>> all = kt;
-  all.insert(all.end(), mt.begin(), mt.end());
-  // Diagonal always present (a dof with no stiffness still gets a stored zero).
   const int n = elim.n_reduced;
-  for (int i = 0; i < n; ++i) all.emplace_back(i, i, 1.0);
-  K.resize(n, n);
-  K.setFromTriplets(all.begin(), all.end());
-  K.makeCompressed();
+  for (auto& b : blocks) reach_through_T(b, elim);
+  // The union of every block's z x z and the diagonal (a dof with no stiffness still gets a
+  // stored zero), column by column: the rows each column receives are gathered (in a list of
+  // sum |z|^2 entries), then sorted and made unique. One pattern for K and M keeps K - sigma
+  // M's pattern equal to both (one symbolic analysis serves statics and the shifted
+  // eigenproblem).
+  std::vector<long long> start(static_cast<std::size_t>(n) + 1, 0);
+  for (int j = 0; j < n; ++j) start[static_cast<std::size_t>(j) + 1] = 1;  // the diagonal
+  for (const auto& b : blocks)
+    for (int zj : b.z)
+      start[static_cast<std::size_t>(zj) + 1] += static_cast<long long>(b.z.size());
+  for (int j = 0; j < n; ++j)
+    start[static_cast<std::size_t>(j) + 1] += start[static_cast<std::size_t>(j)];
+  std::vector<int> rows(static_cast<std::size_t>(start[static_cast<std::size_t>(n)]));
+  std::vector<long long> next(start.begin(), start.end() - 1);
+  for (int j = 0; j < n; ++j)
+    rows[static_cast<std::size_t>(next[static_cast<std::size_t>(j)]++)] = j;
+  for (const auto& b : blocks)
+    for (int zj : b.z) {
+      long long& q = next[static_cast<std::size_t>(zj)];
+      std::copy(b.z.begin(), b.z.end(), rows.begin() + q);
+      q += static_cast<long long>(b.z.size());
+    }
+  // Sorted, unique rows of each column, compacted in place to the front of `rows`.
+  long long nnz = 0;
+  std::vector<int> outer(static_cast<std::size_t>(n) + 1, 0);
+  for (int j = 0; j < n; ++j) {
+    const auto first = rows.begin() + start[static_cast<std::size_t>(j)];
+    const auto last = rows.begin() + start[static_cast<std::size_t>(j) + 1];
+    std::sort(first, last);
+    const auto unique_end = std::unique(first, last);
+    nnz = std::copy(first, unique_end, rows.begin() + nnz) - rows.begin();
+    if (nnz > std::numeric_limits<int>::max())
+      throw NumericalError("the stiffness matrix has more than 2^31 stored entries");
+    outer[static_cast<std::size_t>(j) + 1] = static_cast<int>(nnz);
+  }
+  K = SparseMat(n, n);
+  K.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  std::copy(outer.begin(), outer.end(), K.outerIndexPtr());
+  std::copy(rows.begin(), rows.begin() + nnz, K.innerIndexPtr());
+  std::fill(K.valuePtr(), K.valuePtr() + nnz, 0.0);
+  rows = {};
   M = K;
   for (auto& b : blocks) locate_in_pattern(b, K);
   max_block_z = 0;

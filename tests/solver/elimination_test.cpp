@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/analysis.hpp>
 #include <random>
@@ -94,6 +95,51 @@ TEST(Elimination, RefillAtANewPoseEqualsAFreshBuild) {
     return;
   }
   FAIL() << "no stiff random model drawn";
+}
+
+/// True if every column of `A` has strictly increasing row indices (sorted, no duplicates).
+bool columns_sorted_and_unique(const SparseMat& A) {
+  for (int j = 0; j < A.outerSize(); ++j)
+    for (int k = A.outerIndexPtr()[j] + 1; k < A.outerIndexPtr()[j + 1]; ++k)
+      if (A.innerIndexPtr()[k - 1] >= A.innerIndexPtr()[k]) return false;
+  return true;
+}
+
+// The reduced K and M are T' K_full T and T' M_full T, stored in one compressed pattern that is
+// symmetric, sorted, without duplicates, with every diagonal entry and every nonzero of both.
+TEST(Elimination, ReducedMatricesAndTheirCommonPatternAreTKT) {
+  int tested = 0;
+  for (unsigned seed = 1; seed < 30; ++seed) {
+    const Model m = random_model(seed);
+    const System sys(m);
+    ++tested;
+    const SparseMat& K = sys.K();
+    const SparseMat& M = sys.M();
+    ASSERT_TRUE(K.isCompressed() && M.isCompressed());
+    ASSERT_EQ(K.nonZeros(), M.nonZeros());
+    EXPECT_TRUE(std::equal(K.outerIndexPtr(), K.outerIndexPtr() + K.cols() + 1, M.outerIndexPtr()));
+    EXPECT_TRUE(std::equal(K.innerIndexPtr(), K.innerIndexPtr() + K.nonZeros(), M.innerIndexPtr()));
+    EXPECT_TRUE(columns_sorted_and_unique(K)) << "seed " << seed;
+    const SparseMat T = sys.T();
+    const MatX Kx = MatX(SparseMat(T.transpose() * sys.K_full() * T));
+    const MatX Mx = MatX(SparseMat(T.transpose() * sys.M_full() * T));
+    EXPECT_LE((MatX(K) - Kx).norm(), 1e-12 * Kx.norm()) << "seed " << seed;
+    EXPECT_LE((MatX(M) - Mx).norm(), 1e-12 * Mx.norm()) << "seed " << seed;
+    MatX stored = MatX::Zero(K.rows(), K.cols());
+    for (int j = 0; j < K.outerSize(); ++j)
+      for (SparseMat::InnerIterator it(K, j); it; ++it) stored(it.row(), j) = 1.0;
+    EXPECT_EQ(stored, stored.transpose()) << "seed " << seed;
+    for (int i = 0; i < K.rows(); ++i) {
+      EXPECT_EQ(stored(i, i), 1.0) << "seed " << seed;
+    }
+    for (int j = 0; j < K.cols(); ++j)
+      for (int i = 0; i < K.rows(); ++i) {
+        if (Kx(i, j) != 0.0 || Mx(i, j) != 0.0) {
+          EXPECT_EQ(stored(i, j), 1.0) << "seed " << seed << " (" << i << ", " << j << ")";
+        }
+      }
+  }
+  EXPECT_GE(tested, 20);
 }
 
 TEST(Elimination, RefillRejectsAnotherStructure) {
