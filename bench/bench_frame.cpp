@@ -418,6 +418,18 @@ double peak_rss_gib() {
   return static_cast<double>(u.ru_maxrss) / (1024.0 * 1024.0);  // ru_maxrss is in KiB
 }
 
+/// Resident set size of the process now, GiB (VmRSS of /proc/self/status; 0 if unreadable).
+double current_rss_gib() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (f == nullptr) return 0.0;
+  char line[256];
+  double kib = 0.0;
+  while (std::fgets(line, sizeof line, f) != nullptr)
+    if (std::sscanf(line, "VmRSS: %lf", &kib) == 1) break;
+  std::fclose(f);
+  return kib / (1024.0 * 1024.0);
+}
+
 /// System CPU time, s, and minor page faults of the process so far.
 std::pair<double, long> system_time_and_faults() {
   rusage u{};
@@ -448,8 +460,8 @@ void run_stage(std::vector<Stage>& stages, const std::string& name, F&& f) {
   const Stage& s = stages.back();
   std::fprintf(stderr,
                "  %-12s wall %8.2f s  cpu %8.2f s (system %6.2f s, %8ld page faults)  peak RSS "
-               "%.2f GiB\n",
-               name.c_str(), s.t.wall, s.t.cpu, s.sys, s.faults, s.rss);
+               "%.2f GiB (now %.2f)\n",
+               name.c_str(), s.t.wall, s.t.cpu, s.sys, s.faults, s.rss, current_rss_gib());
 }
 
 /// Mean time of one shift-invert operator application on `f` (the factor of K - sigma M), s.

@@ -86,13 +86,13 @@ struct CholmodFactor::Impl {
   /// Stores the upper triangle of a column-major pattern (Mp, Mi, and Mnz for an uncompressed
   /// one, else nullptr), the value of stored entry q being value(q), into the matrix CHOLMOD
   /// factorises (A->x, or B->x through to_b when the factor is of the pre-permuted B); false if
-  /// that upper pattern differs from A's.
+  /// that upper pattern differs from the analysed one.
   template <class Value>
   bool store_upper(const int* Mp, const int* Mi, const int* Mnz, Value value) {
+    if (B != nullptr) return store_upper_prepermuted(Mp, Mi, Mnz, value);
     const int* Ap = static_cast<const int*>(A->p);
     const int* Ai = static_cast<const int*>(A->i);
-    double* Ax = static_cast<double*>(B != nullptr ? B->x : A->x);
-    const int* map = B != nullptr ? to_b.data() : nullptr;
+    double* Ax = static_cast<double*>(A->x);
     for (int j = 0; j < n; ++j) {
       int k = Ap[j];
       const int end = Ap[j + 1];
@@ -101,7 +101,7 @@ struct CholmodFactor::Impl {
         const int r = Mi[q];
         if (r > j) continue;
         if (k >= end || Ai[k] != r) return false;
-        Ax[map != nullptr ? map[k] : k] = value(q);
+        Ax[k] = value(q);
         ++k;
       }
       if (k != end) return false;
@@ -109,9 +109,39 @@ struct CholmodFactor::Impl {
     return true;
   }
 
+  /// store_upper() into B = P A P' (its upper or lower triangle) without A: the k-th upper
+  /// entry (r, j) of the input goes to B's entry to_b[k], which must be B's entry (ip[r],
+  /// ip[j]) or its transpose. With as many entries as analysed, each at its own place, the
+  /// input's upper pattern is the analysed one.
+  template <class Value>
+  bool store_upper_prepermuted(const int* Mp, const int* Mi, const int* Mnz, Value value) {
+    const int* Bp = static_cast<const int*>(B->p);
+    const int* Bi = static_cast<const int*>(B->i);
+    double* Bx = static_cast<double*>(B->x);
+    const bool lower = B->stype < 0;
+    const std::size_t nnz = to_b.size();
+    std::size_t k = 0;
+    for (int j = 0; j < n; ++j) {
+      const int q_end = Mnz != nullptr ? Mp[j] + Mnz[j] : Mp[j + 1];
+      const int b = ip[static_cast<std::size_t>(j)];
+      for (int q = Mp[j]; q < q_end; ++q) {
+        const int r = Mi[q];
+        if (r > j) continue;
+        if (k >= nnz) return false;
+        const int a = ip[static_cast<std::size_t>(r)];
+        const int col = lower ? std::min(a, b) : std::max(a, b);
+        const int row = lower ? std::max(a, b) : std::min(a, b);
+        const int t = to_b[k++];
+        if (t < Bp[col] || t >= Bp[col + 1] || Bi[t] != row) return false;
+        Bx[t] = value(q);
+      }
+    }
+    return k == nnz;
+  }
+
   /// Copies the upper triangle of `M` into the stored matrix; false if its pattern is not A's.
   bool refresh_values(const SparseMat& M) {
-    if (A == nullptr || M.rows() != n || M.cols() != n) return false;
+    if (L == nullptr || M.rows() != n || M.cols() != n) return false;
     const double* Mv = M.valuePtr();
     return store_upper(M.outerIndexPtr(), M.innerIndexPtr(), M.innerNonZeroPtr(),
                        [Mv](int q) { return Mv[q]; });
@@ -121,7 +151,7 @@ struct CholmodFactor::Impl {
   /// same stored pattern (the System's K and M); false otherwise or if that pattern's upper
   /// triangle is not A's. Each entry is K_ij - s M_ij, as Eigen's K - s * M computes it.
   bool refresh_shifted(const SparseMat& K, double s, const SparseMat& M) {
-    if (A == nullptr || K.rows() != n || K.cols() != n || M.rows() != n || M.cols() != n ||
+    if (L == nullptr || K.rows() != n || K.cols() != n || M.rows() != n || M.cols() != n ||
         !K.isCompressed() || !M.isCompressed() || K.nonZeros() != M.nonZeros())
       return false;
     const int* Kp = K.outerIndexPtr();
@@ -146,22 +176,27 @@ struct CholmodFactor::Impl {
   void drop_prepermuted() {
     if (B != nullptr) cholmod_free_sparse(&B, &common);
     perm.clear();
+    ip.clear();
     to_b.clear();
   }
 
-  /// For a simplicial analysis in a fill-reducing order: CHOLMOD's numeric factorisation would
-  /// form A(p,p) by two transposes on every call (its simplicial kernel needs the permuted upper
-  /// triangle in column form). Build that matrix's pattern once here instead, B = triu(P A P'),
-  /// with the map from A's stored entries to B's, and analyse B in its natural order (no
-  /// postordering: P already is CHOLMOD's postordered permutation, so B's elimination tree,
-  /// the pattern of L and every operation of the factorisation and the solves are the same as
-  /// before, and so are the results, bit for bit). Returns false (nothing changed) when the
-  /// analysis of B does not come out simplicial and natural.
+  /// For an analysis in a fill-reducing order: CHOLMOD's numeric factorisation would form
+  /// A(p,p) on every call, by two transposes for a simplicial factor (its kernel needs the
+  /// permuted upper triangle in column form) and by one for a supernodal factor (the permuted
+  /// lower triangle), each a new matrix of A's size. Build that matrix's pattern once here
+  /// instead, B = triu(P A P') (simplicial) or tril(P A P') (supernodal), with the map from A's
+  /// stored entries to B's, and analyse B in its natural order (no postordering: P already is
+  /// CHOLMOD's postordered permutation, so B's elimination tree, the pattern of L, its
+  /// supernodes and every operation of the factorisation and the solves are the same as
+  /// before, and so are the results, bit for bit). A is then freed: its values go to B, and its
+  /// pattern is checked through B (store_upper_prepermuted). Returns false (nothing changed)
+  /// when the analysis of B is not the same as A's.
   bool prepermute() {
     const int* Pp = static_cast<const int*>(L->Perm);
-    if (Pp == nullptr || L->is_super || L->ordering == CHOLMOD_NATURAL) return false;
-    std::vector<int> p(Pp, Pp + n), ip(static_cast<std::size_t>(n));
-    for (int k = 0; k < n; ++k) ip[static_cast<std::size_t>(p[k])] = k;
+    if (Pp == nullptr || L->ordering == CHOLMOD_NATURAL) return false;
+    const bool lower = L->is_super != 0;
+    std::vector<int> p(Pp, Pp + n), inv(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) inv[static_cast<std::size_t>(p[k])] = k;
     const int* Ap = static_cast<const int*>(A->p);
     const int* Ai = static_cast<const int*>(A->i);
     const int nnz = Ap[n];
@@ -170,18 +205,20 @@ struct CholmodFactor::Impl {
     std::vector<int> Bp(static_cast<std::size_t>(n) + 1, 0);
     for (int j = 0; j < n; ++j)
       for (int k = Ap[j]; k < Ap[j + 1]; ++k) {
-        const int a = ip[static_cast<std::size_t>(Ai[k])], b = ip[static_cast<std::size_t>(j)];
-        row[static_cast<std::size_t>(k)] = std::min(a, b);
-        col[static_cast<std::size_t>(k)] = std::max(a, b);
+        const int a = inv[static_cast<std::size_t>(Ai[k])], b = inv[static_cast<std::size_t>(j)];
+        row[static_cast<std::size_t>(k)] = lower ? std::max(a, b) : std::min(a, b);
+        col[static_cast<std::size_t>(k)] = lower ? std::min(a, b) : std::max(a, b);
         ++Bp[static_cast<std::size_t>(col[static_cast<std::size_t>(k)]) + 1];
       }
     for (int j = 0; j < n; ++j) Bp[j + 1] += Bp[j];
     std::vector<int> order(static_cast<std::size_t>(nnz)), next(Bp.begin(), Bp.end() - 1);
     for (int k = 0; k < nnz; ++k) order[static_cast<std::size_t>(next[col[k]]++)] = k;
+    col = {};
+    next = {};
     cholmod_sparse* Bm =
         cholmod_allocate_sparse(static_cast<std::size_t>(n), static_cast<std::size_t>(n),
                                 static_cast<std::size_t>(nnz), /*sorted=*/1, /*packed=*/1,
-                                /*stype=*/1, CHOLMOD_REAL, &common);
+                                /*stype=*/lower ? -1 : 1, CHOLMOD_REAL, &common);
     if (Bm == nullptr) throw NumericalError("CholmodFactor: " + take_cholmod_message());
     int* Bpp = static_cast<int*>(Bm->p);
     int* Bi = static_cast<int*>(Bm->i);
@@ -197,30 +234,53 @@ struct CholmodFactor::Impl {
       }
     }
     Bpp[n] = nnz;
+    order = {};
+    row = {};
     const double* Ax = static_cast<const double*>(A->x);
     double* Bx = static_cast<double*>(Bm->x);
     for (int k = 0; k < nnz; ++k) Bx[map[static_cast<std::size_t>(k)]] = Ax[k];
-    // Analyse B in its natural order, then restore the options for later analyses.
+    // Analyse B in its natural order with A's method, then restore the options.
     const int nmethods = common.nmethods, ordering0 = common.method[0].ordering,
-              postorder = common.postorder;
+              postorder = common.postorder, supernodal = common.supernodal;
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_NATURAL;
     common.postorder = 0;
+    common.supernodal = lower ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
     cholmod_factor* LB = cholmod_analyze(Bm, &common);
     common.nmethods = nmethods;
     common.method[0].ordering = ordering0;
     common.postorder = postorder;
-    if (LB == nullptr || LB->is_super || LB->ordering != CHOLMOD_NATURAL) {
+    common.supernodal = supernodal;
+    if (LB == nullptr || !same_analysis(*LB, *L)) {
       if (LB != nullptr) cholmod_free_factor(&LB, &common);
       cholmod_free_sparse(&Bm, &common);
       return false;
     }
     cholmod_free_factor(&L, &common);
+    cholmod_free_sparse(&A, &common);
     L = LB;
     B = Bm;
     perm = std::move(p);
+    ip = std::move(inv);
     to_b = std::move(map);
     return true;
+  }
+
+  /// Whether `LB`, the analysis of B = P A P' in its natural order, is that of A (`LA`): the
+  /// same kind, the same column counts and, for supernodal factors, the same supernodes.
+  static bool same_analysis(const cholmod_factor& LB, const cholmod_factor& LA) {
+    if (LB.ordering != CHOLMOD_NATURAL || LB.is_super != LA.is_super || LB.n != LA.n) return false;
+    const auto equal = [](const void* x, const void* y, std::size_t count) {
+      const int* a = static_cast<const int*>(x);
+      const int* b = static_cast<const int*>(y);
+      return (a == nullptr) == (b == nullptr) && (a == nullptr || std::equal(a, a + count, b));
+    };
+    if (!equal(LB.ColCount, LA.ColCount, LA.n)) return false;
+    if (LA.is_super == 0) return true;
+    return LB.nsuper == LA.nsuper && LB.ssize == LA.ssize && LB.xsize == LA.xsize &&
+           LB.maxcsize == LA.maxcsize && LB.maxesize == LA.maxesize &&
+           equal(LB.super, LA.super, LA.nsuper + 1) && equal(LB.pi, LA.pi, LA.nsuper + 1) &&
+           equal(LB.px, LA.px, LA.nsuper + 1) && equal(LB.s, LA.s, LA.ssize);
   }
 
   /// Builds the persistent upper-triangular cholmod_sparse from `M` (pattern and values).
@@ -255,11 +315,14 @@ struct CholmodFactor::Impl {
   }
 
   /// y = op(b) for one CHOLMOD system, b and y of length n (may alias). For a pre-permuted
-  /// factor only CHOLMOD_A (y = A^{-1} b): the permutation is applied here.
+  /// factor (of B = P A P' in its natural order) CHOLMOD_A (y = A^{-1} b: the permutation is
+  /// applied here), CHOLMOD_L and CHOLMOD_Lt (which never permute).
   void solve_system(int sys, const double* b, double* y) {
     cholmod_dense Bv;
-    if (B != nullptr) {
-      if (sys != CHOLMOD_A) throw std::logic_error("CholmodFactor: partial solve of B");
+    const bool permute = B != nullptr && sys == CHOLMOD_A;
+    if (B != nullptr && sys != CHOLMOD_A && sys != CHOLMOD_L && sys != CHOLMOD_Lt)
+      throw std::logic_error("CholmodFactor: this partial solve of B is not supported");
+    if (permute) {
       for (int k = 0; k < n; ++k) work[k] = b[perm[static_cast<std::size_t>(k)]];
       b = work.data();
     }
@@ -267,7 +330,7 @@ struct CholmodFactor::Impl {
     if (!cholmod_solve2(sys, L, &Bv, nullptr, &X, nullptr, &Y, &E, &common))
       throw NumericalError("CholmodFactor: solve failed: " + take_cholmod_message());
     const double* xs = static_cast<const double*>(X->x);
-    if (B != nullptr) {
+    if (permute) {
       for (int k = 0; k < n; ++k) y[perm[static_cast<std::size_t>(k)]] = xs[k];
       return;
     }
@@ -323,12 +386,14 @@ struct CholmodFactor::Impl {
 
   Kind kind;
   cholmod_common common;
-  cholmod_sparse* A = nullptr;  ///< persistent upper triangle, stype = 1
+  /// Persistent upper triangle, stype = 1 (freed once B is built: nullptr then).
+  cholmod_sparse* A = nullptr;
   /// Simplicial factors in a fill-reducing order: triu(P A P') (stype = 1), which L factorises
   /// in its natural order, with perm (P x = x(perm)) and to_b (A's k-th stored entry is B's
   /// to_b[k]-th); see prepermute(). nullptr and empty otherwise.
   cholmod_sparse* B = nullptr;
   std::vector<int> perm;
+  std::vector<int> ip;  ///< inverse of perm: ip[perm[k]] = k
   std::vector<int> to_b;
   cholmod_factor* L = nullptr;
   cholmod_dense* X = nullptr;  ///< solve2 workspace (solution)

@@ -55,10 +55,12 @@ class CholmodFactor {
   Method method() const;
   /// Whether the current analysis is supernodal (false: simplicial or nothing analysed).
   bool supernodal() const;
-  /// Whether the current (simplicial) analysis factorises the pre-permuted triu(P A P') in its
-  /// natural order, the permutation applied in the solves: CHOLMOD's simplicial factorisation
-  /// of A in a fill-reducing order would transpose A twice per numeric factorisation. The same
-  /// operations either way: factors and solves are equal bit for bit.
+  /// Whether the current analysis factorises the pre-permuted P A P' in its natural order
+  /// (triu for a simplicial factor, tril for a supernodal one), the permutation applied in the
+  /// solves: CHOLMOD's factorisation of A in a fill-reducing order would form that matrix by
+  /// transposing A (twice for a simplicial factor, once for a supernodal one) on every numeric
+  /// factorisation. The same operations either way: factors and solves are equal bit for bit.
+  /// Only P A P' is kept (not also a copy of A).
   bool prepermuted() const;
 
   /// Symbolic analysis of A's pattern. Throws InputError if A is not square, NumericalError if

@@ -294,19 +294,21 @@ TEST(CholmodFactor, SimplicialAndSupernodalAgreeOnBothSidesOfTheCrossover) {
 }
 
 /// x = A^{-1} b and the number of negative pivots by CHOLMOD called directly on the upper
-/// triangle of A: its default (AMD) ordering, a simplicial factor, computed as L L' (pattern
+/// triangle of A: its default ordering, a simplicial factor, computed as L L' (pattern
 /// converted before the numeric factorisation) for llt and as L D L' for ldlt, as CholmodFactor
-/// documents. Nothing pre-permuted: CHOLMOD forms A(p,p) itself.
+/// documents, or (supernodal) a supernodal L L'. Nothing pre-permuted: CHOLMOD forms A(p,p)
+/// itself. `negative` only for simplicial factors.
 struct DirectCholmod {
   VecX x;
   int negative = 0;
 };
-DirectCholmod cholmod_directly(const SparseMat& A, const VecX& b, bool llt) {
+DirectCholmod cholmod_directly(const SparseMat& A, const VecX& b, bool llt,
+                               bool supernodal = false) {
   const SparseMat U = A.triangularView<Eigen::Upper>();
   cholmod_common c;
   cholmod_start(&c);
   c.print = 0;
-  c.supernodal = CHOLMOD_SIMPLICIAL;
+  c.supernodal = supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
   c.final_ll = llt ? 1 : 0;
   cholmod_sparse As;
   As.nrow = As.ncol = static_cast<std::size_t>(U.rows());
@@ -323,12 +325,14 @@ DirectCholmod cholmod_directly(const SparseMat& A, const VecX& b, bool llt) {
   As.sorted = 1;
   As.packed = 1;
   cholmod_factor* L = cholmod_analyze(&As, &c);
-  if (llt) cholmod_change_factor(CHOLMOD_PATTERN, 1, 0, 1, 1, L, &c);
+  if (llt && !supernodal) cholmod_change_factor(CHOLMOD_PATTERN, 1, 0, 1, 1, L, &c);
   cholmod_factorize(&As, L, &c);
   DirectCholmod out;
-  const int* Lp = static_cast<const int*>(L->p);
-  const double* Lx = static_cast<const double*>(L->x);
-  for (std::size_t j = 0; j < L->n; ++j) out.negative += Lx[Lp[j]] < 0.0 ? 1 : 0;
+  if (!supernodal) {
+    const int* Lp = static_cast<const int*>(L->p);
+    const double* Lx = static_cast<const double*>(L->x);
+    for (std::size_t j = 0; j < L->n; ++j) out.negative += Lx[Lp[j]] < 0.0 ? 1 : 0;
+  }
   cholmod_dense Bd;
   Bd.nrow = static_cast<std::size_t>(b.size());
   Bd.ncol = 1;
@@ -394,6 +398,101 @@ TEST(CholmodFactor, PrepermutedSimplicialFactorsEqualCholmodsOwnBitForBit) {
   EXPECT_FALSE(f.compute(bad));
   EXPECT_TRUE(f.prepermuted());
   EXPECT_GE(f.failed_dof(), 0);
+}
+
+/// SPD matrix of a 3D grid of nodes with `d` unknowns each, every node coupled to its six
+/// neighbours by a random dense d x d block (fill-heavy: large supernodes, like a 3D frame).
+SparseMat grid_spd(int nx, int ny, int nz, int d, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> val(-1.0, 1.0);
+  const int n = nx * ny * nz * d;
+  std::vector<Eigen::Triplet<double>> t;
+  VecX absrow = VecX::Zero(n);
+  const auto node = [&](int x, int y, int z) { return ((z * ny + y) * nx + x) * d; };
+  for (int z = 0; z < nz; ++z)
+    for (int y = 0; y < ny; ++y)
+      for (int x = 0; x < nx; ++x) {
+        const int a = node(x, y, z);
+        const int nb[3] = {x + 1 < nx ? node(x + 1, y, z) : -1, y + 1 < ny ? node(x, y + 1, z) : -1,
+                           z + 1 < nz ? node(x, y, z + 1) : -1};
+        for (const int b : nb) {
+          if (b < 0) continue;
+          for (int i = 0; i < d; ++i)
+            for (int j = 0; j < d; ++j) {
+              const double v = val(gen);
+              t.emplace_back(a + i, b + j, v);
+              t.emplace_back(b + j, a + i, v);
+              absrow(a + i) += std::abs(v);
+              absrow(b + j) += std::abs(v);
+            }
+        }
+      }
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, absrow(i) + 0.1);
+  SparseMat A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+TEST(CholmodFactor, PrepermutedSupernodalFactorsEqualCholmodsOwnBitForBit) {
+  // Supernodal factors are of tril(P A P') in its natural order (no transpose of A per
+  // factorisation, no copy of A kept): the same supernodes and arithmetic as CHOLMOD's on A.
+  const SparseMat A = grid_spd(9, 8, 7, 3, 61);
+  const int n = static_cast<int>(A.rows());
+  const VecX b = random_vec(n, 63);
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  f.set_method(CholmodFactor::Method::supernodal);
+  ASSERT_TRUE(f.compute(A));
+  EXPECT_TRUE(f.supernodal());
+  EXPECT_TRUE(f.prepermuted());
+  const DirectCholmod ref = cholmod_directly(A, b, true, true);
+  EXPECT_TRUE(f.solve(b) == ref.x);
+  EXPECT_LT(rel_residual(A, ref.x, b), 1e-13);
+  MatX B2(n, 2);
+  B2 << b, 2.0 * b;
+  const MatX X2 = f.solve(B2);  // two columns: BLAS-3 kernels, other round-off
+  EXPECT_LT((X2.col(0) - ref.x).norm(), 1e-13 * ref.x.norm());
+  EXPECT_LT((X2.col(1) - 2.0 * ref.x).norm(), 1e-13 * ref.x.norm());
+  VecX y(n), z(n);
+  f.apply_Linv_P(b.data(), y.data());
+  f.apply_Pt_Ltinv(y.data(), z.data());
+  EXPECT_LT((z - ref.x).norm(), 1e-13 * ref.x.norm());
+  // New values on the same pattern: no new analysis, still equal.
+  SparseMat A2 = A;
+  for (int k = 0; k < A2.nonZeros(); ++k) A2.valuePtr()[k] *= 1.0 + 0.01 * (k % 5);
+  ASSERT_TRUE(f.factorize(A2));
+  EXPECT_EQ(f.analysis_count(), 1);
+  EXPECT_TRUE(f.solve(b) == cholmod_directly(A2, b, true, true).x);
+  // An upper pattern with as many entries, one of them moved, is another pattern: re-analysed.
+  const SparseMat U = A.triangularView<Eigen::Upper>();
+  std::vector<Eigen::Triplet<double>> t;
+  bool moved = false;
+  for (int j = 0; j < n; ++j)
+    for (SparseMat::InnerIterator it(U, j); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      if (!moved && r < j && r > 0 && U.coeff(r - 1, j) == 0.0) {
+        t.emplace_back(r - 1, j, 0.01 * it.value());  // (r, j) -> (r - 1, j)
+        moved = true;
+      } else {
+        t.emplace_back(r, j, it.value());
+      }
+    }
+  ASSERT_TRUE(moved);
+  SparseMat U3(n, n);
+  U3.setFromTriplets(t.begin(), t.end());
+  ASSERT_EQ(U3.nonZeros(), U.nonZeros());
+  ASSERT_TRUE(f.factorize(U3));
+  EXPECT_EQ(f.analysis_count(), 2);
+  EXPECT_TRUE(f.prepermuted());
+  const VecX b3 = U3.selfadjointView<Eigen::Upper>() * ref.x;
+  EXPECT_LT((f.solve(b3) - ref.x).norm(), 1e-10 * ref.x.norm());
+  // A failed factorisation names the unknown in the original numbering.
+  SparseMat bad = A;
+  bad.coeffRef(123, 123) = -1.0;
+  CholmodFactor g(CholmodFactor::Kind::llt);
+  g.set_method(CholmodFactor::Method::supernodal);
+  EXPECT_FALSE(g.compute(bad));
+  EXPECT_TRUE(g.prepermuted());
+  EXPECT_EQ(g.failed_dof(), 123);
 }
 
 TEST(CholmodFactor, ShiftedFactorisationEqualsTheFormedMatrixBitForBit) {
