@@ -482,15 +482,22 @@ Timing opsolve_time(const CholmodFactor& f, const SparseMat& M, int repetitions)
 /// restarts, solve share, f1 .. f10, peak RSS.
 void run_pipeline(const Case& c, const Settings& settings) {
   std::vector<Stage> st;
-  std::fprintf(stderr, "%s (BLAS: %s)\n", c.key().c_str(), pkmfe::blas_description().c_str());
+  const char* huge = std::getenv("PKMFE_HUGE_PAGES");
+  std::fprintf(stderr, "%s (BLAS: %s; PKMFE_HUGE_PAGES=%s)\n", c.key().c_str(),
+               pkmfe::blas_description().c_str(), huge != nullptr ? huge : "");
   const FrameSpec spec = pkmfe::bench::frame_for_elements(c.target, c.shape);
   Model model;
   run_stage(st, "model", [&] { model = pkmfe::bench::make_frame(spec); });
   std::unique_ptr<System> sys;
   run_stage(st, "setup", [&] { sys = std::make_unique<System>(model); });
-  FactorStats fs;
-  run_stage(st, "analyse", [&] { fs = factor_stats(sys->K()); });
+  std::fprintf(stderr, "  nnz(K) %lld (both triangles)\n",
+               static_cast<long long>(sys->K().nonZeros()));
   run_stage(st, "factor K", [&] { sys->stiffness_factor(); });
+  // The analysis of factor K (its symbolic analysis is part of that stage).
+  FactorStats fs;
+  fs.flops = sys->stiffness_factor().analysis_flops();
+  fs.lnz = sys->stiffness_factor().analysis_lnz();
+  fs.ordering = sys->stiffness_factor().analysis_ordering();
   pkmfe::MobilityResult mob;
   run_stage(st, "mobility", [&] { mob = pkmfe::mobility_of(*sys); });
   EigenOptions o;
@@ -529,7 +536,7 @@ void run_pipeline(const Case& c, const Settings& settings) {
 
 int run_pipelines(const Settings& s) {
   std::printf(
-      "| shape | N | unknowns | nnz(L) | ordering | model s | setup s | analyse s | "
+      "| shape | N | unknowns | nnz(L) | ordering | model s | setup s | "
       "factor K s | mobility s | modal s | total s | solves | restarts | "
       "solves s | mobility | f1-f10 Hz | max residual | peak RSS GiB |\n");
   for (const FrameShape shape : s.shapes)

@@ -26,6 +26,7 @@
 #include <limits>
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/solver/cholmod_factor.hpp>
+#include <pkmfe/solver/huge_pages.hpp>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -56,6 +57,7 @@ std::string take_cholmod_message() {
 
 struct CholmodFactor::Impl {
   Impl(Kind k, Method m) : kind(k) {
+    use_huge_pages_in_suitesparse();  // before CHOLMOD allocates anything
     cholmod_start(&common);
     common.print = 0;
     common.error_handler = &record_cholmod_error;
@@ -408,6 +410,7 @@ struct CholmodFactor::Impl {
   int analyses = 0;
   double flops = 0.0;  ///< common.fl of the current analysis
   double lnz = 0.0;    ///< common.lnz of the current analysis
+  int ordering = -1;   ///< L->ordering of the current analysis (before pre-permuting)
 };
 
 CholmodFactor::CholmodFactor(Kind kind)
@@ -482,6 +485,7 @@ void CholmodFactor::analyze(const SparseMat& A) {
   if (d.L == nullptr || d.common.status < CHOLMOD_OK)
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
   const double flops = d.common.fl, lnz = d.common.lnz;
+  const int ordering = d.L->ordering;
   d.prepermute();
   // A simplicial llt factor is computed as L L' directly (not L D L' converted afterwards).
   if (kind_ == Kind::llt && !d.L->is_super &&
@@ -490,6 +494,7 @@ void CholmodFactor::analyze(const SparseMat& A) {
     throw NumericalError("CholmodFactor::analyze: " + take_cholmod_message());
   d.flops = flops;
   d.lnz = lnz;
+  d.ordering = ordering;
   ++d.analyses;
 }
 
@@ -536,6 +541,25 @@ int CholmodFactor::failed_dof() const { return impl_ ? impl_->failed_dof : -1; }
 int CholmodFactor::analysis_count() const { return impl_ ? impl_->analyses : 0; }
 double CholmodFactor::analysis_flops() const { return analyzed() ? impl_->flops : 0.0; }
 double CholmodFactor::analysis_lnz() const { return analyzed() ? impl_->lnz : 0.0; }
+std::string CholmodFactor::analysis_ordering() const {
+  if (!analyzed()) return "";
+  switch (impl_->ordering) {
+    case CHOLMOD_NATURAL:
+      return "natural";
+    case CHOLMOD_GIVEN:
+      return "given";
+    case CHOLMOD_AMD:
+      return "amd";
+    case CHOLMOD_METIS:
+      return "metis";
+    case CHOLMOD_NESDIS:
+      return "nesdis";
+    case CHOLMOD_COLAMD:
+      return "colamd";
+    default:
+      return "other";
+  }
+}
 CholmodFactor::Kind CholmodFactor::kind() const { return kind_; }
 
 double CholmodFactor::rcond() const {

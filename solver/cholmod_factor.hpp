@@ -17,6 +17,7 @@
 /// A moved-from object is empty (analyzed() false) and usable again, with the same Kind.
 #include <memory>
 #include <pkmfe/elements/types.hpp>
+#include <string>
 
 namespace pkmfe {
 
@@ -96,6 +97,9 @@ class CholmodFactor {
   /// factorisation's floating-point operations and the nonzeros of L.
   double analysis_flops() const;
   double analysis_lnz() const;
+  /// The fill-reducing ordering of the current analysis ("amd", "metis", "nesdis", "colamd",
+  /// "natural", "given"; "" when nothing is analysed).
+  std::string analysis_ordering() const;
   /// Kind::ldlt only, after a successful factorize(A): the number of negative entries of D in
   /// P A P' = L D L'. By Sylvester's law of inertia this is the number of negative eigenvalues
   /// of A (a Sturm count when A = K - s M), as far as the factorisation without pivoting is

@@ -6,6 +6,7 @@
 #include <pkmfe/elements/error.hpp>
 #include <pkmfe/elements/rigid_body.hpp>
 #include <pkmfe/solver/detail/assembly.hpp>
+#include <pkmfe/solver/huge_pages.hpp>
 #include <string>
 #include <utility>
 
@@ -338,11 +339,19 @@ void Assembly::build_reduced_pattern(const EliminationTape& elim) {
   }
   K = SparseMat(n, n);
   K.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  advise_huge_pages(K.valuePtr(), sizeof(double) * static_cast<std::size_t>(nnz));
+  advise_huge_pages(K.innerIndexPtr(), sizeof(int) * static_cast<std::size_t>(nnz));
   std::copy(outer.begin(), outer.end(), K.outerIndexPtr());
   std::copy(rows.begin(), rows.begin() + nnz, K.innerIndexPtr());
   std::fill(K.valuePtr(), K.valuePtr() + nnz, 0.0);
   rows = {};
-  M = K;
+  M.resize(n, n);
+  M.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  advise_huge_pages(M.valuePtr(), sizeof(double) * static_cast<std::size_t>(nnz));
+  advise_huge_pages(M.innerIndexPtr(), sizeof(int) * static_cast<std::size_t>(nnz));
+  std::copy(K.outerIndexPtr(), K.outerIndexPtr() + n + 1, M.outerIndexPtr());
+  std::copy(K.innerIndexPtr(), K.innerIndexPtr() + nnz, M.innerIndexPtr());
+  std::fill(M.valuePtr(), M.valuePtr() + nnz, 0.0);
   for (auto& b : blocks) locate_in_pattern(b, K);
   max_block_z = 0;
   for (const auto& b : blocks) max_block_z = std::max(max_block_z, static_cast<int>(b.z.size()));
