@@ -67,6 +67,7 @@ struct CholmodFactor::Impl {
                           : m == Method::supernodal ? CHOLMOD_SUPERNODAL
                                                     : CHOLMOD_AUTO;
       common.supernodal_switch = kSupernodalSwitch;
+      for (int i = 0; i < 3; ++i) common.zrelax[i] = kSupernodalZrelax[i];
       common.final_ll = 1;
     } else {
       common.supernodal = CHOLMOD_SIMPLICIAL;

@@ -43,6 +43,12 @@ class CholmodFactor {
   /// the simplicial method is the per-call overhead of small supernodes, and large factors
   /// keep the supernodal arithmetic (and its round-off) they always had.
   static constexpr int kSimplicialMaxRows = 1000;
+  /// Supernodal amalgamation (CHOLMOD's Common->zrelax): the fraction of explicit zeros a
+  /// merged supernode of fewer than 4, 16, 48 columns may hold; CHOLMOD's defaults are 0.8,
+  /// 0.1, 0.05. Every solve reads the whole factor, zeros too: on the block frames these make
+  /// the factor 4.6-7 % smaller (10^6 unknowns: 2.98 -> 2.71 GiB) at the same factorisation
+  /// time, and the solves 3 % faster (docs/performance.md, "Huge pages, ...").
+  static constexpr double kSupernodalZrelax[3] = {0.3, 0.05, 0.02};
 
   explicit CholmodFactor(Kind kind = Kind::llt);
   ~CholmodFactor();

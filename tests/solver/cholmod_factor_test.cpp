@@ -296,7 +296,8 @@ TEST(CholmodFactor, SimplicialAndSupernodalAgreeOnBothSidesOfTheCrossover) {
 /// x = A^{-1} b and the number of negative pivots by CHOLMOD called directly on the upper
 /// triangle of A: its default ordering, a simplicial factor, computed as L L' (pattern
 /// converted before the numeric factorisation) for llt and as L D L' for ldlt, as CholmodFactor
-/// documents, or (supernodal) a supernodal L L'. Nothing pre-permuted: CHOLMOD forms A(p,p)
+/// documents, or (supernodal) a supernodal L L' with CholmodFactor's amalgamation. Nothing
+/// pre-permuted: CHOLMOD forms A(p,p)
 /// itself. `negative` only for simplicial factors.
 struct DirectCholmod {
   VecX x;
@@ -309,6 +310,7 @@ DirectCholmod cholmod_directly(const SparseMat& A, const VecX& b, bool llt,
   cholmod_start(&c);
   c.print = 0;
   c.supernodal = supernodal ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+  for (int i = 0; i < 3; ++i) c.zrelax[i] = CholmodFactor::kSupernodalZrelax[i];
   c.final_ll = llt ? 1 : 0;
   cholmod_sparse As;
   As.nrow = As.ncol = static_cast<std::size_t>(U.rows());
