@@ -11,9 +11,9 @@ target_link_libraries(pkmfe_bench_frame PRIVATE pkmfe::pkmfe CHOLMOD::CHOLMOD be
 add_test(NAME bench_frame_smoke
          COMMAND pkmfe_bench_frame --smoke --sizes=100 --benchmark_filter=/N:100/)
 set_tests_properties(bench_frame_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
-# The pkmfe-solve-like pipeline (--pipeline) once per shape at N = 100 (statistics: METIS).
+# The pkmfe-solve-like pipeline (--pipeline) once per shape at N = 100.
 add_test(NAME bench_frame_pipeline_smoke
-         COMMAND pkmfe_bench_frame --pipeline --sizes=100 --ordering=metis)
+         COMMAND pkmfe_bench_frame --pipeline --sizes=100)
 set_tests_properties(bench_frame_pipeline_smoke PROPERTIES LABELS bench-smoke TIMEOUT 120)
 
 # Transient analyses on the case study (a timing harness printing a Markdown table).

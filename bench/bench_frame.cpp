@@ -10,16 +10,17 @@
 ///   --sizes=100,1000,...   element-count targets (default 100,1000,10000,100000)
 ///   --shapes=block,bar     lattice shapes (default block,bar)
 ///   --smoke                one iteration per benchmark (the bench-smoke test)
-///   --ordering=automatic   CHOLMOD ordering of the analyze/factorize stages and of the
-///                          reported nnz(L) and flops (the pipeline's analyse stage): automatic
-///                          (= default: CHOLMOD's suite, as CholmodFactor), amd, metis, nesdis;
-///                          the System's own factors (solve_modal, the pipeline) always use
-///                          CHOLMOD's default suite
+///   --ordering=automatic   CHOLMOD ordering of the analyze/factorize benchmarks and of their
+///                          reported nnz(L) and flops: automatic (= default: CHOLMOD's suite,
+///                          as CholmodFactor), amd, metis, nesdis; the System's own factors
+///                          (solve_modal, the pipeline, whose nnz(L), flops and ordering are
+///                          those of its factor of K) always use CHOLMOD's default suite
 ///   --pipeline             instead of the benchmarks: once per case, what `pkmfe solve` does
 ///                          for a 10-mode modal analysis (model, System, mobility check with
-///                          the L L' of K, solve_modal), with wall and CPU time, peak RSS per
-///                          stage and the operator-solve share of the modal time, one Markdown
-///                          row per case on stdout
+///                          the L L' of K, solve_modal), with wall and CPU time, system time,
+///                          page faults, peak and current RSS per stage (stderr) and the
+///                          operator-solve share of the modal time, one Markdown row per case
+///                          on stdout
 ///   --ncv=30 --nocheck     EigenOptions of the pipeline (ncv, check_missing_modes = false)
 ///   --reuse                the pipeline's modes on K's factor at shift 0, as `pkmfe solve` does
 ///                          without a shift in the file (no factor of K - sigma M)
