@@ -32,16 +32,18 @@ std::string vm_flags_at(std::uintptr_t address) {
   return "";
 }
 
+/// Turned off by the user, or a kernel without transparent huge pages (madvise refuses).
 bool huge_pages_off() {
   const char* v = std::getenv("PKMFE_HUGE_PAGES");
-  return v != nullptr && std::string(v) == "0";
+  return (v != nullptr && std::string(v) == "0") ||
+         !std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled").good();
 }
 
 TEST(HugePages, LargeBlocksAreAdvisedSmallOnesAreNot) {
 #ifndef __linux__
   GTEST_SKIP() << "Linux only";
 #endif
-  if (huge_pages_off()) GTEST_SKIP() << "PKMFE_HUGE_PAGES=0";
+  if (huge_pages_off()) GTEST_SKIP() << "PKMFE_HUGE_PAGES=0 or no transparent huge pages";
   const std::size_t big = std::size_t{32} << 20;
   char* p = static_cast<char*>(std::malloc(big));  // glibc maps a block this large by itself
   ASSERT_NE(p, nullptr);
@@ -61,7 +63,7 @@ TEST(HugePages, LargeBlocksAreAdvisedSmallOnesAreNot) {
 }
 
 TEST(HugePages, CholmodAllocatesThroughTheAdvisingHooks) {
-  if (huge_pages_off()) GTEST_SKIP() << "PKMFE_HUGE_PAGES=0";
+  if (huge_pages_off()) GTEST_SKIP() << "PKMFE_HUGE_PAGES=0 or no transparent huge pages";
   const CholmodFactor f(CholmodFactor::Kind::llt);  // installs the hooks
   (void)f;
   EXPECT_NE(reinterpret_cast<void*>(SuiteSparse_config.malloc_func),
