@@ -217,4 +217,26 @@ Model Planar2DofRedundant::build(const Pose& pose) const {
   return m;
 }
 
+void Planar2DofRedundant::update(Model& m, const Pose& pose) const {
+  require_reachable(pose);
+  const int el = static_cast<int>(p("link_elements"));
+  // build()'s structure: five nodes for chain 1 (its distal end is on the platform), six for
+  // chains 2 and 3, then the links' internal nodes; bodies base, platform; 2 + 3 + 3 revolutes.
+  if (m.nodes().size() != static_cast<std::size_t>(17 + 6 * (el - 1)) || m.bodies().size() != 2 ||
+      m.beams().size() != static_cast<std::size_t>(6 * el) || m.joints().size() != 8 ||
+      m.nodes()[0].name != "base.A1" || m.nodes()[16].name != "platform.O3" ||
+      m.bodies()[1].name != "platform")
+    throw InputError("family 'planar_2dof_redundant': update(): model structure differs");
+  detail::PlanarRrrLegNodes ln[3];
+  for (int i = 0; i < 3; ++i) {
+    const LegState s = solve_leg(i, pose);
+    ln[i] = detail::planar_rrr_leg_nodes_at(i == 0 ? 0 : 6 * i - 1, i != 0);
+    detail::update_planar_rrr_leg_nodes(m, ln[i], s.A, s.E, s.O);
+  }
+  const double I = p("platform_inertia");
+  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), Vec3(I, I, I));
+  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  detail::update_planar_rrr_links(m, ln, 3, el);
+}
+
 }  // namespace pkmfe

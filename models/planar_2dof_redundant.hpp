@@ -45,6 +45,9 @@ class Planar2DofRedundant : public Family {
   MatX inverse_jacobian(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: the nodes, the links' internal nodes and the platform's inertia moved to the
+  /// pose (every number equal to build()'s); InputError for a model of another structure.
+  void update(Model& model, const Pose& pose) const override;
 
   /// One chain's solved configuration (angles rad, points global).
   struct LegState {

@@ -226,6 +226,28 @@ Model Rrr3Planar::build(const Pose& pose) const {
   return m;
 }
 
+void Rrr3Planar::update(Model& m, const Pose& pose) const {
+  require_reachable(pose);
+  const int el = static_cast<int>(p("link_elements"));
+  // build()'s structure: six nodes per leg, then the links' internal nodes; bodies base,
+  // platform; three revolutes per leg.
+  if (m.nodes().size() != static_cast<std::size_t>(18 + 6 * (el - 1)) || m.bodies().size() != 2 ||
+      m.beams().size() != static_cast<std::size_t>(6 * el) || m.joints().size() != 9 ||
+      m.nodes()[0].name != "base.O1" || m.nodes()[17].name != "platform.M3" ||
+      m.bodies()[1].name != "platform")
+    throw InputError("family 'rrr3_planar': update(): model structure differs");
+  detail::PlanarRrrLegNodes ln[3];
+  for (int i = 0; i < 3; ++i) {
+    const LegState s = solve_leg(i, pose);
+    ln[i] = detail::planar_rrr_leg_nodes_at(6 * i, true);
+    detail::update_planar_rrr_leg_nodes(m, ln[i], s.O, s.E, s.M);
+  }
+  const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
+  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
+  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  detail::update_planar_rrr_links(m, ln, 3, el);
+}
+
 std::optional<MatX> Rrr3Planar::constraint_wrenches(const Pose& /*pose*/) const {
   MatX W = MatX::Zero(6, 3);
   W(2, 0) = 1.0;  // f_z (through the reference point)

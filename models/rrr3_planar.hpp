@@ -48,6 +48,9 @@ class Rrr3Planar : public Family {
   std::optional<MatX> constraint_wrenches(const Pose& pose) const override;
 
   Model build(const Pose& pose) const override;
+  /// In place: the nodes, the links' internal nodes and the platform's inertia moved to the
+  /// pose (every number equal to build()'s); InputError for a model of another structure.
+  void update(Model& model, const Pose& pose) const override;
 
   /// Base points O_i and platform points b_i (platform axes, relative to P), m, z = 0.
   std::vector<Vec3> base_points() const;

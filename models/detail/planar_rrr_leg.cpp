@@ -16,6 +16,20 @@ PlanarRrrLegNodes add_planar_rrr_leg_nodes(Model& m, int i, const PlanarRrrLegPo
   return k;
 }
 
+PlanarRrrLegNodes planar_rrr_leg_nodes_at(int first, bool platform_node) {
+  return {first, first + 1, first + 2, first + 3, first + 4, platform_node ? first + 5 : -1};
+}
+
+void update_planar_rrr_leg_nodes(Model& m, const PlanarRrrLegNodes& k, const Vec3& base,
+                                 const Vec3& elbow, const Vec3& tip) {
+  m.set_node_position(k.base, base);
+  m.set_node_position(k.prox_a, base);
+  m.set_node_position(k.prox_b, elbow);
+  m.set_node_position(k.dist_a, elbow);
+  m.set_node_position(k.dist_b, tip);
+  if (k.plat >= 0) m.set_node_position(k.plat, tip);
+}
+
 void add_planar_rrr_leg_joints(Model& m, int i, const PlanarRrrLegNodes& k, Actuation act,
                                double k_act) {
   const std::string n = planar_leg_name(i) + ".";
@@ -41,10 +55,27 @@ void add_planar_fixed_base(Model& m, const std::vector<PlanarRrrLegNodes>& legs)
   m.add_rigid_body(base);
 }
 
+namespace {
+/// The links' reference direction: the plane's normal.
+BeamOrientation planar_link_orientation() {
+  BeamOrientation o;
+  o.up = Vec3::UnitZ();
+  return o;
+}
+}  // namespace
+
+void update_planar_rrr_links(Model& m, const PlanarRrrLegNodes* legs, int count, int elements) {
+  const BeamOrientation o = planar_link_orientation();
+  int element = 0;
+  for (int i = 0; i < count; ++i) {
+    element = update_beam_member(m, element, legs[i].prox_a, legs[i].prox_b, elements, o);
+    element = update_beam_member(m, element, legs[i].dist_a, legs[i].dist_b, elements, o);
+  }
+}
+
 void add_planar_rrr_links(Model& m, const std::vector<PlanarRrrLegNodes>& legs,
                           const Section& section, const Material& material, int elements) {
-  BeamOrientation o;
-  o.up = Vec3::UnitZ();  // the plane's normal
+  const BeamOrientation o = planar_link_orientation();
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const std::string n = planar_leg_name(static_cast<int>(i));
     m.add_beam(n + ".proximal", legs[i].prox_a, legs[i].prox_b, section, material, elements, o);

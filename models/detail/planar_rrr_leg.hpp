@@ -31,6 +31,14 @@ struct PlanarRrrLegPoints {
 /// Adds leg i's six (or five) nodes: base, proximal_a/b, distal_a/b, platform.
 PlanarRrrLegNodes add_planar_rrr_leg_nodes(Model& m, int i, const PlanarRrrLegPoints& pts);
 
+/// The node indices add_planar_rrr_leg_nodes gives a leg whose first node is `first`, with or
+/// without its platform node.
+PlanarRrrLegNodes planar_rrr_leg_nodes_at(int first, bool platform_node);
+
+/// Moves leg k's nodes to new points (the same ones add_planar_rrr_leg_nodes places).
+void update_planar_rrr_leg_nodes(Model& m, const PlanarRrrLegNodes& k, const Vec3& base,
+                                 const Vec3& elbow, const Vec3& tip);
+
 /// Leg i's revolutes (all about z), "legN.R1" .. "legN.R3": R1 actuated (act, k_act N m/rad),
 /// R2 the elbow, R3 on the platform (only when k.plat >= 0).
 void add_planar_rrr_leg_joints(Model& m, int i, const PlanarRrrLegNodes& k, Actuation act,
@@ -43,5 +51,10 @@ void add_planar_fixed_base(Model& m, const std::vector<PlanarRrrLegNodes>& legs)
 /// z = the plane's normal).
 void add_planar_rrr_links(Model& m, const std::vector<PlanarRrrLegNodes>& legs,
                           const Section& section, const Material& material, int elements);
+
+/// After update_planar_rrr_leg_nodes of every leg: the links' internal nodes and orientations as
+/// add_planar_rrr_links makes them, for `count` legs from `legs`, the links' elements first.
+/// Allocates nothing.
+void update_planar_rrr_links(Model& m, const PlanarRrrLegNodes* legs, int count, int elements);
 
 }  // namespace pkmfe::detail

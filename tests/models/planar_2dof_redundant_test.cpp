@@ -239,5 +239,20 @@ TEST(Planar2DofRedundant, RefillAcrossPosesEqualsAFreshBuild) {
   testing::expect_refill_matches_fresh_builds(f, random_poses(f, 4, 5u), 2);
 }
 
+TEST(Planar2DofRedundant, UpdateInPlaceEqualsBuildBitForBit) {
+  for (const int elements : {1, 4}) {
+    Planar2DofRedundant f;
+    f.set_parameter("link_elements", elements);
+    Model m = f.build(f.home_pose());
+    const std::vector<Pose> poses = random_poses(f, 12, 7);
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], std::to_string(elements) + " elements, pose " + std::to_string(k));
+  }
+  Planar2DofRedundant f, finer;
+  finer.set_parameter("link_elements", 3);
+  testing::expect_update_refuses_other_structures(f, finer, at(0.3, 0.26), at(5.0, 5.0));
+}
+
 }  // namespace
 }  // namespace pkmfe

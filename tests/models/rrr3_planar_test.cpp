@@ -227,6 +227,23 @@ TEST(Rrr3Planar, RefillAcrossPosesEqualsAFreshBuild) {
 
 // The plane z = 0 is a mirror plane of the model: an in-plane force moves the platform in the
 // plane only (u_z = r_x = r_y = 0), and the in-plane compliance is positive definite.
+TEST(Rrr3Planar, UpdateInPlaceEqualsBuildBitForBit) {
+  for (const int elements : {1, 4}) {
+    Rrr3Planar f;
+    f.set_parameter("link_elements", elements);
+    Model m = f.build(f.home_pose());
+    std::vector<Pose> poses = interior_poses();
+    for (const Pose& p : random_poses(f, 10)) poses.push_back(p);
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      testing::expect_update_equals_build(
+          f, m, poses[k], std::to_string(elements) + " elements, pose " + std::to_string(k));
+  }
+  Rrr3Planar f, finer;
+  finer.set_parameter("link_elements", 3);
+  testing::expect_update_refuses_other_structures(f, finer, interior_poses()[1],
+                                                  planar(9.0, 9.0, 0.0));
+}
+
 TEST(Rrr3Planar, InPlaneLoadGivesInPlaneDisplacement) {
   Rrr3Planar f;
   const Model m = f.build(f.home_pose());
