@@ -252,17 +252,8 @@ constexpr int kLegLinks = 3;   ///< the arm and the two rods, as beams
 
 /// The positions of the eleven leg nodes (LegNodes order) at leg state s; w2 = forearm_width / 2.
 std::array<Vec3, kLegNodes> leg_node_positions(const LegState& s, double w2) {
-  return {s.A,
-          s.A,
-          s.B,
-          s.B + w2 * s.e,
-          s.B - w2 * s.e,
-          s.B + w2 * s.e,
-          s.C + w2 * s.e,
-          s.B - w2 * s.e,
-          s.C - w2 * s.e,
-          s.C + w2 * s.e,
-          s.C - w2 * s.e};
+  const std::array<Vec3, 8> q = detail::parallelogram_node_positions(s.B, s.C, w2 * s.e);
+  return {s.A, s.A, s.B, q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]};
 }
 
 /// The eleven nodes of leg i at its solved configuration s; w2 = forearm_width / 2 (m).
@@ -376,12 +367,10 @@ void Delta::update(Model& m, const Pose& pose) const {
   // The structure build() makes with these parameters: the legs' nodes (LegNodes order), then
   // the beams' internal nodes; bodies base, the three elbows, platform; kLegJoints per leg.
   const std::size_t nodes = 3 * kLegNodes + 3 * (per_leg_beams - kLegLinks);
-  if (m.nodes().size() != nodes || m.bodies().size() != 5 ||
-      m.beams().size() != static_cast<std::size_t>(3 * per_leg_beams) ||
-      m.joints().size() != 3 * kLegJoints || m.nodes()[0].name != "base.A1" ||
-      m.nodes()[3 * kLegNodes - 1].name != "platform.C3b" || m.joints()[0].name != "leg1.R1" ||
-      m.bodies()[4].name != "platform")
-    throw InputError("family 'delta': update(): model structure differs");
+  detail::require_model_shape(
+      m, "delta",
+      {nodes, 5, static_cast<std::size_t>(3 * per_leg_beams), 3 * kLegJoints, 0, "base.A1",
+       3 * kLegNodes - 1, "platform.C3b", 0, "leg1.R1", 4, "platform"});
 
   const double w2 = 0.5 * p("forearm_width"), elbow_mass = p("elbow_mass");
   std::array<LegState, 3> st;

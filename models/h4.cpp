@@ -221,16 +221,8 @@ constexpr int kChainJoints = 5;  ///< P, U1, S1, U2, S2
 
 /// The positions of the ten chain nodes (ChainNodes order) at chain state s; w2 = rod_width / 2.
 std::array<Vec3, kChainNodes> chain_node_positions(const ChainState& s, double w2) {
-  return {s.A,
-          s.A,
-          s.A + w2 * s.w,
-          s.A - w2 * s.w,
-          s.A + w2 * s.w,
-          s.B + w2 * s.w,
-          s.A - w2 * s.w,
-          s.B - w2 * s.w,
-          s.B + w2 * s.w,
-          s.B - w2 * s.w};
+  const std::array<Vec3, 8> q = detail::parallelogram_node_positions(s.A, s.B, w2 * s.w);
+  return {s.A, s.A, q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7]};
 }
 
 /// The ten nodes of chain i; w2 = rod_width / 2 (m).
@@ -371,12 +363,10 @@ void H4::update(Model& m, const Pose& pose) const {
   // base, four carriages, two lateral bars, platform; kChainJoints per chain, then the
   // platform's two revolutes.
   const std::size_t nodes = 4 * kChainNodes + 4 + 8 * static_cast<std::size_t>(el - 1);
-  if (m.nodes().size() != nodes || m.bodies().size() != 8 ||
-      m.beams().size() != 8 * static_cast<std::size_t>(el) ||
-      m.joints().size() != 4 * kChainJoints + 2 || m.nodes()[0].name != "base.P1" ||
-      m.nodes()[4 * kChainNodes].name != "lateral1.C" || m.joints()[0].name != chain(0) + ".P" ||
-      m.bodies()[7].name != "platform")
-    throw InputError("family 'h4': update(): model structure differs");
+  detail::require_model_shape(
+      m, "h4",
+      {nodes, 8, 8 * static_cast<std::size_t>(el), 4 * kChainJoints + 2, 0, "base.P1",
+       4 * kChainNodes, "lateral1.C", 0, "chain1.P", 7, "platform"});
 
   const double w2 = 0.5 * p("rod_width"), carriage_mass = p("carriage_mass");
   const Mat3 Jc = carriage_inertia(carriage_mass);

@@ -222,11 +222,10 @@ void Planar2DofRedundant::update(Model& m, const Pose& pose) const {
   const int el = static_cast<int>(p("link_elements"));
   // build()'s structure: five nodes for chain 1 (its distal end is on the platform), six for
   // chains 2 and 3, then the links' internal nodes; bodies base, platform; 2 + 3 + 3 revolutes.
-  if (m.nodes().size() != static_cast<std::size_t>(17 + 6 * (el - 1)) || m.bodies().size() != 2 ||
-      m.beams().size() != static_cast<std::size_t>(6 * el) || m.joints().size() != 8 ||
-      m.nodes()[0].name != "base.A1" || m.nodes()[16].name != "platform.O3" ||
-      m.bodies()[1].name != "platform")
-    throw InputError("family 'planar_2dof_redundant': update(): model structure differs");
+  detail::require_model_shape(
+      m, "planar_2dof_redundant",
+      {static_cast<std::size_t>(17 + 6 * (el - 1)), 2, static_cast<std::size_t>(6 * el), 8, 0,
+       "base.A1", 16, "platform.O3", 0, "leg1.R1", 1, "platform"});
   detail::PlanarRrrLegNodes ln[3];
   for (int i = 0; i < 3; ++i) {
     const LegState s = solve_leg(i, pose);

@@ -340,11 +340,10 @@ void Pus6::update(Model& m, const Pose& pose) const {
   const int el = static_cast<int>(p("link_elements"));
   // The structure build() makes with these parameters: five nodes per leg (LegNodes order),
   // then the links' internal nodes; bodies ground, platform; joints P, U, S per leg.
-  if (m.nodes().size() != static_cast<std::size_t>(6 * (5 + el - 1)) || m.bodies().size() != 2 ||
-      m.beams().size() != static_cast<std::size_t>(6 * el) || m.joints().size() != 18 ||
-      m.nodes()[0].name != "base.rail1" || m.nodes()[29].name != "platform.A6" ||
-      m.bodies()[1].name != "platform")
-    throw InputError("family 'pus6': update(): model structure differs");
+  detail::require_model_shape(
+      m, "pus6",
+      {static_cast<std::size_t>(6 * (5 + el - 1)), 2, static_cast<std::size_t>(6 * el), 18, 0,
+       "base.rail1", 29, "platform.A6", -1, "", 1, "platform"});
   const auto B = base_points();
   const auto a = platform_points();
   const auto l = link_lengths();

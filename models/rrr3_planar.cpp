@@ -231,11 +231,10 @@ void Rrr3Planar::update(Model& m, const Pose& pose) const {
   const int el = static_cast<int>(p("link_elements"));
   // build()'s structure: six nodes per leg, then the links' internal nodes; bodies base,
   // platform; three revolutes per leg.
-  if (m.nodes().size() != static_cast<std::size_t>(18 + 6 * (el - 1)) || m.bodies().size() != 2 ||
-      m.beams().size() != static_cast<std::size_t>(6 * el) || m.joints().size() != 9 ||
-      m.nodes()[0].name != "base.O1" || m.nodes()[17].name != "platform.M3" ||
-      m.bodies()[1].name != "platform")
-    throw InputError("family 'rrr3_planar': update(): model structure differs");
+  detail::require_model_shape(
+      m, "rrr3_planar",
+      {static_cast<std::size_t>(18 + 6 * (el - 1)), 2, static_cast<std::size_t>(6 * el), 9, 0,
+       "base.O1", 17, "platform.M3", 0, "leg1.R1", 1, "platform"});
   detail::PlanarRrrLegNodes ln[3];
   for (int i = 0; i < 3; ++i) {
     const LegState s = solve_leg(i, pose);

@@ -312,22 +312,8 @@ constexpr int kLegLinks = 4;
 /// Positions of the sixteen nodes of leg i at its solved configuration s, in LegNodes order;
 /// w2 = pa_width / 2 (m).
 std::array<Vec3, kLegNodes> leg_node_positions(const LegState& s, double w2) {
-  return {s.A,
-          s.A,
-          s.B,
-          s.B,
-          s.B + w2 * s.e,
-          s.B - w2 * s.e,
-          s.B + w2 * s.e,
-          s.C + w2 * s.e,
-          s.B - w2 * s.e,
-          s.C - w2 * s.e,
-          s.C + w2 * s.e,
-          s.C - w2 * s.e,
-          s.C,
-          s.C,
-          s.D,
-          s.D};
+  const std::array<Vec3, 8> q = detail::parallelogram_node_positions(s.B, s.C, w2 * s.e);
+  return {s.A, s.A, s.B, s.B, q[0], q[1], q[2], q[3], q[4], q[5], q[6], q[7], s.C, s.C, s.D, s.D};
 }
 
 /// The sixteen nodes of leg i at its solved configuration s; w2 = pa_width / 2 (m).
@@ -529,11 +515,9 @@ void Schonflies4Leg::update(Model& m, const Pose& pose) const {
   const std::size_t bodies = 1 + 2 * 4 + 1 + (spec.rigid ? 4 * kLegLinks : 0);
   const std::size_t beams = spec.rigid ? 0 : 4 * per_leg_beams;
   // (The model's name may be the file's: the structure is checked by counts and names.)
-  if (m.nodes().size() != nodes || m.bodies().size() != bodies || m.beams().size() != beams ||
-      m.joints().size() != 4 * kLegJoints || m.nodes()[0].name != "base.A1" ||
-      m.nodes()[4 * kLegNodes - 1].name != "platform.D4" || m.joints()[0].name != "leg1.R1" ||
-      m.bodies()[9].name != "platform")
-    throw InputError("family 'schonflies_4leg': update(): model structure differs");
+  detail::require_model_shape(m, "schonflies_4leg",
+                              {nodes, bodies, beams, 4 * kLegJoints, 0, "base.A1",
+                               4 * kLegNodes - 1, "platform.D4", 0, "leg1.R1", 9, "platform"});
 
   const double pa_mass = p("pa_link_mass"), pa_width = p("pa_width"), w2 = 0.5 * pa_width;
   std::array<LegState, 4> st;

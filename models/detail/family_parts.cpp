@@ -1,3 +1,4 @@
+#include <pkmfe/elements/error.hpp>
 #include <pkmfe/models/detail/family_parts.hpp>
 
 namespace pkmfe::detail {
@@ -60,6 +61,28 @@ void add_spherical_joint(Model& m, const std::string& name, int node_a, int node
   S.node_a = node_a;
   S.node_b = node_b;
   m.add_joint(S);
+}
+
+std::array<Vec3, 8> parallelogram_node_positions(const Vec3& near, const Vec3& far, const Vec3& h) {
+  return {near + h, near - h, near + h, far + h, near - h, far - h, far + h, far - h};
+}
+
+namespace {
+/// Whether items[index] is named `name` (true for a negative index: nothing to check).
+template <class Items>
+bool named_at(const Items& items, int index, const char* name) {
+  return index < 0 || (static_cast<std::size_t>(index) < items.size() && items[index].name == name);
+}
+}  // namespace
+
+void require_model_shape(const Model& m, const std::string& family, const ModelShape& shape) {
+  if (m.nodes().size() != shape.nodes || m.bodies().size() != shape.bodies ||
+      m.beams().size() != shape.beams || m.joints().size() != shape.joints ||
+      !named_at(m.nodes(), shape.node, shape.node_name) ||
+      !named_at(m.nodes(), shape.last_node, shape.last_node_name) ||
+      !named_at(m.joints(), shape.joint, shape.joint_name) ||
+      !named_at(m.bodies(), shape.body, shape.body_name))
+    throw InputError("family '" + family + "': update(): model structure differs");
 }
 
 int update_beam_member(Model& m, int element, int node_a, int node_b, int elements,

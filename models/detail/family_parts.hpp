@@ -2,6 +2,7 @@
 /// \file family_parts.hpp
 /// Small pieces the families' builds share: the actuator_mode parameter's meaning, the load
 /// case "fx_1000N", the ground and platform bodies and the U / P / S joints.
+#include <array>
 #include <pkmfe/models/family.hpp>
 #include <pkmfe/models/model.hpp>
 #include <string>
@@ -34,6 +35,32 @@ void add_prismatic_joint(Model& m, const std::string& name, int node_a, int node
 
 /// A spherical joint `name` from node_b to node_a.
 void add_spherical_joint(Model& m, const std::string& name, int node_a, int node_b);
+
+/// The eight node positions of a parallelogram of two rods from `near` to `far`, `h` the vector
+/// from its axis to a rod (half its width): the near bar's two ends (near + h, near - h), rod 1
+/// (near + h, far + h), rod 2 (near - h, far - h), the far bar's two ends (far + h, far - h), in
+/// the order the delta, h4 and schonflies_4leg families add them.
+std::array<Vec3, 8> parallelogram_node_positions(const Vec3& near, const Vec3& far, const Vec3& h);
+
+/// What a family's in-place update checks before it moves a model: the counts of nodes,
+/// bodies, beam elements and joints build() makes with the family's parameters, and the names
+/// of a few of them at the places build() puts them (a node, a joint, a body; a negative index:
+/// not checked). Names are compared, never built: nothing is allocated unless it throws.
+struct ModelShape {
+  std::size_t nodes = 0, bodies = 0, beams = 0, joints = 0;
+  int node = -1;
+  const char* node_name = "";
+  int last_node = -1;
+  const char* last_node_name = "";
+  int joint = -1;
+  const char* joint_name = "";
+  int body = -1;
+  const char* body_name = "";
+};
+
+/// Throws InputError("family '<family>': update(): model structure differs") unless `m` has
+/// `shape`.
+void require_model_shape(const Model& m, const std::string& family, const ModelShape& shape);
 
 /// A family's in-place update of one beam member that Model::add_beam cut into `elements`
 /// elements from node_a to node_b, its first element `element`: the internal nodes on the

@@ -78,12 +78,11 @@ void update_ups_legs(Model& m, const std::string& family, const std::vector<UpsL
                      const Pose& pose, double platform_mass, const Vec3& platform_inertia) {
   const std::size_t L = legs.size();
   const std::size_t per_leg_beams = static_cast<std::size_t>(t.lower_elements + t.upper_elements);
-  if (L == 0 || m.nodes().size() != L * (kLegNodes + per_leg_beams - 2) || m.bodies().size() != 2 ||
-      m.beams().size() != L * per_leg_beams || m.joints().size() != 3 * L ||
-      m.nodes()[0].name != legs.front().base_node ||
-      m.nodes()[kLegNodes * L - 1].name != legs.back().platform_node ||
-      m.bodies()[1].name != "platform")
-    throw InputError("family '" + family + "': update(): model structure differs");
+  if (L == 0) throw InputError("family '" + family + "': update(): model structure differs");
+  require_model_shape(m, family,
+                      {L * (kLegNodes + per_leg_beams - 2), 2, L * per_leg_beams, 3 * L, 0,
+                       legs.front().base_node.c_str(), static_cast<int>(kLegNodes * L - 1),
+                       legs.back().platform_node.c_str(), -1, "", 1, "platform"});
   for (std::size_t i = 0; i < L; ++i) {
     const std::array<Vec3, kLegNodes> x = leg_node_positions(legs[i]);
     for (int k = 0; k < kLegNodes; ++k)
