@@ -250,8 +250,8 @@ Vec3 rod_swing(const ChainState& s) { return s.u.cross(s.w).normalized(); }
 Mat3 carriage_inertia(double carriage_mass) { return carriage_mass * 1e-3 * Mat3::Identity(); }
 
 /// Lateral bar j (0, 1): its mass centre and inertia (a rod between the bars' ends of chains
-/// 2j and 2j + 1, along y).
-RigidBody lateral_bar(const std::vector<ChainState>& st, int j, double bar_mass) {
+/// 2j and 2j + 1, along y); st: the four chains' states.
+RigidBody lateral_bar(const ChainState* st, int j, double bar_mass) {
   RigidBody b;
   b.name = "lateral" + std::to_string(j + 1);
   b.mass = bar_mass;
@@ -300,7 +300,7 @@ void add_bodies(Model& m, const Pose& pose, const std::vector<ChainState>& st,
                       Jc,
                       {cn[i].carriage, cn[i].top1, cn[i].top2}});
   for (int j = 0; j < 2; ++j) {
-    RigidBody bar = lateral_bar(st, j, bar_mass);
+    RigidBody bar = lateral_bar(st.data(), j, bar_mass);
     bar.nodes = {lat[j], cn[2 * j].bar1, cn[2 * j].bar2, cn[2 * j + 1].bar1, cn[2 * j + 1].bar2};
     m.add_rigid_body(bar);
   }
@@ -370,7 +370,7 @@ void H4::update(Model& m, const Pose& pose) const {
 
   const double w2 = 0.5 * p("rod_width"), carriage_mass = p("carriage_mass");
   const Mat3 Jc = carriage_inertia(carriage_mass);
-  std::vector<ChainState> st(4);
+  std::array<ChainState, 4> st;
   std::vector<Vec3> axes;
   for (int i = 0; i < 4; ++i) {
     st[i] = solve_chain(i, pose);
@@ -384,7 +384,7 @@ void H4::update(Model& m, const Pose& pose) const {
   for (int j = 0; j < 2; ++j) {
     m.set_node_position(4 * kChainNodes + 2 * j, st[2 * j].C);      // lateral j's revolute
     m.set_node_position(4 * kChainNodes + 2 * j + 1, st[2 * j].C);  // the platform's
-    const RigidBody bar = lateral_bar(st, j, p("lateral_bar_mass"));
+    const RigidBody bar = lateral_bar(st.data(), j, p("lateral_bar_mass"));
     m.set_body_inertial(5 + j, bar.mass, bar.com, bar.inertia);
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));

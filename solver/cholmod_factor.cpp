@@ -404,6 +404,7 @@ struct CholmodFactor::Impl {
   cholmod_dense* E = nullptr;  ///< solve2 workspace
   int n = 0;
   Eigen::VectorXd work;                      ///< n, for the half-solves
+  Eigen::MatrixXd work_block;                ///< the permuted right-hand sides of solve(MatX)
   std::unique_ptr<CholmodFactor> companion;  ///< companion_ldlt()
   bool ok = false;
   int failed_column = -1;
@@ -595,7 +596,7 @@ MatX CholmodFactor::solve(const MatX& B) const {
   if (B.cols() == 0) return X;
   // A pre-permuted factor solves B = triu(P A P'): permute the rows here.
   const bool permuted = d.B != nullptr;
-  MatX PB;
+  MatX& PB = d.work_block;  // kept: a sweep solves the same number of columns at every pose
   if (permuted) {
     PB.resize(d.n, B.cols());
     for (int k = 0; k < d.n; ++k) PB.row(k) = B.row(d.perm[static_cast<std::size_t>(k)]);
