@@ -117,12 +117,9 @@ TEST(Delta, UpdateInPlaceEqualsBuildBitForBit) {
       f.set_parameter("arm_elements", 4);
       f.set_parameter("rod_elements", 3);
     }
-    Model m = f.build(f.home_pose());
     std::vector<Pose> poses = interior_poses();
     for (const Pose& p : random_poses(f, 12)) poses.push_back(p);
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, "variant " + std::to_string(variant));
   }
 }
 

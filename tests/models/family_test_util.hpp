@@ -144,6 +144,15 @@ inline void expect_update_equals_build(const Family& f, Model& model, const Pose
         << what << ": beam element " << e;
 }
 
+/// expect_update_equals_build along a chain of poses, the one model carried from f's home pose
+/// through all of them (as a sweep does); `what` names the case in the failures.
+inline void expect_update_chain_equals_builds(const Family& f, const std::vector<Pose>& poses,
+                                              const std::string& what) {
+  Model model = f.build(f.home_pose());
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    expect_update_equals_build(f, model, poses[k], what + " pose " + std::to_string(k));
+}
+
 /// Family::update refuses a model of another structure (`other`, e.g. built with another mesh
 /// parameter), one with an extra node, and an unreachable pose, and accepts f's own model under
 /// another name (a file's model carries the file's name).

@@ -57,12 +57,9 @@ TEST(H4, UpdateInPlaceEqualsBuildBitForBit) {
     H4 f;
     f.set_parameter("rod_elements", variant == 0 ? 1 : variant == 2 ? 4 : 2);
     if (variant == 3) f.set_parameter("guide_mode", 1);
-    Model m = f.build(f.home_pose());
     std::vector<Pose> poses = interior_poses();
     for (const Pose& p : random_poses(f, 12)) poses.push_back(p);
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, "variant " + std::to_string(variant));
   }
 }
 

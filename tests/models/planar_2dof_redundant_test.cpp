@@ -243,11 +243,8 @@ TEST(Planar2DofRedundant, UpdateInPlaceEqualsBuildBitForBit) {
   for (const int elements : {1, 4}) {
     Planar2DofRedundant f;
     f.set_parameter("link_elements", elements);
-    Model m = f.build(f.home_pose());
     const std::vector<Pose> poses = random_poses(f, 12, 7);
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], std::to_string(elements) + " elements, pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, std::to_string(elements) + " elements,");
   }
   Planar2DofRedundant f, finer;
   finer.set_parameter("link_elements", 3);

@@ -63,12 +63,9 @@ TEST(Pus6, UpdateInPlaceEqualsBuildBitForBit) {
   for (int variant = 0; variant < 2; ++variant) {
     Pus6 f;
     f.set_parameter("link_elements", variant == 0 ? 1 : 4);
-    Model m = f.build(f.home_pose());
     std::vector<Pose> poses = interior_poses();
     for (const Pose& p : random_poses(f, 10)) poses.push_back(p);
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, "variant " + std::to_string(variant));
   }
   Pus6 f, finer;
   finer.set_parameter("link_elements", 3);

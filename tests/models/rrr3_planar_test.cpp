@@ -231,12 +231,9 @@ TEST(Rrr3Planar, UpdateInPlaceEqualsBuildBitForBit) {
   for (const int elements : {1, 4}) {
     Rrr3Planar f;
     f.set_parameter("link_elements", elements);
-    Model m = f.build(f.home_pose());
     std::vector<Pose> poses = interior_poses();
     for (const Pose& p : random_poses(f, 10)) poses.push_back(p);
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], std::to_string(elements) + " elements, pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, std::to_string(elements) + " elements,");
   }
   Rrr3Planar f, finer;
   finer.set_parameter("link_elements", 3);

@@ -165,14 +165,11 @@ TEST(Schonflies, UpdateInPlaceEqualsBuildBitForBit) {
       f.set_parameter("link2_elements", 2);
     }
     if (variant == 2) f.set_parameter("rigid_links", 1);
-    Model m = f.build(f.home_pose());
     std::vector<Pose> poses = interior_poses();
     for (int k = 0; k < 12; ++k)
       poses.push_back(Pose::from_rotation_z(
           Vec3(0.012 * k - 0.07, 0.09 - 0.015 * k, -0.66 - 0.008 * k), 0.02 * k - 0.12));
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, "variant " + std::to_string(variant));
   }
 }
 

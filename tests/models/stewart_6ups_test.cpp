@@ -148,14 +148,11 @@ TEST(Stewart, UpdateInPlaceEqualsBuildBitForBit) {
       f.set_parameter("lower_elements", 1);
       f.set_parameter("upper_elements", 3);
     }
-    Model m = f.build(f.home_pose());
     std::vector<Pose> poses = interior_poses();
     for (int k = 0; k < 8; ++k)
       poses.push_back(Pose::from_rpy(Vec3(0.002 * k - 0.008, 0.01 - 0.0025 * k, 0.245 + 0.002 * k),
                                      0.01 * k - 0.04, 0.03 - 0.008 * k, 0.012 * k - 0.05));
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          f, m, poses[k], "variant " + std::to_string(variant) + " pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(f, poses, "variant " + std::to_string(variant));
   }
   Stewart6Ups f, finer;
   finer.set_parameter("lower_elements", 4);

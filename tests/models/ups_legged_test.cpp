@@ -256,12 +256,9 @@ TEST(Ups, UpdateInPlaceEqualsBuildBitForBit) {
       f->set_parameter("lower_elements", 3);
       f->set_parameter("upper_elements", 2);
     }
-    Model m = f->build(f->home_pose());
     const std::vector<Pose> poses = random_poses(*f, 10, 7u + static_cast<unsigned>(variant));
-    for (std::size_t k = 0; k < poses.size(); ++k)
-      testing::expect_update_equals_build(
-          *f, m, poses[k],
-          f->name() + " variant " + std::to_string(variant) + " pose " + std::to_string(k));
+    testing::expect_update_chain_equals_builds(*f, poses,
+                                               f->name() + " variant " + std::to_string(variant));
   }
   Ups4 f4, finer;
   finer.set_parameter("upper_elements", 3);
