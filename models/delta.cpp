@@ -388,8 +388,7 @@ void Delta::update(Model& m, const Pose& pose) const {
     m.set_joint_axes(kLegJoints * i + 3, axes);  // U2 (the spherical joints have no axes)
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
-  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
-  m.set_body_inertial(4, plat.mass, plat.com, plat.inertia);
+  detail::update_posed_platform(m, 4, pose, p("platform_mass"), inertia);
 
   // The beams in build()'s order (per leg: arm, rod1, rod2): internal nodes on the chord, as
   // Model::add_beam places them, and the elements' reference direction.

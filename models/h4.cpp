@@ -388,8 +388,7 @@ void H4::update(Model& m, const Pose& pose) const {
     m.set_body_inertial(5 + j, bar.mass, bar.com, bar.inertia);
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
-  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
-  m.set_body_inertial(7, plat.mass, plat.com, plat.inertia);
+  detail::update_posed_platform(m, 7, pose, p("platform_mass"), inertia);
 
   // The rods in build()'s order (per chain: rod1, rod2): internal nodes on the chord, as
   // Model::add_beam places them, and the elements' reference direction.

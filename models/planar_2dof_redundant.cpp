@@ -233,8 +233,7 @@ void Planar2DofRedundant::update(Model& m, const Pose& pose) const {
     detail::update_planar_rrr_leg_nodes(m, ln[i], s.A, s.E, s.O);
   }
   const double I = p("platform_inertia");
-  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), Vec3(I, I, I));
-  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  detail::update_posed_platform(m, 1, pose, p("platform_mass"), Vec3(I, I, I));
   detail::update_planar_rrr_links(m, ln, 3, el);
 }
 

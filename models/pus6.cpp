@@ -348,10 +348,9 @@ void Pus6::update(Model& m, const Pose& pose) const {
   const auto a = platform_points();
   const auto l = link_lengths();
   const Pose home = home_pose();
-  const RigidBody plat = posed_platform(
-      "platform", pose, p("platform_mass"),
+  detail::update_posed_platform(
+      m, 1, pose, p("platform_mass"),
       Vec3(p("platform_inertia_xx"), p("platform_inertia_yy"), p("platform_inertia_zz")));
-  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
   std::vector<Vec3> axes;
   int element = 0;
   for (int i = 0; i < 6; ++i) {

@@ -242,8 +242,7 @@ void Rrr3Planar::update(Model& m, const Pose& pose) const {
     detail::update_planar_rrr_leg_nodes(m, ln[i], s.O, s.E, s.M);
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
-  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
-  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  detail::update_posed_platform(m, 1, pose, p("platform_mass"), inertia);
   detail::update_planar_rrr_links(m, ln, 3, el);
 }
 

@@ -536,8 +536,7 @@ void Schonflies4Leg::update(Model& m, const Pose& pose) const {
     }
   }
   const Vec3 inertia(p("platform_inertia_xx"), p("platform_inertia_xx"), p("platform_inertia_zz"));
-  const RigidBody plat = posed_platform("platform", pose, p("platform_mass"), inertia);
-  m.set_body_inertial(9, plat.mass, plat.com, plat.inertia);
+  detail::update_posed_platform(m, 9, pose, p("platform_mass"), inertia);
 
   // The links, in add_leg_links order: a rigid rod's inertial, or a beam's internal nodes
   // (on the chord, as Model::add_beam places them) and its elements' reference direction.

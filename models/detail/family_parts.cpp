@@ -63,6 +63,11 @@ void add_spherical_joint(Model& m, const std::string& name, int node_a, int node
   m.add_joint(S);
 }
 
+void update_posed_platform(Model& m, int body, const Pose& pose, double mass, const Vec3& inertia) {
+  const RigidBody plat = posed_platform("platform", pose, mass, inertia);
+  m.set_body_inertial(body, plat.mass, plat.com, plat.inertia);
+}
+
 std::array<Vec3, 8> parallelogram_node_positions(const Vec3& near, const Vec3& far, const Vec3& h) {
   return {near + h, near - h, near + h, far + h, near - h, far - h, far + h, far - h};
 }

@@ -36,6 +36,11 @@ void add_prismatic_joint(Model& m, const std::string& name, int node_a, int node
 /// A spherical joint `name` from node_b to node_a.
 void add_spherical_joint(Model& m, const std::string& name, int node_a, int node_b);
 
+/// The in-place counterpart of posed_platform: body `body` of `m` gets the mass, mass centre
+/// and inertia posed_platform gives a platform of `mass` (kg) and principal `inertia` (kg m^2,
+/// platform axes) at the pose.
+void update_posed_platform(Model& m, int body, const Pose& pose, double mass, const Vec3& inertia);
+
 /// The eight node positions of a parallelogram of two rods from `near` to `far`, `h` the vector
 /// from its axis to a rod (half its width): the near bar's two ends (near + h, near - h), rod 1
 /// (near + h, far + h), rod 2 (near - h, far - h), the far bar's two ends (far + h, far - h), in

@@ -88,8 +88,7 @@ void update_ups_legs(Model& m, const std::string& family, const std::vector<UpsL
     for (int k = 0; k < kLegNodes; ++k)
       m.set_node_position(static_cast<int>(kLegNodes * i) + k, x[k]);
   }
-  const RigidBody plat = posed_platform("platform", pose, platform_mass, platform_inertia);
-  m.set_body_inertial(1, plat.mass, plat.com, plat.inertia);
+  update_posed_platform(m, 1, pose, platform_mass, platform_inertia);
   // The tubes, leg by leg (lower: bottom to slide_lower, upper: slide_upper to top): internal
   // nodes on the chord, as Model::add_beam places them, and the reference direction.
   int element = 0;

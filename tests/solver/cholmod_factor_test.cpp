@@ -351,6 +351,19 @@ DirectCholmod cholmod_directly(const SparseMat& A, const VecX& b, bool llt,
   return out;
 }
 
+/// A pre-permuted L L' of `spd` with its diagonal entry 123 made negative fails, and names
+/// unknown 123 (the original numbering): the columns before it in the elimination order do not
+/// see that entry, and its own pivot is negative.
+void expect_failure_names_the_unknown(const SparseMat& spd, CholmodFactor::Method method) {
+  SparseMat bad = spd;
+  bad.coeffRef(123, 123) = -1.0;
+  CholmodFactor f(CholmodFactor::Kind::llt);
+  f.set_method(method);
+  EXPECT_FALSE(f.compute(bad));
+  EXPECT_TRUE(f.prepermuted());
+  EXPECT_EQ(f.failed_dof(), 123);
+}
+
 TEST(CholmodFactor, PrepermutedSimplicialFactorsEqualCholmodsOwnBitForBit) {
   // The simplicial factors are of triu(P A P') in its natural order (no transposes per
   // factorisation); CHOLMOD on A itself does the same arithmetic, so every number is equal.
@@ -392,14 +405,7 @@ TEST(CholmodFactor, PrepermutedSimplicialFactorsEqualCholmodsOwnBitForBit) {
     EXPECT_EQ(f.analysis_count(), 1);
     EXPECT_TRUE(f.solve(b) == cholmod_directly(A2, b, llt).x);
   }
-  // A failed factorisation names the unknown in the original numbering.
-  SparseMat bad = spd;
-  bad.coeffRef(123, 123) = -1.0;
-  CholmodFactor f(CholmodFactor::Kind::llt);
-  f.set_method(CholmodFactor::Method::simplicial);
-  EXPECT_FALSE(f.compute(bad));
-  EXPECT_TRUE(f.prepermuted());
-  EXPECT_GE(f.failed_dof(), 0);
+  expect_failure_names_the_unknown(spd, CholmodFactor::Method::simplicial);
 }
 
 /// SPD matrix of a 3D grid of nodes with `d` unknowns each, every node coupled to its six
@@ -487,14 +493,7 @@ TEST(CholmodFactor, PrepermutedSupernodalFactorsEqualCholmodsOwnBitForBit) {
   EXPECT_TRUE(f.prepermuted());
   const VecX b3 = U3.selfadjointView<Eigen::Upper>() * ref.x;
   EXPECT_LT((f.solve(b3) - ref.x).norm(), 1e-10 * ref.x.norm());
-  // A failed factorisation names the unknown in the original numbering.
-  SparseMat bad = A;
-  bad.coeffRef(123, 123) = -1.0;
-  CholmodFactor g(CholmodFactor::Kind::llt);
-  g.set_method(CholmodFactor::Method::supernodal);
-  EXPECT_FALSE(g.compute(bad));
-  EXPECT_TRUE(g.prepermuted());
-  EXPECT_EQ(g.failed_dof(), 123);
+  expect_failure_names_the_unknown(A, CholmodFactor::Method::supernodal);
 }
 
 TEST(CholmodFactor, ShiftedFactorisationEqualsTheFormedMatrixBitForBit) {
